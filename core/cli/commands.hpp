@@ -1,0 +1,12 @@
+// The aolab subcommands. Each returns the process exit code.
+#pragma once
+
+#include <span>
+#include <string>
+
+namespace aolab {
+
+int run_command(std::span<const std::string> args);
+int plugins_command(std::span<const std::string> args);
+
+}  // namespace aolab

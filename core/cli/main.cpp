@@ -1,0 +1,47 @@
+#include "cli/commands.hpp"
+#include "cli/usage_error.hpp"
+#include "pipeline/config_error.hpp"
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: aolab <command> [options]
+
+commands:
+  run CONFIG [--out DIR] [--size WxH] [--scene NAME] [--set KEY=VALUE]... [--frames N] [--warmup N]
+             [--dump]
+      Renders the pipeline headless (OSMesa) and writes DIR/final.png and DIR/timings.json; --dump
+      also writes every pass output as DIR/<pass>.<slot>.pfm and .png, and DIR/camera.json.
+  plugins [--json | --markdown ID]
+      Lists every plugin found with its declared parameters, inputs and outputs; --markdown
+      prints one plugin's parameter table for the docs.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  const std::string command = args[0];
+  const std::span<const std::string> rest(args.begin() + 1, args.end());
+  try {
+    if (command == "run") return aolab::run_command(rest);
+    if (command == "plugins") return aolab::plugins_command(rest);
+    throw aolab::UsageError("unknown command '" + command + "' (commands: run, plugins)");
+  } catch (const aolab::ConfigError& error) {
+    std::cerr << error.what() << "\n";
+    return 2;
+  } catch (const aolab::UsageError& error) {
+    std::cerr << "aolab: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "aolab: error: " << error.what() << "\n";
+    return 1;
+  }
+}

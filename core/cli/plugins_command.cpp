@@ -1,0 +1,169 @@
+#include "cli/commands.hpp"
+#include "cli/usage_error.hpp"
+#include "pipeline/json_writer.hpp"
+#include "plugin/plugin_loader.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace aolab {
+
+namespace {
+
+const char* type_name(ParamType type) {
+  switch (type) {
+    case ParamType::Float: return "float";
+    case ParamType::Int: return "int";
+    case ParamType::Bool: return "bool";
+    case ParamType::Enum: return "enum";
+    case ParamType::FloatList: return "float list";
+  }
+  return "?";
+}
+
+std::string format_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+std::string default_text(const ParamInfo& param) {
+  switch (param.type) {
+    case ParamType::Bool: return param.default_value != 0 ? "true" : "false";
+    case ParamType::Enum: return param.choices[static_cast<int>(param.default_value)];
+    case ParamType::FloatList: {
+      std::string list = "[";
+      for (std::uint32_t i = 0; i < param.default_list_count; ++i)
+        list += (i ? ", " : "") + format_number(param.default_list[i]);
+      return list + "]";
+    }
+    default: return format_number(param.default_value);
+  }
+}
+
+std::string range_text(const ParamInfo& param) {
+  if (param.type == ParamType::Bool) return "";
+  if (param.type == ParamType::Enum) {
+    std::string choices;
+    for (std::uint32_t i = 0; i < param.choice_count; ++i) choices += (i ? " | " : "") + std::string(param.choices[i]);
+    return choices;
+  }
+  return "[" + format_number(param.min) + ", " + format_number(param.max) + "]";
+}
+
+std::string slots_text(const SlotInfo* slots, std::uint32_t count) {
+  std::string text;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    text += (i ? ", " : "") + std::string(slots[i].name) + " (" + format_name(slots[i].format);
+    if (slots[i].scale != 1.0f) text += ", x" + format_number(slots[i].scale);
+    if (slots[i].optional) text += ", optional";
+    text += ")";
+  }
+  return text.empty() ? "none" : text;
+}
+
+void print_text(const PluginRegistry& plugins) {
+  for (const PluginRegistry::Entry& entry : plugins.entries()) {
+    const PluginDescriptor& plugin = *entry.descriptor;
+    std::cout << plugin.id << " " << plugin.version << (plugin.base_technique ? " (base technique)" : "") << ": "
+              << plugin.summary << "\n  file:    " << entry.file.string()
+              << "\n  inputs:  " << slots_text(plugin.inputs, plugin.input_count)
+              << "\n  outputs: " << slots_text(plugin.outputs, plugin.output_count) << "\n";
+    for (std::uint32_t i = 0; i < plugin.param_count; ++i) {
+      const ParamInfo& param = plugin.params[i];
+      char line[256];
+      std::snprintf(line, sizeof line, "  %-16s %-6s default %-8s %-22s %-4s ", param.id, type_name(param.type),
+                    default_text(param).c_str(), range_text(param).c_str(), param.unit);
+      std::cout << line << param.doc << "\n";
+    }
+  }
+}
+
+void print_markdown(const PluginDescriptor& plugin) {
+  std::cout << "| parameter | type | default | range | unit | effect |\n|---|---|---|---|---|---|\n";
+  for (std::uint32_t i = 0; i < plugin.param_count; ++i) {
+    const ParamInfo& param = plugin.params[i];
+    std::cout << "| `" << param.id << "` | " << type_name(param.type) << " | " << default_text(param) << " | "
+              << range_text(param) << " | " << param.unit << " | " << param.doc << " |\n";
+  }
+  std::cout << "\nInputs: " << slots_text(plugin.inputs, plugin.input_count)
+            << ". Outputs: " << slots_text(plugin.outputs, plugin.output_count) << ".\n";
+}
+
+void write_slots(JsonWriter& json, const SlotInfo* slots, std::uint32_t count) {
+  json.begin_array();
+  for (std::uint32_t i = 0; i < count; ++i)
+    json.begin_object()
+        .field("name", slots[i].name)
+        .field("format", format_name(slots[i].format))
+        .field("scale", static_cast<double>(slots[i].scale))
+        .field("optional", slots[i].optional)
+        .field("doc", slots[i].doc)
+        .end_object();
+  json.end_array();
+}
+
+void print_json(const PluginRegistry& plugins) {
+  JsonWriter json(std::cout);
+  json.begin_array();
+  for (const PluginRegistry::Entry& entry : plugins.entries()) {
+    const PluginDescriptor& plugin = *entry.descriptor;
+    json.begin_object()
+        .field("id", plugin.id)
+        .field("version", plugin.version)
+        .field("summary", plugin.summary)
+        .field("file", entry.file.string())
+        .field("base_technique", plugin.base_technique);
+    json.key("inputs");
+    write_slots(json, plugin.inputs, plugin.input_count);
+    json.key("outputs");
+    write_slots(json, plugin.outputs, plugin.output_count);
+    json.key("params").begin_array();
+    for (std::uint32_t i = 0; i < plugin.param_count; ++i) {
+      const ParamInfo& param = plugin.params[i];
+      json.begin_object().field("id", param.id).field("label", param.label).field("type", type_name(param.type));
+      if (param.type == ParamType::Enum) {
+        json.field("default", default_text(param)).key("choices").begin_array();
+        for (std::uint32_t c = 0; c < param.choice_count; ++c) json.value(param.choices[c]);
+        json.end_array();
+      } else if (param.type == ParamType::Bool) {
+        json.field("default", param.default_value != 0);
+      } else if (param.type == ParamType::FloatList) {
+        json.key("default").begin_array();
+        for (std::uint32_t c = 0; c < param.default_list_count; ++c) json.value(param.default_list[c]);
+        json.end_array().field("min", param.min).field("max", param.max);
+      } else {
+        json.field("default", param.default_value).field("min", param.min).field("max", param.max);
+      }
+      json.field("unit", param.unit).field("doc", param.doc).end_object();
+    }
+    json.end_array().end_object();
+  }
+  json.end_array();
+  std::cout << "\n";
+}
+
+}  // namespace
+
+int plugins_command(std::span<const std::string> args) {
+  PluginRegistry plugins;
+  LoadReport report;
+  load_plugins(plugin_search_path(), plugins, report);
+  for (const std::string& problem : report.problems) std::cerr << "aolab: warning: " << problem << "\n";
+
+  if (args.empty()) {
+    print_text(plugins);
+  } else if (args[0] == "--json" && args.size() == 1) {
+    print_json(plugins);
+  } else if (args[0] == "--markdown" && args.size() == 2) {
+    const PluginDescriptor* plugin = plugins.find(args[1]);
+    if (!plugin) throw UsageError("unknown plugin '" + args[1] + "'");
+    print_markdown(*plugin);
+  } else {
+    throw UsageError("usage: aolab plugins [--json | --markdown ID]");
+  }
+  return 0;
+}
+
+}  // namespace aolab

@@ -1,0 +1,165 @@
+// Host services: everything a plugin's pass needs from the renderer, and the per-frame view of its
+// inputs, outputs and parameters. Plugins never create GL objects of their own; they ask for
+// programs and targets here, and the host binds parameters and inputs to uniforms by name:
+// parameter `radius` -> `uniform float u_radius`, input slot `depth` -> `uniform sampler2D u_depth`.
+#pragma once
+
+#include <aolab/plugin.hpp>
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace aolab {
+
+struct Texture {
+  std::uint32_t id = 0;  // GL texture name
+  int width = 0;
+  int height = 0;
+  Format format = Format::RGBA8;
+  explicit operator bool() const { return id != 0; }
+};
+
+struct NamedTexture {
+  std::string name;
+  Texture texture;
+};
+
+struct Camera {
+  glm::mat4 view{1.0f};
+  glm::mat4 projection{1.0f};
+  float fov_y_rad = 1.0f;
+  float near = 0.1f;
+  float far = 100.0f;
+};
+
+// Parameter values of one pass instance, in descriptor order. Scalars (float, int, bool, enum
+// index) hold one value; float lists hold any number.
+struct ParamValues {
+  const PluginDescriptor* plugin = nullptr;
+  std::vector<std::vector<double>> values;
+
+  int index_of(std::string_view id) const;
+  double number(std::string_view id) const { return values[index_of(id)].front(); }
+  float real(std::string_view id) const { return static_cast<float>(number(id)); }
+  int integer(std::string_view id) const { return static_cast<int>(number(id)); }
+  bool flag(std::string_view id) const { return number(id) != 0.0; }
+  std::string_view choice(std::string_view id) const;
+  const std::vector<double>& list(std::string_view id) const { return values[index_of(id)]; }
+
+  static ParamValues defaults(const PluginDescriptor& plugin);
+};
+
+// What a pass sees when it runs. Outputs that nothing downstream reads are absent, so a pass can
+// skip writing them (the G-buffer writes only consumed attachments).
+struct Frame {
+  const Camera* camera = nullptr;
+  const ParamValues* params = nullptr;
+  int width = 0;   // size of a scale-1 output of this pass
+  int height = 0;
+  std::vector<NamedTexture> inputs;
+  std::vector<NamedTexture> outputs;
+
+  Texture input(std::string_view name) const { return find(inputs, name); }
+  Texture output(std::string_view name) const { return find(outputs, name); }
+
+ private:
+  static Texture find(const std::vector<NamedTexture>& list, std::string_view name) {
+    for (const NamedTexture& entry : list)
+      if (entry.name == name) return entry.texture;
+    return {};
+  }
+};
+
+using ProgramId = std::uint32_t;  // stays valid across hot reloads
+
+using UniformValue = std::variant<int, float, glm::ivec2, glm::vec2, glm::vec3, glm::vec4, glm::mat4>;
+struct Uniform {
+  std::string name;
+  UniformValue value;
+};
+
+// One full-screen draw. Empty `targets` means the frame's outputs, where output slot i writes
+// fragment location i (absent outputs are dropped). The frame's inputs are always bound as
+// u_<slot>; `textures` adds more (or rebinds a name). Besides parameters, every draw sets
+// u_projection, u_inv_projection, u_view, u_near, u_far, u_target_size (pixels) and u_proj_scale
+// (pixels per metre at 1 m from the camera, at the target's resolution).
+struct DrawArgs {
+  std::vector<NamedTexture> textures = {};
+  std::vector<Texture> targets = {};
+  std::vector<Uniform> uniforms = {};
+};
+
+struct PassSetup {
+  std::string name;  // the pass's name in the pipeline
+  const ParamValues* params = nullptr;
+  // Which outputs the pipeline consumes; a program can be specialised with these (see defines).
+  std::vector<std::string> used_outputs;
+  bool uses_output(std::string_view slot) const {
+    for (const std::string& used : used_outputs)
+      if (used == slot) return true;
+    return false;
+  }
+};
+
+enum class LogLevel { Debug, Info, Warning, Error };
+
+// A plugin instance the host runs on behalf of another pass (how a wrapper runs its base).
+class ChildPass {
+ public:
+  virtual ~ChildPass() = default;
+  // Runs the child on the given inputs; the outputs' size is the size it runs at.
+  virtual void execute(const Camera& camera, std::span<const NamedTexture> inputs,
+                       std::span<const NamedTexture> outputs) = 0;
+  virtual const PluginDescriptor& plugin() const = 0;
+};
+
+class Host {
+ public:
+  // Program from files under the shader search path (plugins/<name>/, shaders/). `defines` are
+  // added as `#define NAME` lines. Compile errors throw with file:line of the offending source.
+  virtual ProgramId program(std::string_view fragment_path, const std::vector<std::string>& defines = {},
+                            std::string_view vertex_path = "common/fullscreen.vert") = 0;
+  virtual void fullscreen(const Frame& frame, ProgramId program, const DrawArgs& args = {}) = 0;
+  // Rasterizes the scene into the frame's outputs with depth testing, after clearing output i to
+  // clear_colors[i] (zero where absent). Sets u_view, u_projection and, per mesh, u_albedo.
+  virtual void draw_scene(const Frame& frame, ProgramId program, std::span<const glm::vec4> clear_colors) = 0;
+
+  // Transient render targets from a pool keyed on format and size; release when done this frame.
+  virtual Texture acquire(Format format, int width, int height) = 0;
+  virtual void release(Texture texture) = 0;
+
+  // Sub-timers inside a pass, reported under it in timings.json.
+  virtual void begin_section(std::string_view name) = 0;
+  virtual void end_section() = 0;
+
+  virtual void log(LogLevel level, std::string_view message) = 0;
+
+  // An instance of another plugin with the given parameter values (defaults where absent).
+  virtual std::unique_ptr<ChildPass> create_child(std::string_view plugin_id, const ParamValues& params) = 0;
+
+ protected:
+  ~Host() = default;
+};
+
+// Pass implementations derive from Pass; CreatePassFn/DestroyPassFn come from make_descriptor.
+class Pass {
+ public:
+  virtual ~Pass() = default;
+  virtual void resize(int /*width*/, int /*height*/) {}
+  virtual void execute(Frame& frame) = 0;
+};
+
+template <class PassType>
+Pass* create_pass(Host& host, const PassSetup& setup) {
+  return new PassType(host, setup);
+}
+inline void destroy_pass(Pass* pass) { delete pass; }
+
+}  // namespace aolab

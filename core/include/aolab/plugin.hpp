@@ -1,0 +1,80 @@
+// The plugin ABI: what a plugin shared library exports and what the host reads before anything else.
+//
+// A plugin exports one C symbol, `aolab_plugin_entry`, returning a PluginDescriptor. The descriptor
+// is plain data; its first member is the ABI version the plugin was built against, and the host
+// refuses any plugin whose version differs from its own before it reads another field.
+// Everything the host, the config validator, `aolab plugins` and the docs know of a plugin comes
+// from this one declaration.
+#pragma once
+
+#include <cstdint>
+
+namespace aolab {
+
+// Bump on any change to this header or to host.hpp that alters layout or behaviour.
+inline constexpr std::uint32_t kAbiVersion = 1;
+
+enum class ParamType : std::uint32_t { Float, Int, Bool, Enum, FloatList };
+
+struct ParamInfo {
+  const char* id;      // stable: configs and presets refer to it; never rename
+  const char* label;   // human name for UIs
+  ParamType type;
+  double default_value;  // Enum: index into choices; Bool: 0 or 1; FloatList: unused
+  double min;            // inclusive; for FloatList it bounds every element
+  double max;
+  const char* unit;      // "m", "px", "" for none
+  const char* doc;       // one sentence: what it changes in the image
+  const char* const* choices = nullptr;  // Enum only
+  std::uint32_t choice_count = 0;
+  const double* default_list = nullptr;  // FloatList only
+  std::uint32_t default_list_count = 0;
+};
+
+// Texture formats of slots. Depth slots carry linear view depth (metres, positive) in R32F.
+enum class Format : std::uint32_t { R32F, R16F, RG16F, RGBA8, RGBA16F };
+
+struct SlotInfo {
+  const char* name;
+  Format format;
+  float scale;     // size as a fraction of the pipeline's output size
+  bool optional;   // inputs only: the pass runs without it
+  const char* doc;
+};
+
+class Host;
+class Pass;
+struct PassSetup;
+
+using CreatePassFn = Pass* (*)(Host& host, const PassSetup& setup);
+using DestroyPassFn = void (*)(Pass* pass);
+
+struct PluginDescriptor {
+  std::uint32_t abi_version;  // must stay the first member
+  const char* id;
+  const char* version;
+  const char* summary;
+  const ParamInfo* params;
+  std::uint32_t param_count;
+  const SlotInfo* inputs;
+  std::uint32_t input_count;
+  const SlotInfo* outputs;
+  std::uint32_t output_count;
+  bool base_technique;  // a wrapper such as MSSAO may run it on inputs of any size
+  CreatePassFn create;
+  DestroyPassFn destroy;
+};
+
+using PluginEntryFn = const PluginDescriptor* (*)();
+inline constexpr const char* kPluginEntrySymbol = "aolab_plugin_entry";
+
+const char* format_name(Format format);
+
+}  // namespace aolab
+
+// Exports the entry point of a plugin whose descriptor is `descriptor`.
+#define AOLAB_PLUGIN(descriptor)                                                          \
+  extern "C" __attribute__((visibility("default"))) const ::aolab::PluginDescriptor*      \
+  aolab_plugin_entry() {                                                                  \
+    return &(descriptor);                                                                 \
+  }

@@ -1,0 +1,23 @@
+// Command-line `--set KEY=VALUE` overrides, applied to a config tree before it is validated.
+//
+// KEY is a dotted path: output.<field>, scene, camera.<field>, or <pass>.<field> with the pass
+// found by name, where <pass>.<param> and <pass>.base.<param> are short for <pass>.params.<param>
+// and <pass>.base.params.<param>. VALUE is YAML, so "2", "[0, 2, 5]" and "bilateral" all work.
+// What an override writes is validated like the rest of the file, and errors about it name the
+// override ("--set ao.radius=500") instead of a file position.
+#pragma once
+
+#include "pipeline/source_map.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <span>
+#include <string>
+
+namespace aolab {
+
+// Applies `overrides` in order (a later one wins) to `config`, a map, and records in `sources`
+// which nodes each wrote.
+void apply_overrides(YAML::Node& config, std::span<const std::string> overrides, SourceMap& sources);
+
+}  // namespace aolab

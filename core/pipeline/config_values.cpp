@@ -1,0 +1,75 @@
+#include "pipeline/config_values.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+namespace aolab {
+namespace {
+
+std::optional<double> parse_number(const ConfigNode& node) {
+  if (!node.yaml().IsScalar()) return std::nullopt;
+  const std::string& text = node.yaml().Scalar();
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  // from_chars also reads "inf" and "nan", which no parameter can use.
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+template <class Number>
+std::string shortest_text(Number value) {
+  std::array<char, 32> text{};
+  const auto [end, error] = std::to_chars(text.data(), text.data() + text.size(), value);
+  return error == std::errc() ? std::string(text.data(), end) : std::to_string(value);
+}
+
+double require_in_range(const ConfigNode& node, double value, const NumberRange& range) {
+  if (value >= range.min && value <= range.max) return value;
+  const std::string unit = range.unit.empty() ? "" : " " + std::string(range.unit);
+  node.fail(node.key() + " = " + node.yaml().Scalar() + " is out of range [" + format_number(range.min) + ", " +
+            format_number(range.max) + "]" + unit);
+}
+
+}  // namespace
+
+std::string format_number(double value) { return shortest_text(value); }
+std::string format_number(float value) { return shortest_text(value); }
+
+std::string read_name(const ConfigNode& node) {
+  if (!node.yaml().IsScalar() || node.yaml().Scalar().empty())
+    node.fail(node.key() + " must be a name, got " + node.describe());
+  return node.yaml().Scalar();
+}
+
+double read_number(const ConfigNode& node) {
+  const std::optional<double> value = parse_number(node);
+  if (!value) node.fail(node.key() + " must be a number, got " + node.describe());
+  return *value;
+}
+
+double read_number(const ConfigNode& node, const NumberRange& range) {
+  return require_in_range(node, read_number(node), range);
+}
+
+double read_integer(const ConfigNode& node, const NumberRange& range) {
+  const std::optional<double> value = parse_number(node);
+  if (!value || *value != std::trunc(*value)) node.fail(node.key() + " must be an integer, got " + node.describe());
+  return require_in_range(node, *value, range);
+}
+
+bool read_bool(const ConfigNode& node) {
+  const std::string text = node.yaml().IsScalar() ? node.yaml().Scalar() : "";
+  if (text != "true" && text != "false") node.fail(node.key() + " must be true or false, got " + node.describe());
+  return text == "true";
+}
+
+glm::vec3 read_vec3(const ConfigNode& node) {
+  const std::vector<ConfigNode> elements = node.yaml().IsSequence() ? node.elements() : std::vector<ConfigNode>{};
+  if (elements.size() != 3) node.fail(node.key() + " must be a list of 3 numbers, got " + node.describe());
+  return {read_number(elements[0]), read_number(elements[1]), read_number(elements[2])};
+}
+
+}  // namespace aolab

@@ -1,0 +1,42 @@
+// One pipeline, ready to render on the current GL context: its validated config, its scene, its
+// programs and the renderer. What `aolab run` and the tests drive.
+#pragma once
+
+#include "image/image.hpp"
+#include "pipeline/pipeline_config.hpp"
+#include "pipeline/renderer.hpp"
+#include "plugin/plugin_registry.hpp"
+#include "scene/scene.hpp"
+#include "shader/program_cache.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+
+namespace aolab {
+
+class PipelineRun {
+ public:
+  // `config` comes from load_pipeline, which validates it before any GL work is done. Needs a
+  // current GL context: builds the scene's buffers, the programs and the targets.
+  PipelineRun(const PluginRegistry& plugins, PipelineConfig config);
+
+  // Warm-up frames are rendered and their timings dropped; then `frames` measured frames.
+  void render(int frames, int warmup_frames = 0);
+
+  const PipelineConfig& config() const { return config_; }
+  Renderer& renderer() { return *renderer_; }
+  const Renderer& renderer() const { return *renderer_; }
+  ProgramCache& programs() { return programs_; }
+  // The output `slot` of pass `pass`; throws when that pass or output was culled.
+  Image read(std::string_view pass, std::string_view slot) const;
+
+ private:
+  PipelineConfig config_;
+  Scene scene_;
+  ProgramCache programs_;
+  std::unique_ptr<Renderer> renderer_;
+};
+
+}  // namespace aolab

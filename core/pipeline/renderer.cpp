@@ -1,0 +1,287 @@
+#include "pipeline/renderer.hpp"
+
+#include "scene/camera.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <stdexcept>
+
+namespace aolab {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double milliseconds_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void set_uniform(GLint location, const UniformValue& value) {
+  if (location < 0) return;
+  std::visit(
+      [location](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, int>) glUniform1i(location, v);
+        else if constexpr (std::is_same_v<T, float>) glUniform1f(location, v);
+        else if constexpr (std::is_same_v<T, glm::ivec2>) glUniform2iv(location, 1, glm::value_ptr(v));
+        else if constexpr (std::is_same_v<T, glm::vec2>) glUniform2fv(location, 1, glm::value_ptr(v));
+        else if constexpr (std::is_same_v<T, glm::vec3>) glUniform3fv(location, 1, glm::value_ptr(v));
+        else if constexpr (std::is_same_v<T, glm::vec4>) glUniform4fv(location, 1, glm::value_ptr(v));
+        else glUniformMatrix4fv(location, 1, GL_FALSE, glm::value_ptr(v));
+      },
+      value);
+}
+
+int slot_index(const PluginDescriptor& plugin, std::string_view slot) {
+  for (std::uint32_t i = 0; i < plugin.output_count; ++i)
+    if (plugin.outputs[i].name == slot) return static_cast<int>(i);
+  return -1;
+}
+
+int scaled(int size, float scale) { return std::max(1, static_cast<int>(std::lround(size * scale))); }
+
+}  // namespace
+
+struct Renderer::LivePass {
+  const PluginDescriptor* plugin = nullptr;
+  PassSetup setup;
+  Frame frame;
+  Pass* pass = nullptr;
+  GLuint timer_query = 0;
+
+  ~LivePass() {
+    if (pass) plugin->destroy(pass);
+    glDeleteQueries(1, &timer_query);
+  }
+};
+
+class Renderer::Child final : public ChildPass {
+ public:
+  Child(Renderer& host, const PluginDescriptor& plugin, const ParamValues& params) : plugin_(plugin), params_(params) {
+    params_.plugin = &plugin_;
+    setup_.name = std::string("child:") + plugin.id;
+    setup_.params = &params_;
+    for (std::uint32_t i = 0; i < plugin.output_count; ++i) setup_.used_outputs.emplace_back(plugin.outputs[i].name);
+    pass_ = plugin.create(host, setup_);
+  }
+  ~Child() override { plugin_.destroy(pass_); }
+
+  void execute(const Camera& camera, std::span<const NamedTexture> inputs, std::span<const NamedTexture> outputs) override {
+    Frame frame;
+    frame.camera = &camera;
+    frame.params = &params_;
+    frame.inputs.assign(inputs.begin(), inputs.end());
+    frame.outputs.assign(outputs.begin(), outputs.end());
+    frame.width = outputs.front().texture.width;
+    frame.height = outputs.front().texture.height;
+    if (frame.width != width_ || frame.height != height_) {
+      width_ = frame.width;
+      height_ = frame.height;
+      pass_->resize(width_, height_);
+    }
+    pass_->execute(frame);
+  }
+  const PluginDescriptor& plugin() const override { return plugin_; }
+
+ private:
+  const PluginDescriptor& plugin_;
+  ParamValues params_;
+  PassSetup setup_;
+  Pass* pass_ = nullptr;
+  int width_ = 0, height_ = 0;
+};
+
+Renderer::Renderer(const PipelineConfig& config, const PluginRegistry& plugins, const Scene& scene, ProgramCache& programs)
+    : config_(config), plugins_(plugins), programs_(programs), scene_(scene),
+      camera_(make_camera(config.camera, config.width, config.height)) {
+  glCreateVertexArrays(1, &empty_vertex_array_);
+  create_live_passes(build_pass_graph(config));
+}
+
+Renderer::~Renderer() {
+  passes_.clear();  // plugins release their resources while the GL objects they use still exist
+  glDeleteVertexArrays(1, &empty_vertex_array_);
+}
+
+void Renderer::create_live_passes(const PassGraph& graph) {
+  std::vector<const LivePass*> live_pass_of(config_.passes.size(), nullptr);  // by config index
+  for (const PassGraph::Node& node : graph.nodes) {
+    const PassConfig& pass_config = config_.passes[node.pass];
+    auto live = std::make_unique<LivePass>();
+    live->plugin = pass_config.descriptor;
+    live->setup = {pass_config.name, &pass_config.params, node.used_outputs};
+    live->frame = {&camera_, &pass_config.params, config_.width, config_.height, {}, {}};
+    for (const std::string& slot : node.used_outputs) {
+      const SlotInfo& info = live->plugin->outputs[slot_index(*live->plugin, slot)];
+      live->frame.outputs.push_back(
+          {slot, pool_.acquire(info.format, scaled(config_.width, info.scale), scaled(config_.height, info.scale))});
+    }
+    for (const PassGraph::Input& input : node.inputs) {
+      live->frame.inputs.push_back({input.slot, live_pass_of[input.producer]->frame.output(input.output)});
+    }
+    glCreateQueries(GL_TIME_ELAPSED, 1, &live->timer_query);
+    timing_pass_ = &timings_.passes.emplace_back(PassTimings{pass_config.name, pass_config.plugin, {}, {}, {}});
+    live->pass = live->plugin->create(*this, live->setup);
+    live->pass->resize(config_.width, config_.height);
+    live_pass_of[node.pass] = live.get();
+    passes_.push_back(std::move(live));
+  }
+  timing_pass_ = nullptr;
+}
+
+void Renderer::render_frame() {
+  glFinish();
+  const Clock::time_point frame_start = Clock::now();
+  for (std::size_t i = 0; i < passes_.size(); ++i) {
+    LivePass& live = *passes_[i];
+    timing_pass_ = &timings_.passes[i];
+    const Clock::time_point pass_start = Clock::now();
+    glBeginQuery(GL_TIME_ELAPSED, live.timer_query);
+    live.pass->execute(live.frame);
+    glEndQuery(GL_TIME_ELAPSED);
+    glFinish();
+    timing_pass_->wall_ms.push_back(milliseconds_since(pass_start));
+  }
+  timings_.frame_ms.push_back(milliseconds_since(frame_start));
+  timing_pass_ = nullptr;
+  for (std::size_t i = 0; i < passes_.size(); ++i) {
+    GLuint64 nanoseconds = 0;
+    glGetQueryObjectui64v(passes_[i]->timer_query, GL_QUERY_RESULT, &nanoseconds);
+    timings_.passes[i].gl_ms.push_back(static_cast<double>(nanoseconds) * 1e-6);
+  }
+}
+
+std::vector<Renderer::Output> Renderer::outputs() const {
+  std::vector<Output> result;
+  for (const auto& live : passes_)
+    for (const NamedTexture& output : live->frame.outputs) result.push_back({live->setup.name, output.name, output.texture});
+  return result;
+}
+
+Texture Renderer::final_output() const { return passes_.back()->frame.outputs.front().texture; }
+
+ProgramId Renderer::program(std::string_view fragment_path, const std::vector<std::string>& defines,
+                            std::string_view vertex_path) {
+  return programs_.get(vertex_path, fragment_path, defines);
+}
+
+GLuint Renderer::bind_targets(const Frame& frame, const std::vector<Texture>& explicit_targets, bool depth_test) {
+  std::vector<GLuint> colors;
+  Texture first;
+  if (!explicit_targets.empty()) {
+    for (const Texture& target : explicit_targets) colors.push_back(target.id);
+    first = explicit_targets.front();
+  } else {
+    colors.assign(frame.params->plugin->output_count, 0);
+    for (const NamedTexture& output : frame.outputs) colors[slot_index(*frame.params->plugin, output.name)] = output.texture.id;
+    first = frame.outputs.front().texture;
+  }
+  const GLuint framebuffer = framebuffers_.get(colors, depth_test, first.width, first.height);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glViewport(0, 0, first.width, first.height);
+  return framebuffer;
+}
+
+void Renderer::set_standard_uniforms(ProgramId program, const Frame& frame, int target_width, int target_height) {
+  const Camera& camera = *frame.camera;
+  const float proj_scale = static_cast<float>(target_height) / (2.0f * std::tan(camera.fov_y_rad * 0.5f));
+  const Uniform standard[] = {
+      {"u_projection", camera.projection},
+      {"u_inv_projection", glm::inverse(camera.projection)},
+      {"u_view", camera.view},
+      {"u_near", camera.near},
+      {"u_far", camera.far},
+      {"u_target_size", glm::vec2(target_width, target_height)},
+      {"u_proj_scale", proj_scale},
+  };
+  for (const Uniform& uniform : standard) set_uniform(programs_.uniform_location(program, uniform.name), uniform.value);
+
+  const ParamValues& params = *frame.params;
+  for (std::uint32_t i = 0; i < params.plugin->param_count; ++i) {
+    const ParamInfo& info = params.plugin->params[i];
+    const GLint location = programs_.uniform_location(program, std::string("u_") + info.id);
+    if (location < 0) continue;
+    const std::vector<double>& value = params.values[i];
+    if (info.type == ParamType::Float) {
+      glUniform1f(location, static_cast<float>(value.front()));
+    } else if (info.type == ParamType::FloatList) {
+      const std::vector<float> list(value.begin(), value.end());
+      glUniform1fv(location, static_cast<GLsizei>(list.size()), list.data());
+    } else {
+      glUniform1i(location, static_cast<int>(value.front()));
+    }
+  }
+}
+
+void Renderer::fullscreen(const Frame& frame, ProgramId program, const DrawArgs& args) {
+  bind_targets(frame, args.targets, false);
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  glUseProgram(programs_.gl_program(program));
+  set_standard_uniforms(program, frame, viewport[2], viewport[3]);
+
+  GLint unit = 0;
+  auto bind_texture = [&](const NamedTexture& texture) {
+    const GLint location = programs_.uniform_location(program, "u_" + texture.name);
+    if (location < 0) return;
+    glBindTextureUnit(static_cast<GLuint>(unit), texture.texture.id);
+    glUniform1i(location, unit++);
+  };
+  for (const NamedTexture& input : frame.inputs) bind_texture(input);
+  for (const NamedTexture& extra : args.textures) bind_texture(extra);
+  for (const Uniform& uniform : args.uniforms) set_uniform(programs_.uniform_location(program, uniform.name), uniform.value);
+
+  glDisable(GL_DEPTH_TEST);
+  glBindVertexArray(empty_vertex_array_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void Renderer::draw_scene(const Frame& frame, ProgramId program, std::span<const glm::vec4> clear_colors) {
+  bind_targets(frame, {}, true);
+  for (const NamedTexture& output : frame.outputs) {
+    const auto slot = static_cast<std::size_t>(slot_index(*frame.params->plugin, output.name));
+    const glm::vec4 clear = slot < clear_colors.size() ? clear_colors[slot] : glm::vec4(0.0f);
+    glClearBufferfv(GL_COLOR, static_cast<GLint>(slot), glm::value_ptr(clear));
+  }
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  const float far_depth = 1.0f;
+  glClearBufferfv(GL_DEPTH, 0, &far_depth);
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  glUseProgram(programs_.gl_program(program));
+  set_standard_uniforms(program, frame, viewport[2], viewport[3]);
+  scene_.draw(programs_.uniform_location(program, "u_albedo"));
+  glDisable(GL_DEPTH_TEST);
+}
+
+void Renderer::begin_section(std::string_view name) {
+  glFinish();
+  open_sections_.emplace_back(std::string(name), Clock::now());
+}
+
+void Renderer::end_section() {
+  glFinish();
+  if (open_sections_.empty()) throw std::logic_error("end_section without begin_section");
+  auto [name, start] = open_sections_.back();
+  open_sections_.pop_back();
+  if (timing_pass_) timing_pass_->sections_ms[name].push_back(milliseconds_since(start));
+}
+
+void Renderer::log(LogLevel level, std::string_view message) {
+  static const char* const kLevels[] = {"debug", "info", "warning", "error"};
+  if (level == LogLevel::Debug && !std::getenv("AOLAB_DEBUG")) return;
+  std::cerr << "aolab: " << kLevels[static_cast<int>(level)] << ": ";
+  if (timing_pass_) std::cerr << "[" << timing_pass_->name << "] ";
+  std::cerr << message << "\n";
+}
+
+std::unique_ptr<ChildPass> Renderer::create_child(std::string_view plugin_id, const ParamValues& params) {
+  const PluginDescriptor* plugin = plugins_.find(plugin_id);
+  if (!plugin) throw std::invalid_argument("create_child: unknown plugin '" + std::string(plugin_id) + "'");
+  return std::make_unique<Child>(*this, *plugin, params);
+}
+
+}  // namespace aolab

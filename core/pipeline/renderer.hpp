@@ -1,0 +1,75 @@
+// Runs a validated, culled pipeline: creates the live passes, allocates only the outputs someone
+// reads, and executes and times every pass each frame. It is the Host the plugins talk to.
+#pragma once
+
+#include "gl/framebuffer_cache.hpp"
+#include "pipeline/pass_graph.hpp"
+#include "pipeline/pass_timings.hpp"
+#include "pipeline/pipeline_config.hpp"
+#include "pipeline/target_pool.hpp"
+#include "plugin/plugin_registry.hpp"
+#include "scene/gpu_scene.hpp"
+#include "shader/program_cache.hpp"
+
+#include <aolab/host.hpp>
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace aolab {
+
+class Renderer final : public Host {
+ public:
+  struct Output {
+    std::string pass;
+    std::string slot;
+    Texture texture;
+  };
+
+  Renderer(const PipelineConfig& config, const PluginRegistry& plugins, const Scene& scene, ProgramCache& programs);
+  ~Renderer();
+
+  void render_frame();
+  FrameTimings& timings() { return timings_; }
+  const Camera& camera() const { return camera_; }
+  std::vector<Output> outputs() const;  // every computed pass output, in execution order
+  Texture final_output() const;         // first output of the final pass
+  std::size_t target_bytes() const { return pool_.bytes_allocated() + framebuffers_.depth_bytes(); }
+
+  // Host services
+  ProgramId program(std::string_view fragment_path, const std::vector<std::string>& defines,
+                    std::string_view vertex_path) override;
+  void fullscreen(const Frame& frame, ProgramId program, const DrawArgs& args) override;
+  void draw_scene(const Frame& frame, ProgramId program, std::span<const glm::vec4> clear_colors) override;
+  Texture acquire(Format format, int width, int height) override { return pool_.acquire(format, width, height); }
+  void release(Texture texture) override { pool_.release(texture); }
+  void begin_section(std::string_view name) override;
+  void end_section() override;
+  void log(LogLevel level, std::string_view message) override;
+  std::unique_ptr<ChildPass> create_child(std::string_view plugin_id, const ParamValues& params) override;
+
+ private:
+  struct LivePass;
+  class Child;
+
+  void create_live_passes(const PassGraph& graph);
+  GLuint bind_targets(const Frame& frame, const std::vector<Texture>& explicit_targets, bool depth_test);
+  void set_standard_uniforms(ProgramId program, const Frame& frame, int target_width, int target_height);
+
+  const PipelineConfig& config_;
+  const PluginRegistry& plugins_;
+  ProgramCache& programs_;
+  GpuScene scene_;
+  Camera camera_;
+  TargetPool pool_;
+  FramebufferCache framebuffers_;
+  GLuint empty_vertex_array_ = 0;
+  std::vector<std::unique_ptr<LivePass>> passes_;
+  FrameTimings timings_;
+  PassTimings* timing_pass_ = nullptr;  // the pass running now, for sections
+  std::vector<std::pair<std::string, std::chrono::steady_clock::time_point>> open_sections_;
+};
+
+}  // namespace aolab

@@ -1,0 +1,132 @@
+#include "pipeline/run_report.hpp"
+
+#include "gl/readback.hpp"
+#include "pipeline/json_writer.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace aolab {
+
+namespace {
+
+std::ofstream open_for_writing(const std::filesystem::path& file) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error(file.string() + ": cannot write file");
+  return out;
+}
+
+double sum_of_pass_medians(FrameTimings& timings) {
+  double sum = 0;
+  for (const PassTimings& pass : timings.passes) sum += median(pass.wall_ms);
+  return sum;
+}
+
+// Maps an output to [0, 1] for viewing: depth by the farthest geometry, signed data (normals)
+// from [-1, 1]; everything else is shown as is.
+Image for_display(Image image, Format format, float far) {
+  if (format == Format::R32F) {
+    float farthest = 0;
+    for (float depth : image.pixels)
+      if (depth < far) farthest = std::max(farthest, depth);
+    for (float& depth : image.pixels) depth = depth < far && farthest > 0 ? depth / farthest : 1.0f;
+  } else if (std::any_of(image.pixels.begin(), image.pixels.end(), [](float v) { return v < 0; })) {
+    for (float& value : image.pixels) value = value * 0.5f + 0.5f;
+  }
+  return image;
+}
+
+}  // namespace
+
+void write_timings_json(const std::filesystem::path& file, PipelineRun& run, const RunSummary& summary) {
+  std::ofstream out = open_for_writing(file);
+  FrameTimings& timings = run.renderer().timings();
+  const double frame = median(timings.frame_ms);
+  JsonWriter json(out);
+  json.begin_object()
+      .field("renderer", summary.renderer)
+      .field("config", run.config().file.string())
+      .field("scene", run.config().scene)
+      .field("width", run.config().width)
+      .field("height", run.config().height)
+      .field("warmup_frames", summary.warmup_frames)
+      .field("frames", timings.frame_ms.size())
+      .field("frame_wall_ms_median", frame)
+      .field("host_overhead_ms", frame - sum_of_pass_medians(timings))
+      .field("render_target_bytes", run.renderer().target_bytes());
+  json.key("passes").begin_array();
+  for (const PassTimings& pass : timings.passes) {
+    json.begin_object()
+        .field("name", pass.name)
+        .field("plugin", pass.plugin)
+        .field("wall_ms_median", median(pass.wall_ms))
+        .field("gl_ms_median", median(pass.gl_ms));
+    json.key("sections").begin_object();
+    for (const auto& [name, samples] : pass.sections_ms) json.field(name, median(samples));
+    json.end_object().end_object();
+  }
+  json.end_array().end_object();
+}
+
+void write_camera_json(const std::filesystem::path& file, const PipelineRun& run) {
+  std::ofstream out = open_for_writing(file);
+  const PipelineConfig& config = run.config();
+  const Camera& camera = run.renderer().camera();
+  JsonWriter json(out);
+  json.begin_object().field("width", config.width).field("height", config.height);
+  json.key("eye").numbers(glm::value_ptr(config.camera.eye), 3);
+  json.key("target").numbers(glm::value_ptr(config.camera.target), 3);
+  json.key("up").numbers(glm::value_ptr(config.camera.up), 3);
+  json.field("fov_y_deg", static_cast<double>(config.camera.fov_y_deg))
+      .field("near", static_cast<double>(camera.near))
+      .field("far", static_cast<double>(camera.far));
+  json.key("view_column_major").numbers(glm::value_ptr(camera.view), 16);
+  json.key("projection_column_major").numbers(glm::value_ptr(camera.projection), 16);
+  json.end_object();
+}
+
+void print_timing_table(std::ostream& out, PipelineRun& run, const RunSummary& summary) {
+  FrameTimings& timings = run.renderer().timings();
+  char line[160];
+  out << "renderer: " << summary.renderer << "\n";
+  std::snprintf(line, sizeof line, "%d x %d, %zu measured frames after %d warm-up\n", run.config().width,
+                run.config().height, timings.frame_ms.size(), summary.warmup_frames);
+  out << line;
+  std::snprintf(line, sizeof line, "%-16s %-12s %12s %12s\n", "pass", "plugin", "wall ms", "gl ms");
+  out << line;
+  for (const PassTimings& pass : timings.passes) {
+    std::snprintf(line, sizeof line, "%-16s %-12s %12.3f %12.3f\n", pass.name.c_str(), pass.plugin.c_str(),
+                  median(pass.wall_ms), median(pass.gl_ms));
+    out << line;
+    for (const auto& [name, samples] : pass.sections_ms) {
+      std::snprintf(line, sizeof line, "  %-27s %12.3f\n", name.c_str(), median(samples));
+      out << line;
+    }
+  }
+  const double frame = median(timings.frame_ms);
+  const double overhead = frame - sum_of_pass_medians(timings);
+  std::snprintf(line, sizeof line, "%-29s %12.3f\n%-29s %12.3f (%.1f %%)\n%-29s %12.1f MiB\n", "frame (median)", frame,
+                "host overhead", overhead, frame > 0 ? 100.0 * overhead / frame : 0.0, "render targets",
+                static_cast<double>(run.renderer().target_bytes()) / (1024.0 * 1024.0));
+  out << line;
+}
+
+void dump_outputs(const std::filesystem::path& folder, PipelineRun& run) {
+  for (const Renderer::Output& output : run.renderer().outputs()) {
+    const Image image = read_texture(output.texture);
+    const std::string stem = output.pass + "." + output.slot;
+    write_pfm(folder / (stem + ".pfm"), image);
+    write_png(folder / (stem + ".png"), for_display(image, output.texture.format, run.renderer().camera().far));
+  }
+}
+
+void write_final_png(const std::filesystem::path& file, PipelineRun& run) {
+  write_png(file, read_texture(run.renderer().final_output()));
+}
+
+}  // namespace aolab

@@ -1,0 +1,36 @@
+#include "pipeline/target_pool.hpp"
+
+#include "gl/texture_format.hpp"
+
+#include <algorithm>
+
+namespace aolab {
+
+TargetPool::~TargetPool() {
+  for (const Texture& texture : all_) glDeleteTextures(1, &texture.id);
+}
+
+Texture TargetPool::acquire(Format format, int width, int height) {
+  auto match = std::find_if(free_.begin(), free_.end(), [&](const Texture& t) {
+    return t.format == format && t.width == width && t.height == height;
+  });
+  if (match != free_.end()) {
+    const Texture texture = *match;
+    free_.erase(match);
+    return texture;
+  }
+  Texture texture{0, width, height, format};
+  glCreateTextures(GL_TEXTURE_2D, 1, &texture.id);
+  glTextureStorage2D(texture.id, 1, gl_format(format).internal_format, width, height);
+  glTextureParameteri(texture.id, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(texture.id, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTextureParameteri(texture.id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(texture.id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  all_.push_back(texture);
+  bytes_allocated_ += gl_format(format).bytes_per_pixel * static_cast<std::size_t>(width) * height;
+  return texture;
+}
+
+void TargetPool::release(Texture texture) { free_.push_back(texture); }
+
+}  // namespace aolab

@@ -1,0 +1,29 @@
+// Render targets, reused by format and size (as a frame graph's transient resource cache).
+#pragma once
+
+#include <aolab/host.hpp>
+
+#include <cstddef>
+#include <vector>
+
+namespace aolab {
+
+class TargetPool {
+ public:
+  TargetPool() = default;
+  TargetPool(const TargetPool&) = delete;
+  TargetPool& operator=(const TargetPool&) = delete;
+  ~TargetPool();
+
+  Texture acquire(Format format, int width, int height);
+  void release(Texture texture);
+  std::size_t bytes_allocated() const { return bytes_allocated_; }
+  std::size_t targets_allocated() const { return all_.size(); }
+
+ private:
+  std::vector<Texture> all_;
+  std::vector<Texture> free_;
+  std::size_t bytes_allocated_ = 0;
+};
+
+}  // namespace aolab

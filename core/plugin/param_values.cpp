@@ -1,0 +1,43 @@
+#include <aolab/host.hpp>
+
+#include <stdexcept>
+#include <string>
+
+namespace aolab {
+
+int ParamValues::index_of(std::string_view id) const {
+  for (std::uint32_t i = 0; i < plugin->param_count; ++i)
+    if (plugin->params[i].id == id) return static_cast<int>(i);
+  throw std::out_of_range("plugin '" + std::string(plugin->id) + "' has no parameter '" + std::string(id) + "'");
+}
+
+std::string_view ParamValues::choice(std::string_view id) const {
+  const int index = index_of(id);
+  const ParamInfo& info = plugin->params[index];
+  return info.choices[static_cast<std::uint32_t>(values[index].front())];
+}
+
+ParamValues ParamValues::defaults(const PluginDescriptor& plugin) {
+  ParamValues result{&plugin, {}};
+  for (std::uint32_t i = 0; i < plugin.param_count; ++i) {
+    const ParamInfo& info = plugin.params[i];
+    if (info.type == ParamType::FloatList)
+      result.values.emplace_back(info.default_list, info.default_list + info.default_list_count);
+    else
+      result.values.push_back({info.default_value});
+  }
+  return result;
+}
+
+const char* format_name(Format format) {
+  switch (format) {
+    case Format::R32F: return "r32f";
+    case Format::R16F: return "r16f";
+    case Format::RG16F: return "rg16f";
+    case Format::RGBA8: return "rgba8";
+    case Format::RGBA16F: return "rgba16f";
+  }
+  return "unknown";
+}
+
+}  // namespace aolab

@@ -1,0 +1,25 @@
+// Finds plugin shared libraries and registers the ones whose ABI version matches the host's.
+#pragma once
+
+#include "plugin/plugin_registry.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace aolab {
+
+// Where plugins are looked for, in order: AOLAB_PLUGIN_PATH (colon-separated), the build's plugin
+// folder, the install prefix's. Never the working directory.
+std::vector<std::filesystem::path> plugin_search_path();
+
+struct LoadReport {
+  std::vector<std::string> problems;  // one line each: file and what was wrong; the plugin is skipped
+};
+
+// Loads one library; on a problem, appends to report and registers nothing.
+void load_plugin(const std::filesystem::path& file, PluginRegistry& registry, LoadReport& report);
+// Loads every aolab_*.so in the folders, in order; a later duplicate id is reported and skipped.
+void load_plugins(const std::vector<std::filesystem::path>& folders, PluginRegistry& registry, LoadReport& report);
+
+}  // namespace aolab

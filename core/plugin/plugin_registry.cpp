@@ -1,0 +1,26 @@
+#include "plugin/plugin_registry.hpp"
+
+#include <algorithm>
+
+namespace aolab {
+
+bool PluginRegistry::add(const PluginDescriptor& descriptor, std::filesystem::path file) {
+  if (find(descriptor.id)) return false;
+  auto position = std::lower_bound(entries_.begin(), entries_.end(), std::string_view(descriptor.id),
+                                   [](const Entry& e, std::string_view id) { return e.descriptor->id < id; });
+  entries_.insert(position, Entry{&descriptor, std::move(file)});
+  return true;
+}
+
+const PluginRegistry::Entry* PluginRegistry::entry(std::string_view id) const {
+  for (const Entry& e : entries_)
+    if (e.descriptor->id == id) return &e;
+  return nullptr;
+}
+
+const PluginDescriptor* PluginRegistry::find(std::string_view id) const {
+  const Entry* e = entry(id);
+  return e ? e->descriptor : nullptr;
+}
+
+}  // namespace aolab

@@ -1,0 +1,54 @@
+// Alchemy AO: the HPG 2011 obscurance estimator over depth and normals.
+#include <aolab/host.hpp>
+
+namespace {
+
+using namespace aolab;
+
+constexpr ParamInfo kParams[] = {
+    {"radius", "Radius", ParamType::Float, 1.0, 0.01, 100.0, "m",
+     "World-space radius of the sampled disk: larger finds farther occluders and washes out detail."},
+    {"samples", "Samples", ParamType::Int, 16, 1, 64, "",
+     "Taps per pixel: more lowers noise at a linear cost."},
+    {"sigma", "Intensity (sigma)", ParamType::Float, 1.0, 0.0, 10.0, "",
+     "Scales the occlusion sum: higher gives darker AO."},
+    {"beta", "Bias (beta)", ParamType::Float, 1e-4, 0.0, 0.1, "m/m",
+     "Depth-proportional bias: too low self-shadows flat surfaces, too high removes occlusion."},
+    {"k", "Contrast (k)", ParamType::Float, 1.0, 0.1, 8.0, "",
+     "Exponent on the result: higher deepens dark regions."},
+    {"epsilon", "Epsilon", ParamType::Float, 1e-4, 1e-6, 1.0, "m^2",
+     "Guards the division by |v|^2 for taps very close to the shaded point."},
+};
+
+constexpr SlotInfo kInputs[] = {
+    {"depth", Format::R32F, 1.0f, false, "Linear view depth."},
+    {"normal", Format::RGBA16F, 1.0f, false, "View-space normals."},
+};
+constexpr SlotInfo kOutputs[] = {
+    {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."},
+};
+
+class Alchemy final : public Pass {
+ public:
+  Alchemy(Host& host, const PassSetup&) : host_(host), program_(host.program("alchemy/alchemy.frag")) {}
+  void execute(Frame& frame) override { host_.fullscreen(frame, program_); }
+
+ private:
+  Host& host_;
+  ProgramId program_;
+};
+
+constexpr PluginDescriptor kDescriptor{
+    .abi_version = kAbiVersion,
+    .id = "alchemy",
+    .version = "1.0",
+    .summary = "Alchemy screen-space ambient obscurance (McGuire et al. 2011).",
+    .params = kParams, .param_count = std::size(kParams),
+    .inputs = kInputs, .input_count = std::size(kInputs),
+    .outputs = kOutputs, .output_count = std::size(kOutputs),
+    .base_technique = true,
+    .create = create_pass<Alchemy>, .destroy = destroy_pass};
+
+}  // namespace
+
+AOLAB_PLUGIN(kDescriptor)

@@ -1,0 +1,45 @@
+#version 450 core
+// Alchemy screen-space ambient obscurance (McGuire et al., HPG 2011):
+//   A = max(0, 1 - (2 sigma / s) * sum_i max(0, v_i . n - beta * z) / (v_i . v_i + epsilon))^k
+// with v_i = P_i - C from the shaded point C to the surface point P_i seen at tap i of a disk of
+// world-space radius r around C, n the G-buffer normal and z the linear depth of C. The paper
+// writes "+ z_C beta" with z_C the (negative) camera-space z; with positive depth that is "- beta z".
+#include "common/view_space.glsl"
+#include "common/sampling.glsl"
+
+uniform sampler2D u_depth;
+uniform sampler2D u_normal;
+uniform float u_radius;
+uniform int u_samples;
+uniform float u_sigma;
+uniform float u_beta;
+uniform float u_k;
+uniform float u_epsilon;
+uniform float u_proj_scale;
+uniform float u_far;
+
+layout(location = 0) out float o_ao;
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  float depth = texelFetch(u_depth, pixel, 0).r;
+  if (depth >= u_far) {
+    o_ao = 1.0;  // sky
+    return;
+  }
+  vec2 size = vec2(textureSize(u_depth, 0));
+  ivec2 last = ivec2(size) - 1;
+  vec3 center = view_position(gl_FragCoord.xy, depth, size);
+  vec3 normal = texelFetch(u_normal, pixel, 0).xyz;
+  float disk_pixels = u_proj_scale * u_radius / depth;
+  float rotation = rotation_angle(pixel);
+
+  float sum = 0.0;
+  for (int i = 0; i < u_samples; ++i) {
+    ivec2 tap = clamp(ivec2(gl_FragCoord.xy + disk_pixels * vogel_disk(i, u_samples, rotation)), ivec2(0), last);
+    vec3 v = view_position(vec2(tap) + 0.5, texelFetch(u_depth, tap, 0).r, size) - center;
+    sum += max(0.0, dot(v, normal) - u_beta * depth) / (dot(v, v) + u_epsilon);
+  }
+  float visibility = max(0.0, 1.0 - 2.0 * u_sigma / float(u_samples) * sum);
+  o_ao = pow(visibility, u_k);
+}

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages aolab builds and runs with. Safe to run again.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config python3-glad
+  libosmesa6-dev libglfw3-dev libglm-dev libyaml-cpp-dev libstb-dev
+  libtinygltf-dev libtinyobjloader-dev libembree-dev libimgui-dev
+  libgtest-dev libbenchmark-dev python3-matplotlib
+)
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if ((${#missing[@]})); then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  echo "aolab: installing ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,11 @@
+// View-space positions from linear depth. View space is right-handed, the camera looks down -Z,
+// and depth textures hold the positive distance along -Z in metres.
+uniform mat4 u_projection;
+
+// `pixel` is a position in pixels of a target of `size` pixels (pixel centres at +0.5).
+vec3 view_position(vec2 pixel, float depth, vec2 size) {
+  vec2 ndc = pixel / size * 2.0 - 1.0;
+  vec2 offset = vec2(u_projection[2][0], u_projection[2][1]);  // zero for a symmetric frustum
+  vec2 focal = vec2(u_projection[0][0], u_projection[1][1]);
+  return vec3(depth * (ndc + offset) / focal, -depth);
+}

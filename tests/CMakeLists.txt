@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Test-only plugins (tests/plugins/<name>/), built into a folder of their own so the real plugin
+# folder stays clean; their shaders are found through AOLAB_SHADER_PATH=tests/plugins.
+set(AOLAB_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
+set(test_plugins wrong_abi depth_only)
+foreach(name IN LISTS test_plugins)
+  add_library(aolab_test_${name} MODULE plugins/${name}/${name}.cpp)
+  target_link_libraries(aolab_test_${name} PRIVATE aolab::core)
+  set_target_properties(aolab_test_${name} PROPERTIES PREFIX "" OUTPUT_NAME aolab_${name}
+    LIBRARY_OUTPUT_DIRECTORY ${AOLAB_TEST_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)
+  list(APPEND test_plugin_targets aolab_test_${name})
+endforeach()
+
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(aolab_tests ${test_sources})
+target_include_directories(aolab_tests PRIVATE ${CMAKE_SOURCE_DIR}/core)
+target_link_libraries(aolab_tests PRIVATE aolab_core yaml-cpp GTest::gtest GTest::gtest_main)
+target_compile_definitions(aolab_tests PRIVATE
+  AOLAB_TEST_PLUGIN_DIR="${AOLAB_TEST_PLUGIN_DIR}"
+  AOLAB_BUILD_PLUGIN_DIR="${AOLAB_PLUGIN_OUTPUT_DIR}"
+  AOLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  AOLAB_CLI="$<TARGET_FILE:aolab>")
+add_dependencies(aolab_tests aolab ${test_plugin_targets})
+aolab_warnings(aolab_tests)
+gtest_discover_tests(aolab_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,38 @@
+#include "gl/context.hpp"
+
+#include <glad/gl.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+namespace aolab {
+namespace {
+
+TEST(GlContext, HeadlessContextNamesRendererAndVersion) {
+  const std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 4, 4);
+  const std::string& renderer = context->renderer();
+  const std::size_t separator = renderer.find(" / ");
+  ASSERT_NE(separator, std::string::npos) << renderer;
+  EXPECT_GT(separator, 0u) << "empty GL_RENDERER: " << renderer;
+  int major = 0;
+  int minor = 0;
+  ASSERT_EQ(std::sscanf(renderer.c_str() + separator + 3, "%d.%d", &major, &minor), 2) << renderer;
+  EXPECT_GE(major * 10 + minor, 45) << renderer;
+}
+
+TEST(GlContext, HeadlessContextIsCurrentCoreProfile) {
+  const std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 4, 4);
+  context->make_current();
+  GLint major = 0;
+  GLint minor = 0;
+  GLint profile = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
+  EXPECT_GE(major * 10 + minor, 45);
+  EXPECT_TRUE(profile & GL_CONTEXT_CORE_PROFILE_BIT);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+}  // namespace
+}  // namespace aolab

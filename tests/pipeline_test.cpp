@@ -1,0 +1,166 @@
+// The renderer: culling and allocation, blur, blend, and running plugins as children.
+#include "test_support.hpp"
+
+#include "gl/readback.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace aolab::test {
+namespace {
+
+const std::string kHeader =
+    "output: {width: 80, height: 48}\n"
+    "scene: default\n"
+    "camera: {eye: [5.5, 3.2, 6.5], target: [0, 0.6, 0], fov_y_deg: 50}\n"
+    "passes:\n"
+    "  - {name: gbuffer, plugin: gbuffer}\n";
+const std::string kAlchemy =
+    "  - {name: ao, plugin: alchemy, inputs: {depth: gbuffer.depth, normal: gbuffer.normal}}\n";
+
+std::vector<std::string> output_names(PipelineRun& run) {
+  std::vector<std::string> names;
+  for (const Renderer::Output& output : run.renderer().outputs()) names.push_back(output.pass + "." + output.slot);
+  return names;
+}
+
+std::vector<std::string> pass_names(PipelineRun& run) {
+  std::vector<std::string> names;
+  for (const PassTimings& pass : run.renderer().timings().passes) names.push_back(pass.name);
+  return names;
+}
+
+// Mean squared difference between each pixel and the mean of its 3x3 neighbourhood: the
+// high-frequency energy a blur must remove.
+double local_variance(const Image& image) {
+  double sum = 0;
+  int count = 0;
+  for (int y = 1; y + 1 < image.height; ++y)
+    for (int x = 1; x + 1 < image.width; ++x) {
+      double neighbourhood = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) neighbourhood += image.at(x + dx, y + dy);
+      const double delta = image.at(x, y) - neighbourhood / 9.0;
+      sum += delta * delta;
+      ++count;
+    }
+  return sum / count;
+}
+
+TEST(Pipeline, DepthOnlyTechniqueAllocatesNoNormalTarget) {
+  auto run = make_run(kHeader +
+                      "  - {name: ao, plugin: depth_only, inputs: {depth: gbuffer.depth}}\n"
+                      "  - {name: blend, plugin: blend, params: {mode: ao_only}, inputs: {ao: ao.ao}}\n");
+  run->render(1);
+  EXPECT_EQ(output_names(*run), (std::vector<std::string>{"gbuffer.depth", "ao.ao", "blend.color"}));
+  const std::size_t pixels = 80 * 48;
+  // depth r32f + the rasterizer's depth buffer (4 + 4), ao r16f (2), final rgba16f (8)
+  EXPECT_EQ(run->renderer().target_bytes(), pixels * (4 + 4 + 2 + 8));
+  const Image depth = run->read("gbuffer", "depth");
+  const Image ao = run->read("ao", "ao");
+  EXPECT_NEAR(ao.at(40, 10), std::exp(-depth.at(40, 10) / 10.0f), 1e-3f);
+}
+
+TEST(Pipeline, PassesNobodyReadsAreNotRun) {
+  auto run = make_run(kHeader + kAlchemy +
+                      "  - {name: unused, plugin: blur, inputs: {ao: ao.ao}}\n"
+                      "  - {name: blend, plugin: blend, inputs: {ao: ao.ao, color: gbuffer.color}}\n");
+  run->render(1);
+  EXPECT_EQ(pass_names(*run), (std::vector<std::string>{"gbuffer", "ao", "blend"}));
+  const std::vector<std::string> outputs = output_names(*run);
+  EXPECT_EQ(std::count(outputs.begin(), outputs.end(), "gbuffer.albedo"), 0);
+  EXPECT_EQ(std::count(outputs.begin(), outputs.end(), "unused.ao"), 0);
+}
+
+TEST(Pipeline, BlurKeepsTheMeanAndRemovesNoise) {
+  auto run = make_run(kHeader + kAlchemy + "  - {name: blur, plugin: blur, inputs: {ao: ao.ao}}\n",
+                      {"ao.samples=3"});
+  run->render(1);
+  const Image noisy = run->read("ao", "ao");
+  const Image blurred = run->read("blur", "ao");
+  EXPECT_NEAR(channel_stats(blurred).mean, channel_stats(noisy).mean, 0.01);
+  EXPECT_LT(channel_stats(blurred).variance, channel_stats(noisy).variance);
+  EXPECT_LT(local_variance(blurred), 0.2 * local_variance(noisy));
+}
+
+TEST(Pipeline, BilateralBlurNeedsDepth) {
+  auto run = make_run(kHeader + kAlchemy + "  - {name: blur, plugin: blur, inputs: {ao: ao.ao}}\n",
+                      {"blur.mode=bilateral"});
+  EXPECT_THROW(
+      {
+        try {
+          run->render(1);
+        } catch (const std::runtime_error& error) {
+          EXPECT_STREQ(error.what(), "blur: mode 'bilateral' needs the 'depth' input wired");
+          throw;
+        }
+      },
+      std::runtime_error);
+}
+
+TEST(Pipeline, BlendIsColourTimesAo) {
+  auto run = make_run(kHeader + kAlchemy +
+                      "  - {name: blend, plugin: blend, inputs: {ao: ao.ao, color: gbuffer.color}}\n");
+  run->render(1);
+  const Image color = run->read("gbuffer", "color");
+  const Image ao = run->read("ao", "ao");
+  const Image final_image = run->read("blend", "color");
+  float worst = 0;
+  for (int y = 0; y < color.height; ++y)
+    for (int x = 0; x < color.width; ++x)
+      for (int c = 0; c < 3; ++c)
+        worst = std::max(worst, std::abs(final_image.at(x, y, c) - color.at(x, y, c) * ao.at(x, y)));
+  EXPECT_LT(worst, 1e-3f);
+  EXPECT_LT(channel_stats(ao).min, 0.8f);  // the comparison saw real occlusion
+}
+
+TEST(Pipeline, AoOnlyBlendShowsTheAo) {
+  auto run = make_run(kHeader + kAlchemy +
+                      "  - {name: blend, plugin: blend, params: {mode: ao_only}, inputs: {ao: ao.ao}}\n");
+  run->render(1);
+  const Image ao = run->read("ao", "ao");
+  const Image final_image = run->read("blend", "color");
+  for (int y = 0; y < ao.height; y += 7)
+    for (int x = 0; x < ao.width; x += 5) ASSERT_NEAR(final_image.at(x, y, 1), ao.at(x, y), 1e-3f);
+}
+
+TEST(Pipeline, ChildPassRunsAPluginAtAnySize) {
+  // A half-size G-buffer and Alchemy run as children must equal the same pipeline run at half size.
+  auto full = make_run(kHeader + kAlchemy);
+  auto half = make_run(kHeader + kAlchemy, {"output.width=40", "output.height=24"});
+  half->render(1);
+
+  Renderer& host = full->renderer();
+  auto gbuffer = host.create_child("gbuffer", ParamValues::defaults(*plugins().find("gbuffer")));
+  auto alchemy = host.create_child("alchemy", ParamValues::defaults(*plugins().find("alchemy")));
+  const Texture depth = host.acquire(Format::R32F, 40, 24);
+  const Texture normal = host.acquire(Format::RGBA16F, 40, 24);
+  const Texture ao = host.acquire(Format::R16F, 40, 24);
+  const std::vector<NamedTexture> geometry{{"depth", depth}, {"normal", normal}};
+  gbuffer->execute(host.camera(), {}, geometry);
+  alchemy->execute(host.camera(), geometry, std::vector<NamedTexture>{{"ao", ao}});
+
+  const Image expected = half->read("ao", "ao");
+  const Image actual = read_texture(ao);
+  ASSERT_EQ(actual.width, 40);
+  EXPECT_EQ(actual.pixels, expected.pixels);
+  EXPECT_LT(channel_stats(actual).min, 0.8f);
+}
+
+TEST(Pipeline, TimingsHaveOneSamplePerMeasuredFrame) {
+  auto run = make_run(kHeader + kAlchemy);
+  run->render(3, 2);
+  const FrameTimings& timings = run->renderer().timings();
+  ASSERT_EQ(timings.frame_ms.size(), 3u);
+  double passes = 0;
+  for (const PassTimings& pass : timings.passes) {
+    ASSERT_EQ(pass.wall_ms.size(), 3u);
+    EXPECT_GT(pass.wall_ms.front(), 0.0);
+    passes += pass.wall_ms.front();
+  }
+  EXPECT_LE(passes, timings.frame_ms.front());
+}
+
+}  // namespace
+}  // namespace aolab::test

@@ -1,0 +1,105 @@
+#include "test_support.hpp"
+
+#include "gl/context.hpp"
+#include "pipeline/pipeline_config.hpp"
+#include "plugin/plugin_loader.hpp"
+#include "scene/builtin_scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+
+namespace aolab::test {
+
+namespace fs = std::filesystem;
+
+void ensure_gl_context() {
+  static std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
+  context->make_current();
+}
+
+const PluginRegistry& plugins() {
+  static const PluginRegistry registry = [] {
+    setenv("AOLAB_SHADER_PATH", AOLAB_SOURCE_DIR "/tests/plugins", 1);
+    PluginRegistry loaded;
+    LoadReport report;
+    load_plugins({AOLAB_BUILD_PLUGIN_DIR, AOLAB_TEST_PLUGIN_DIR}, loaded, report);
+    return loaded;
+  }();
+  return registry;
+}
+
+fs::path temp_dir() {
+  static const fs::path root = [] {
+    fs::path folder = fs::temp_directory_path() / ("aolab_tests_" + std::to_string(getpid()));
+    fs::create_directories(folder);
+    std::atexit([] { fs::remove_all(fs::temp_directory_path() / ("aolab_tests_" + std::to_string(getpid()))); });
+    return folder;
+  }();
+  static int counter = 0;
+  fs::path folder = root / std::to_string(counter++);
+  fs::create_directories(folder);
+  return folder;
+}
+
+fs::path write_file(const fs::path& file, const std::string& text) {
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+  return file;
+}
+
+std::unique_ptr<PipelineRun> make_run(const std::string& yaml, const std::vector<std::string>& overrides) {
+  const fs::path file = write_file(temp_dir() / "pipeline.yaml", yaml);
+  PipelineConfig config = load_pipeline(file, overrides, plugins(), builtin_scene_names());
+  ensure_gl_context();
+  return std::make_unique<PipelineRun>(plugins(), std::move(config));
+}
+
+glm::ivec2 project(const PipelineRun& run, glm::vec3 world) {
+  const Camera& camera = run.renderer().camera();
+  const glm::vec4 clip = camera.projection * camera.view * glm::vec4(world, 1.0f);
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  const glm::vec2 size(run.config().width, run.config().height);
+  return glm::ivec2((ndc * 0.5f + 0.5f) * size);
+}
+
+Stats channel_stats(const Image& image, int channel) {
+  Stats stats{std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest(), 0, 0};
+  const std::size_t count = static_cast<std::size_t>(image.width) * image.height;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const float value = image.at(x, y, channel);
+      stats.min = std::min(stats.min, value);
+      stats.max = std::max(stats.max, value);
+      stats.mean += value;
+    }
+  stats.mean /= static_cast<double>(count);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const double delta = image.at(x, y, channel) - stats.mean;
+      stats.variance += delta * delta;
+    }
+  stats.variance /= static_cast<double>(count);
+  return stats;
+}
+
+CommandResult run_cli(const std::string& arguments) {
+  const std::string command = std::string(AOLAB_CLI) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  CommandResult result{-1, {}};
+  if (!pipe) return result;
+  std::array<char, 4096> buffer;
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) result.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+}  // namespace aolab::test

@@ -1,0 +1,42 @@
+// Shared by the tests: one headless GL context, the plugins (real and test-only), temp files,
+// pipelines from YAML text, and image statistics.
+#pragma once
+
+#include "image/image.hpp"
+#include "pipeline/pipeline_run.hpp"
+#include "plugin/plugin_registry.hpp"
+
+#include <glm/glm.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace aolab::test {
+
+void ensure_gl_context();  // creates the process's headless context once and makes it current
+const PluginRegistry& plugins();  // the build's plugins plus tests/plugins, loaded once
+
+std::filesystem::path temp_dir();  // fresh per call, removed at exit
+std::filesystem::path write_file(const std::filesystem::path& file, const std::string& text);
+
+// A pipeline from YAML text (written to a temp file), validated and built on the test context.
+std::unique_ptr<PipelineRun> make_run(const std::string& yaml, const std::vector<std::string>& overrides = {});
+
+// Pixel coordinates of a world-space point in a run's output (x right, y up from the bottom).
+glm::ivec2 project(const PipelineRun& run, glm::vec3 world);
+
+struct Stats {
+  float min, max;
+  double mean, variance;
+};
+Stats channel_stats(const Image& image, int channel = 0);
+
+struct CommandResult {
+  int exit_code;
+  std::string output;  // stdout and stderr together
+};
+CommandResult run_cli(const std::string& arguments);
+
+}  // namespace aolab::test
