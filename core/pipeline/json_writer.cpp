@@ -21,34 +21,19 @@ void JsonWriter::separate() {
   indent();
 }
 
-JsonWriter& JsonWriter::begin_object() {
+JsonWriter& JsonWriter::open(char bracket) {
   separate();
-  out_ << '{';
+  out_ << bracket;
   first_in_level_.push_back(true);
   return *this;
 }
 
-JsonWriter& JsonWriter::end_object() {
+JsonWriter& JsonWriter::close(char bracket) {
   const bool empty = first_in_level_.back();
   first_in_level_.pop_back();
   if (!empty) indent();
-  out_ << '}';
+  out_ << bracket;
   if (first_in_level_.empty()) out_ << '\n';
-  return *this;
-}
-
-JsonWriter& JsonWriter::begin_array() {
-  separate();
-  out_ << '[';
-  first_in_level_.push_back(true);
-  return *this;
-}
-
-JsonWriter& JsonWriter::end_array() {
-  const bool empty = first_in_level_.back();
-  first_in_level_.pop_back();
-  if (!empty) indent();
-  out_ << ']';
   return *this;
 }
 

@@ -7,25 +7,19 @@
 namespace aolab {
 namespace {
 
-std::string shader_log(GLuint shader) {
+// The info log of a shader or a program object, read through the matching pair of getters.
+std::string info_log(GLuint object, PFNGLGETSHADERIVPROC get_parameter, PFNGLGETSHADERINFOLOGPROC get_log) {
   GLint length = 0;
-  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  get_parameter(object, GL_INFO_LOG_LENGTH, &length);
   std::string log(std::max(length, 1), '\0');
   GLsizei written = 0;
-  glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), &written, log.data());
+  get_log(object, static_cast<GLsizei>(log.size()), &written, log.data());
   log.resize(written);
   return log;
 }
 
-std::string program_log(GLuint program) {
-  GLint length = 0;
-  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-  std::string log(std::max(length, 1), '\0');
-  GLsizei written = 0;
-  glGetProgramInfoLog(program, static_cast<GLsizei>(log.size()), &written, log.data());
-  log.resize(written);
-  return log;
-}
+std::string shader_log(GLuint shader) { return info_log(shader, glGetShaderiv, glGetShaderInfoLog); }
+std::string program_log(GLuint program) { return info_log(program, glGetProgramiv, glGetProgramInfoLog); }
 
 class ShaderObject {
  public:

@@ -28,15 +28,7 @@ constexpr SlotInfo kOutputs[] = {
     {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."},
 };
 
-class Alchemy final : public Pass {
- public:
-  Alchemy(Host& host, const PassSetup&) : host_(host), program_(host.program("alchemy/alchemy.frag")) {}
-  void execute(Frame& frame) override { host_.fullscreen(frame, program_); }
-
- private:
-  Host& host_;
-  ProgramId program_;
-};
+constexpr char kShader[] = "alchemy/alchemy.frag";
 
 constexpr PluginDescriptor kDescriptor{
     .abi_version = kAbiVersion,
@@ -47,7 +39,7 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = true,
-    .create = create_pass<Alchemy>, .destroy = destroy_pass};
+    .create = create_fullscreen_pass<kShader>, .destroy = destroy_pass};
 
 }  // namespace
 

@@ -22,20 +22,18 @@ constexpr SlotInfo kOutputs[] = {
     {"color", Format::RGBA16F, 1.0f, false, "The final image."},
 };
 
-class Blend final : public Pass {
+class Blend final : public FullscreenPass {
  public:
   Blend(Host& host, const PassSetup& setup)
-      : host_(host), program_(host.program("blend/blend.frag")), ao_only_(setup.params->choice("mode") == "ao_only") {}
+      : FullscreenPass(host, "blend/blend.frag"), ao_only_(setup.params->choice("mode") == "ao_only") {}
 
   void execute(Frame& frame) override {
     if (!ao_only_ && !frame.input("color"))
       throw std::runtime_error("blend: mode 'multiply' needs the 'color' input wired");
-    host_.fullscreen(frame, program_);
+    FullscreenPass::execute(frame);
   }
 
  private:
-  Host& host_;
-  ProgramId program_;
   bool ao_only_;
 };
 

@@ -162,4 +162,21 @@ Pass* create_pass(Host& host, const PassSetup& setup) {
 }
 inline void destroy_pass(Pass* pass) { delete pass; }
 
+// Most techniques are one full-screen draw of one fragment shader, with inputs and parameters
+// bound by name. Such a plugin needs no class: `.create = create_fullscreen_pass<kShader>`.
+class FullscreenPass : public Pass {
+ public:
+  FullscreenPass(Host& host, std::string_view fragment_path) : host_(host), program_(host.program(fragment_path)) {}
+  void execute(Frame& frame) override { host_.fullscreen(frame, program_); }
+
+ protected:
+  Host& host_;
+  ProgramId program_;
+};
+
+template <const char* FragmentPath>
+Pass* create_fullscreen_pass(Host& host, const PassSetup&) {
+  return new FullscreenPass(host, FragmentPath);
+}
+
 }  // namespace aolab

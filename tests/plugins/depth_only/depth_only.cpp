@@ -9,15 +9,7 @@ using namespace aolab;
 constexpr SlotInfo kInputs[] = {{"depth", Format::R32F, 1.0f, false, "Linear view depth."}};
 constexpr SlotInfo kOutputs[] = {{"ao", Format::R16F, 1.0f, false, "exp(-depth / 10)."}};
 
-class DepthOnly final : public Pass {
- public:
-  DepthOnly(Host& host, const PassSetup&) : host_(host), program_(host.program("depth_only/depth_only.frag")) {}
-  void execute(Frame& frame) override { host_.fullscreen(frame, program_); }
-
- private:
-  Host& host_;
-  ProgramId program_;
-};
+constexpr char kShader[] = "depth_only/depth_only.frag";
 
 constexpr PluginDescriptor kDescriptor{
     .abi_version = kAbiVersion,
@@ -28,7 +20,7 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = true,
-    .create = create_pass<DepthOnly>, .destroy = destroy_pass};
+    .create = create_fullscreen_pass<kShader>, .destroy = destroy_pass};
 
 }  // namespace
 
