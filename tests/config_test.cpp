@@ -74,7 +74,8 @@ constexpr SlotInfo kDepthInput[] = {{"depth", Format::R32F, 1.0f, false, ""}};
 constexpr SlotInfo kHalfDepthOutput[] = {{"depth", Format::R32F, 0.5f, false, "half-resolution depth"}};
 
 constexpr PluginDescriptor describe(const char* id, std::span<const ParamInfo> params, std::span<const SlotInfo> inputs,
-                                    std::span<const SlotInfo> outputs, bool base_technique = false) {
+                                    std::span<const SlotInfo> outputs, bool base_technique = false,
+                                    bool wraps_base = false) {
   return {
       .abi_version = kAbiVersion,
       .id = id,
@@ -89,6 +90,7 @@ constexpr PluginDescriptor describe(const char* id, std::span<const ParamInfo> p
       .base_technique = base_technique,
       .create = nullptr,
       .destroy = nullptr,
+      .wraps_base = wraps_base,
   };
 }
 
@@ -97,7 +99,7 @@ const PluginDescriptor kAlchemy = describe("alchemy", kAlchemyParams, kDepthAndN
 const PluginDescriptor kCrytek = describe("crytek", kCrytekParams, kDepthAndOptionalNormal, kAoOutput, true);
 const PluginDescriptor kBlur = describe("blur", kBlurParams, kBlurInputs, kAoOutput);
 const PluginDescriptor kBlend = describe("blend", {}, kBlendInputs, kBlendOutputs);
-const PluginDescriptor kMssao = describe("mssao", kMssaoParams, kDepthAndNormal, kAoOutput);
+const PluginDescriptor kMssao = describe("mssao", kMssaoParams, kDepthAndNormal, kAoOutput, false, true);
 const PluginDescriptor kHalfDepth = describe("half_depth", {}, kDepthInput, kHalfDepthOutput);
 
 const std::vector<std::string> kScenes = {"default", "sponza", "cornell_box"};
@@ -661,6 +663,23 @@ TEST_F(ConfigTest, BasePluginMustBeABaseTechnique) {
   EXPECT_EQ(error(yaml),
             at(yaml, "blur") +
                 "plugin 'blur' in mssao.base.plugin is not a base technique, so it cannot run inside another pass");
+}
+
+TEST_F(ConfigTest, AWrapperNeedsABase) {
+  const std::string yaml = with(kWrapped, "    base: {plugin: alchemy, params: {radius: 2, samples: 4}}\n", "");
+  EXPECT_EQ(error(yaml), at(yaml, "name: mssao") +
+                             "plugin 'mssao' of pass 'mssao' runs a base technique: add base: {plugin: ..., params: {...}}");
+}
+
+TEST_F(ConfigTest, OnlyAWrapperTakesABase) {
+  const std::string yaml = with(kValid, "    plugin: alchemy\n", "    plugin: alchemy\n    base: {plugin: alchemy}\n");
+  EXPECT_EQ(error(yaml), at(yaml, "{plugin: alchemy}") + "plugin 'alchemy' of pass 'ao' runs no base technique; remove ao.base");
+}
+
+TEST_F(ConfigTest, TheWrapperMustWireWhatItsBaseReads) {
+  const std::string yaml = with(kWrapped, "inputs: {depth: gbuffer.depth, normal: gbuffer.normal}", "inputs: {depth: gbuffer.depth}");
+  EXPECT_EQ(error(yaml), at(yaml, "name: mssao") +
+                             "base plugin 'alchemy' of pass 'mssao' reads input 'normal' (rgba16f), which mssao.inputs must wire");
 }
 
 TEST_F(ConfigTest, UnknownBasePlugin) {

@@ -131,15 +131,16 @@ TEST(Pipeline, ChildPassRunsAPluginAtAnySize) {
   auto half = make_run(kHeader + kAlchemy, {"output.width=40", "output.height=24"});
   half->render(1);
 
-  Renderer& host = full->renderer();
+  Host& host = full->renderer();
+  const Camera& camera = full->renderer().camera();
   auto gbuffer = host.create_child("gbuffer", ParamValues::defaults(*plugins().find("gbuffer")));
   auto alchemy = host.create_child("alchemy", ParamValues::defaults(*plugins().find("alchemy")));
   const Texture depth = host.acquire(Format::R32F, 40, 24);
   const Texture normal = host.acquire(Format::RGBA16F, 40, 24);
   const Texture ao = host.acquire(Format::R16F, 40, 24);
   const std::vector<NamedTexture> geometry{{"depth", depth}, {"normal", normal}};
-  gbuffer->execute(host.camera(), {}, geometry);
-  alchemy->execute(host.camera(), geometry, std::vector<NamedTexture>{{"ao", ao}});
+  gbuffer->execute(camera, {}, geometry);
+  alchemy->execute(camera, geometry, std::vector<NamedTexture>{{"ao", ao}});
 
   const Image expected = half->read("ao", "ao");
   const Image actual = read_texture(ao);

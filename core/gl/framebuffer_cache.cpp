@@ -20,7 +20,7 @@ GLuint FramebufferCache::depth_buffer(int width, int height) {
   return renderbuffer;
 }
 
-GLuint FramebufferCache::get(const std::vector<GLuint>& colors, bool depth_test, int width, int height) {
+GLuint FramebufferCache::get(const std::vector<Attachment>& colors, bool depth_test, int width, int height) {
   const GLuint depth = depth_test ? depth_buffer(width, height) : 0;
   GLuint& framebuffer = framebuffers_[{colors, depth}];
   if (framebuffer) return framebuffer;
@@ -29,8 +29,8 @@ GLuint FramebufferCache::get(const std::vector<GLuint>& colors, bool depth_test,
   std::vector<GLenum> draw_buffers;
   for (std::size_t i = 0; i < colors.size(); ++i) {
     const auto attachment = static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + i);
-    if (colors[i]) glNamedFramebufferTexture(framebuffer, attachment, colors[i], 0);
-    draw_buffers.push_back(colors[i] ? attachment : GL_NONE);
+    if (colors[i].texture) glNamedFramebufferTexture(framebuffer, attachment, colors[i].texture, colors[i].level);
+    draw_buffers.push_back(colors[i].texture ? attachment : GL_NONE);
   }
   glNamedFramebufferDrawBuffers(framebuffer, static_cast<GLsizei>(draw_buffers.size()), draw_buffers.data());
   if (depth) glNamedFramebufferRenderbuffer(framebuffer, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);

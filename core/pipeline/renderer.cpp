@@ -74,8 +74,8 @@ class Renderer::Child final : public ChildPass {
     frame.params = &params_;
     frame.inputs.assign(inputs.begin(), inputs.end());
     frame.outputs.assign(outputs.begin(), outputs.end());
-    frame.width = outputs.front().texture.width;
-    frame.height = outputs.front().texture.height;
+    frame.width = outputs.front().texture.level_width();
+    frame.height = outputs.front().texture.level_height();
     if (frame.width != width_ || frame.height != height_) {
       width_ = frame.width;
       height_ = frame.height;
@@ -111,7 +111,11 @@ void Renderer::create_live_passes(const PassGraph& graph) {
     const PassConfig& pass_config = config_.passes[node.pass];
     auto live = std::make_unique<LivePass>();
     live->plugin = pass_config.descriptor;
-    live->setup = {pass_config.name, &pass_config.params, node.used_outputs};
+    live->setup = {pass_config.name, &pass_config.params, node.used_outputs, {}, nullptr};
+    if (pass_config.base) {
+      live->setup.base_plugin = pass_config.base->plugin;
+      live->setup.base_params = &pass_config.base->params;
+    }
     live->frame = {&camera_, &pass_config.params, config_.width, config_.height, {}, {}};
     for (const std::string& slot : node.used_outputs) {
       const SlotInfo& info = live->plugin->outputs[slot_index(*live->plugin, slot)];
@@ -168,19 +172,20 @@ ProgramId Renderer::program(std::string_view fragment_path, const std::vector<st
 }
 
 GLuint Renderer::bind_targets(const Frame& frame, const std::vector<Texture>& explicit_targets, bool depth_test) {
-  std::vector<GLuint> colors;
+  std::vector<FramebufferCache::Attachment> colors;
   Texture first;
   if (!explicit_targets.empty()) {
-    for (const Texture& target : explicit_targets) colors.push_back(target.id);
+    for (const Texture& target : explicit_targets) colors.push_back({target.id, target.level});
     first = explicit_targets.front();
   } else {
-    colors.assign(frame.params->plugin->output_count, 0);
-    for (const NamedTexture& output : frame.outputs) colors[slot_index(*frame.params->plugin, output.name)] = output.texture.id;
+    colors.resize(frame.params->plugin->output_count);
+    for (const NamedTexture& output : frame.outputs)
+      colors[slot_index(*frame.params->plugin, output.name)] = {output.texture.id, output.texture.level};
     first = frame.outputs.front().texture;
   }
-  const GLuint framebuffer = framebuffers_.get(colors, depth_test, first.width, first.height);
+  const GLuint framebuffer = framebuffers_.get(colors, depth_test, first.level_width(), first.level_height());
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glViewport(0, 0, first.width, first.height);
+  glViewport(0, 0, first.level_width(), first.level_height());
   return framebuffer;
 }
 
@@ -255,6 +260,14 @@ void Renderer::draw_scene(const Frame& frame, ProgramId program, std::span<const
   set_standard_uniforms(program, frame, viewport[2], viewport[3]);
   scene_.draw(programs_.uniform_location(program, "u_albedo"));
   glDisable(GL_DEPTH_TEST);
+}
+
+void Renderer::copy(const Texture& source, const Texture& target) {
+  if (source.level_width() != target.level_width() || source.level_height() != target.level_height() ||
+      source.format != target.format)
+    throw std::invalid_argument("copy: source and target differ in size or format");
+  glCopyImageSubData(source.id, GL_TEXTURE_2D, source.level, 0, 0, 0, target.id, GL_TEXTURE_2D, target.level, 0, 0, 0,
+                     source.level_width(), source.level_height(), 1);
 }
 
 void Renderer::begin_section(std::string_view name) {

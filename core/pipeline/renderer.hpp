@@ -43,8 +43,11 @@ class Renderer final : public Host {
                     std::string_view vertex_path) override;
   void fullscreen(const Frame& frame, ProgramId program, const DrawArgs& args) override;
   void draw_scene(const Frame& frame, ProgramId program, std::span<const glm::vec4> clear_colors) override;
-  Texture acquire(Format format, int width, int height) override { return pool_.acquire(format, width, height); }
+  Texture acquire(Format format, int width, int height, int levels) override {
+    return pool_.acquire(format, width, height, levels);
+  }
   void release(Texture texture) override { pool_.release(texture); }
+  void copy(const Texture& source, const Texture& target) override;
   void begin_section(std::string_view name) override;
   void end_section() override;
   void log(LogLevel level, std::string_view message) override;

@@ -10,27 +10,31 @@ TargetPool::~TargetPool() {
   for (const Texture& texture : all_) glDeleteTextures(1, &texture.id);
 }
 
-Texture TargetPool::acquire(Format format, int width, int height) {
+Texture TargetPool::acquire(Format format, int width, int height, int levels) {
   auto match = std::find_if(free_.begin(), free_.end(), [&](const Texture& t) {
-    return t.format == format && t.width == width && t.height == height;
+    return t.format == format && t.width == width && t.height == height && t.levels == levels;
   });
   if (match != free_.end()) {
     const Texture texture = *match;
     free_.erase(match);
     return texture;
   }
-  Texture texture{0, width, height, format};
+  Texture texture{0, width, height, format, levels, 0};
   glCreateTextures(GL_TEXTURE_2D, 1, &texture.id);
-  glTextureStorage2D(texture.id, 1, gl_format(format).internal_format, width, height);
+  glTextureStorage2D(texture.id, levels, gl_format(format).internal_format, width, height);
   glTextureParameteri(texture.id, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(texture.id, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTextureParameteri(texture.id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTextureParameteri(texture.id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   all_.push_back(texture);
-  bytes_allocated_ += gl_format(format).bytes_per_pixel * static_cast<std::size_t>(width) * height;
+  for (int level = 0; level < levels; ++level) {
+    const Texture image = texture.mip(level);
+    bytes_allocated_ += gl_format(format).bytes_per_pixel * static_cast<std::size_t>(image.level_width()) *
+                        static_cast<std::size_t>(image.level_height());
+  }
   return texture;
 }
 
-void TargetPool::release(Texture texture) { free_.push_back(texture); }
+void TargetPool::release(Texture texture) { free_.push_back(texture.mip(0)); }
 
 }  // namespace aolab

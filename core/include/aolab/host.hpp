@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -18,12 +19,24 @@
 
 namespace aolab {
 
+// A texture, or one mip level of it: as a draw target, `level` picks the image written; sampled,
+// the whole chain is bound and shaders pick levels with texelFetch.
 struct Texture {
   std::uint32_t id = 0;  // GL texture name
-  int width = 0;
+  int width = 0;         // of level 0
   int height = 0;
   Format format = Format::RGBA8;
+  int levels = 1;
+  int level = 0;
   explicit operator bool() const { return id != 0; }
+
+  Texture mip(int index) const {
+    Texture view = *this;
+    view.level = index;
+    return view;
+  }
+  int level_width() const { return std::max(1, width >> level); }
+  int level_height() const { return std::max(1, height >> level); }
 };
 
 struct NamedTexture {
@@ -101,6 +114,10 @@ struct PassSetup {
   const ParamValues* params = nullptr;
   // Which outputs the pipeline consumes; a program can be specialised with these (see defines).
   std::vector<std::string> used_outputs;
+  // Wrappers only: the base technique to run, with its validated parameters.
+  std::string base_plugin;
+  const ParamValues* base_params = nullptr;
+
   bool uses_output(std::string_view slot) const {
     for (const std::string& used : used_outputs)
       if (used == slot) return true;
@@ -131,9 +148,11 @@ class Host {
   // clear_colors[i] (zero where absent). Sets u_view, u_projection and, per mesh, u_albedo.
   virtual void draw_scene(const Frame& frame, ProgramId program, std::span<const glm::vec4> clear_colors) = 0;
 
-  // Transient render targets from a pool keyed on format and size; release when done this frame.
-  virtual Texture acquire(Format format, int width, int height) = 0;
+  // Render targets from a pool keyed on format, size and mip levels; release when done.
+  virtual Texture acquire(Format format, int width, int height, int levels = 1) = 0;
   virtual void release(Texture texture) = 0;
+  // Copies `source.level` into `target.level`; their sizes and formats must match.
+  virtual void copy(const Texture& source, const Texture& target) = 0;
 
   // Sub-timers inside a pass, reported under it in timings.json.
   virtual void begin_section(std::string_view name) = 0;

@@ -63,6 +63,9 @@ struct PluginDescriptor {
   bool base_technique;  // a wrapper such as MSSAO may run it on inputs of any size
   CreatePassFn create;
   DestroyPassFn destroy;
+  // Runs a base technique given by the config's `base:`; the base's required inputs must be
+  // inputs of this plugin too, so the wrapper can hand them down.
+  bool wraps_base = false;
 };
 
 using PluginEntryFn = const PluginDescriptor* (*)();
