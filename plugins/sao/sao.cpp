@@ -1,0 +1,66 @@
+// Scalable Ambient Obscurance: depth only, a depth pyramid built each frame, taps on a spiral.
+#include <aolab/host.hpp>
+
+namespace {
+
+using namespace aolab;
+
+constexpr ParamInfo kParams[] = {
+    {"radius", "Radius", ParamType::Float, 10.0, 0.01, 100.0, "m",
+     "World-space radius: occluders farther than this do not count; the pyramid keeps large radii cheap."},
+    {"samples", "Samples", ParamType::Int, 8, 1, 64, "", "Taps per pixel: more lowers noise at a linear cost."},
+    {"turns", "Spiral turns", ParamType::Int, 3, 1, 32, "",
+     "Turns of the tap spiral; best coprime with the sample count (3 for 8, 7 for 16)."},
+    {"levels", "Pyramid levels", ParamType::Int, 5, 1, 8, "",
+     "Depth pyramid levels including full resolution; 1 reads full resolution only (slow at large radii)."},
+    {"sigma", "Intensity (sigma)", ParamType::Float, 1.0, 0.0, 10.0, "", "Scales the occlusion sum."},
+    {"beta", "Bias (beta)", ParamType::Float, 0.01, 0.0, 1.0, "m",
+     "Height a tap must rise above the tangent plane to occlude: removes self-occlusion on flat surfaces."},
+    {"k", "Contrast (k)", ParamType::Float, 1.0, 0.1, 8.0, "", "Exponent on the result."},
+};
+
+constexpr SlotInfo kInputs[] = {{"depth", Format::R32F, 1.0f, false, "Linear view depth."}};
+constexpr SlotInfo kOutputs[] = {{"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."}};
+
+class Sao final : public Pass {
+ public:
+  Sao(Host& host, const PassSetup&)
+      : host_(host), downsample_(host.program("sao/depth_downsample.frag")), ao_(host.program("sao/sao.frag")) {}
+
+  void execute(Frame& frame) override {
+    const Texture depth = frame.input("depth");
+    const Texture pyramid = host_.acquire(Format::R32F, depth.width, depth.height, frame.params->integer("levels"));
+    host_.begin_section("pyramid");
+    host_.copy(depth, pyramid);
+    for (int level = 1; level < pyramid.levels; ++level)
+      host_.fullscreen(frame, downsample_,
+                       {.textures = {{"depth_pyramid", pyramid}},
+                        .targets = {pyramid.mip(level)},
+                        .uniforms = {{"u_source_level", level - 1}}});
+    host_.end_section();
+    host_.begin_section("taps");
+    host_.fullscreen(frame, ao_, {.textures = {{"depth_pyramid", pyramid}}});
+    host_.end_section();
+    host_.release(pyramid);
+  }
+
+ private:
+  Host& host_;
+  ProgramId downsample_;
+  ProgramId ao_;
+};
+
+constexpr PluginDescriptor kDescriptor{
+    .abi_version = kAbiVersion,
+    .id = "sao",
+    .version = "1.0",
+    .summary = "Scalable ambient obscurance (McGuire, Mara, Luebke 2012): depth only, depth pyramid, spiral taps.",
+    .params = kParams, .param_count = std::size(kParams),
+    .inputs = kInputs, .input_count = std::size(kInputs),
+    .outputs = kOutputs, .output_count = std::size(kOutputs),
+    .base_technique = true,
+    .create = create_pass<Sao>, .destroy = destroy_pass};
+
+}  // namespace
+
+AOLAB_PLUGIN(kDescriptor)
