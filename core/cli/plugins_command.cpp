@@ -80,12 +80,19 @@ void print_text(const PluginRegistry& plugins) {
   }
 }
 
+// A table cell: a '|' inside it would end the cell.
+std::string cell(const std::string& text) {
+  std::string escaped;
+  for (char c : text) escaped += c == '|' ? std::string("\\|") : std::string(1, c);
+  return escaped;
+}
+
 void print_markdown(const PluginDescriptor& plugin) {
   std::cout << "| parameter | type | default | range | unit | effect |\n|---|---|---|---|---|---|\n";
   for (std::uint32_t i = 0; i < plugin.param_count; ++i) {
     const ParamInfo& param = plugin.params[i];
-    std::cout << "| `" << param.id << "` | " << type_name(param.type) << " | " << default_text(param) << " | "
-              << range_text(param) << " | " << param.unit << " | " << param.doc << " |\n";
+    std::cout << "| `" << param.id << "` | " << type_name(param.type) << " | " << cell(default_text(param)) << " | "
+              << cell(range_text(param)) << " | " << param.unit << " | " << cell(param.doc) << " |\n";
   }
   std::cout << "\nInputs: " << slots_text(plugin.inputs, plugin.input_count)
             << ". Outputs: " << slots_text(plugin.outputs, plugin.output_count) << ".\n";

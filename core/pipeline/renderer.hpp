@@ -51,6 +51,7 @@ class Renderer final : public Host {
   void begin_section(std::string_view name) override;
   void end_section() override;
   void log(LogLevel level, std::string_view message) override;
+  const PluginDescriptor* find_plugin(std::string_view plugin_id) const override { return plugins_.find(plugin_id); }
   std::unique_ptr<ChildPass> create_child(std::string_view plugin_id, const ParamValues& params) override;
 
  private:

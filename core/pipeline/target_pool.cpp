@@ -3,6 +3,9 @@
 #include "gl/texture_format.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <stdexcept>
+#include <string>
 
 namespace aolab {
 
@@ -19,6 +22,9 @@ Texture TargetPool::acquire(Format format, int width, int height, int levels) {
     free_.erase(match);
     return texture;
   }
+  if (levels < 1 || levels > static_cast<int>(std::bit_width(static_cast<unsigned>(std::max(width, height)))))
+    throw std::invalid_argument("acquire: " + std::to_string(levels) + " mip levels do not fit a " + std::to_string(width) +
+                                "x" + std::to_string(height) + " target");
   Texture texture{0, width, height, format, levels, 0};
   glCreateTextures(GL_TEXTURE_2D, 1, &texture.id);
   glTextureStorage2D(texture.id, levels, gl_format(format).internal_format, width, height);

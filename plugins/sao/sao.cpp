@@ -1,6 +1,9 @@
 // Scalable Ambient Obscurance: depth only, a depth pyramid built each frame, taps on a spiral.
 #include <aolab/host.hpp>
 
+#include <algorithm>
+#include <bit>
+
 namespace {
 
 using namespace aolab;
@@ -29,7 +32,9 @@ class Sao final : public Pass {
 
   void execute(Frame& frame) override {
     const Texture depth = frame.input("depth");
-    const Texture pyramid = host_.acquire(Format::R32F, depth.width, depth.height, frame.params->integer("levels"));
+    const int fitting = static_cast<int>(std::bit_width(static_cast<unsigned>(std::max(depth.width, depth.height))));
+    const int levels = std::min(frame.params->integer("levels"), fitting);
+    const Texture pyramid = host_.acquire(Format::R32F, depth.width, depth.height, levels);
     host_.begin_section("pyramid");
     host_.copy(depth, pyramid);
     for (int level = 1; level < pyramid.levels; ++level)

@@ -160,7 +160,9 @@ class Host {
 
   virtual void log(LogLevel level, std::string_view message) = 0;
 
-  // An instance of another plugin with the given parameter values (defaults where absent).
+  // Another plugin, by id (nullptr if none is loaded), and an instance of it with `params`
+  // (whose `plugin` must be that plugin: start from ParamValues::defaults).
+  virtual const PluginDescriptor* find_plugin(std::string_view plugin_id) const = 0;
   virtual std::unique_ptr<ChildPass> create_child(std::string_view plugin_id, const ParamValues& params) = 0;
 
  protected:

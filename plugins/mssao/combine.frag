@@ -1,0 +1,70 @@
+#version 450 core
+// Merges one MSSAO level with the levels coarser than it, upsampled with a bilateral filter
+// (bilinear weights times depth and normal similarity), carrying two numbers up the pyramid in
+// occlusion terms (O = 1 - visibility):
+//   weighted (the study):      S = sum_l w_l O_l                    final visibility 1 - S
+//   hoang_low (Hoang & Low):   M = max_l O_l, S = sum_{l>0} O_l     final 1 - (1 - M)(1 - S / (L - 1))
+// Levels run coarsest first; at the finest level (u_final) the visibility is written.
+uniform sampler2D u_ao;
+uniform sampler2D u_depth;
+uniform sampler2D u_normal;
+uniform sampler2D u_coarse_depth;
+uniform sampler2D u_coarse_normal;
+uniform sampler2D u_coarse_carry;
+uniform bool u_has_coarser;
+uniform bool u_final;
+uniform int u_combine;  // 0 weighted, 1 hoang_low
+uniform int u_levels;
+uniform float u_weight;
+uniform float u_depth_tolerance;
+
+layout(location = 0) out vec4 o_result;  // carry: (M, S); final: visibility
+
+// Bilateral upsampling of the coarser level's carry at this pixel.
+vec2 coarse_carry(ivec2 pixel, float depth, vec3 normal) {
+  vec2 coarse_size = vec2(textureSize(u_coarse_carry, 0));
+  vec2 position = (vec2(pixel) + 0.5) * coarse_size / vec2(textureSize(u_depth, 0)) - 0.5;
+  ivec2 base = ivec2(floor(position));
+  vec2 f = position - vec2(base);
+  ivec2 last = ivec2(coarse_size) - 1;
+  vec2 sum = vec2(0.0), bilinear_sum = vec2(0.0);
+  float weight_sum = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    ivec2 corner = ivec2(i & 1, i >> 1);
+    ivec2 texel = clamp(base + corner, ivec2(0), last);
+    float bilinear = (corner.x == 1 ? f.x : 1.0 - f.x) * (corner.y == 1 ? f.y : 1.0 - f.y);
+    float relative = (texelFetch(u_coarse_depth, texel, 0).r - depth) / (u_depth_tolerance * depth);
+    float weight = bilinear * max(0.0, 1.0 - relative * relative);
+#ifdef WITH_NORMALS
+    float facing = max(0.0, dot(normal, texelFetch(u_coarse_normal, texel, 0).xyz));
+    facing *= facing;
+    weight *= facing * facing;
+#endif
+    vec2 carry = texelFetch(u_coarse_carry, texel, 0).rg;
+    sum += weight * carry;
+    bilinear_sum += bilinear * carry;
+    weight_sum += weight;
+  }
+  // Where no coarse texel resembles this one (a thin feature lost in the pyramid), fall back to bilinear.
+  return weight_sum > 1e-4 ? sum / weight_sum : bilinear_sum;
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  float depth = texelFetch(u_depth, pixel, 0).r;
+  vec3 normal = vec3(0.0);
+#ifdef WITH_NORMALS
+  normal = texelFetch(u_normal, pixel, 0).xyz;
+#endif
+  float occlusion = 1.0 - texelFetch(u_ao, pixel, 0).r;
+  vec2 coarser = u_has_coarser ? coarse_carry(pixel, depth, normal) : vec2(0.0);
+
+  float max_occlusion = max(occlusion, coarser.x);
+  float sum = coarser.y + (u_combine == 0 ? u_weight * occlusion : (u_final ? 0.0 : occlusion));
+  if (!u_final) {
+    o_result = vec4(max_occlusion, sum, 0.0, 0.0);
+    return;
+  }
+  float combined = u_combine == 0 ? sum : 1.0 - (1.0 - max_occlusion) * (1.0 - sum / float(max(u_levels - 1, 1)));
+  o_result = vec4(clamp(1.0 - combined, 0.0, 1.0));
+}

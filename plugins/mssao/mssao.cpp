@@ -1,0 +1,175 @@
+// Multi-Scale AO (Hoang & Low 2012) as a wrapper: any base technique runs at every level of a
+// depth (and normal) pyramid; coarse levels catch far occluders cheaply, fine levels the detail,
+// and the levels are blurred, upsampled with a bilateral filter and combined.
+#include <aolab/host.hpp>
+
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+
+namespace {
+
+using namespace aolab;
+
+constexpr const char* kCombineModes[] = {"weighted", "hoang_low"};
+constexpr double kStudyWeights[] = {1.0, 0.5, 0.3, 0.3, 0.3};
+
+constexpr ParamInfo kParams[] = {
+    {"levels", "Levels", ParamType::Int, 5, 1, 8, "",
+     "Resolution levels, each half the size of the one above; 1 runs the base alone at full resolution."},
+    {"combine", "Combine", ParamType::Enum, 0, 0, 1, "",
+     "weighted sums per-level occlusion times its weight (the study); hoang_low combines the maximum and the "
+     "mean of the levels (the paper).",
+     kCombineModes, std::size(kCombineModes)},
+    {"weights", "Level weights", ParamType::FloatList, 0, 0.0, 4.0, "",
+     "weighted mode: occlusion weight of each level, finest first; the last repeats for further levels.",
+     nullptr, 0, kStudyWeights, std::size(kStudyWeights)},
+    {"blur", "Blur levels", ParamType::Bool, 1, 0, 1, "",
+     "Blurs every level but the finest (depth-aware) before it is upsampled."},
+    {"merge_threshold", "Merge threshold", ParamType::Float, 0.05, 0.0, 1.0, "",
+     "Pyramid: a 2x2 block whose relative depth span is below this is averaged, else its second nearest kept."},
+    {"depth_tolerance", "Upsampling depth tolerance", ParamType::Float, 0.1, 0.001, 1.0, "",
+     "Relative depth difference at which a coarse texel stops contributing to a fine pixel."},
+};
+
+constexpr SlotInfo kInputs[] = {
+    {"depth", Format::R32F, 1.0f, false, "Linear view depth."},
+    {"normal", Format::RGBA16F, 1.0f, true, "View-space normals; needed when the base reads them."},
+};
+constexpr SlotInfo kOutputs[] = {{"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."}};
+
+struct Level {
+  Texture depth, normal, ao;
+};
+
+class Mssao final : public Pass {
+ public:
+  Mssao(Host& host, const PassSetup& setup)
+      : host_(host), params_(*setup.params), base_(host.create_child(setup.base_plugin, *setup.base_params)),
+        with_normals_(reads_normals(base_->plugin())) {
+    const std::vector<std::string> defines = with_normals_ ? std::vector<std::string>{"WITH_NORMALS"} : std::vector<std::string>{};
+    downsample_ = host.program("mssao/downsample.frag", defines);
+    combine_ = host.program("mssao/combine.frag", defines);
+    if (params_.flag("blur")) blur_ = host.create_child("blur", level_blur_params(host));
+  }
+
+  void execute(Frame& frame) override {
+    std::vector<Level> levels = build_pyramid(frame);
+    Texture carry;  // the combined coarser levels
+    for (int l = static_cast<int>(levels.size()) - 1; l >= 0; --l) {
+      host_.begin_section("level " + std::to_string(l));
+      Level& level = levels[l];
+      compute_ao(frame, level, l);
+      carry = combine(frame, levels, l, carry);
+      host_.end_section();
+    }
+    release(levels);
+  }
+
+ private:
+  static bool reads_normals(const PluginDescriptor& base) {
+    for (std::uint32_t i = 0; i < base.input_count; ++i)
+      if (std::string_view(base.inputs[i].name) == "normal") return true;
+    return false;
+  }
+
+  static ParamValues level_blur_params(Host& host) {
+    const PluginDescriptor* blur = host.find_plugin("blur");
+    if (!blur) throw std::runtime_error("mssao: the 'blur' plugin is needed to blur levels (or set blur: false)");
+    ParamValues params = ParamValues::defaults(*blur);
+    params.values[params.index_of("mode")] = {1};  // bilateral
+    params.values[params.index_of("radius")] = {2};
+    return params;
+  }
+
+  std::vector<Level> build_pyramid(Frame& frame) {
+    std::vector<Level> levels{{frame.input("depth"), frame.input("normal"), {}}};
+    host_.begin_section("pyramid");
+    for (int l = 1; l < params_.integer("levels"); ++l) {
+      const Level& finer = levels.back();
+      const int width = std::max(1, (finer.depth.width + 1) / 2), height = std::max(1, (finer.depth.height + 1) / 2);
+      Level coarser{host_.acquire(Format::R32F, width, height), {}, {}};
+      if (with_normals_) coarser.normal = host_.acquire(Format::RGBA16F, width, height);
+      DrawArgs args{.textures = {{"source_depth", finer.depth}, {"source_normal", finer.normal}},
+                    .targets = {coarser.depth}};
+      if (with_normals_) args.targets.push_back(coarser.normal);
+      host_.fullscreen(frame, downsample_, args);
+      levels.push_back(coarser);
+    }
+    host_.end_section();
+    return levels;
+  }
+
+  void compute_ao(const Frame& frame, Level& level, int index) {
+    level.ao = host_.acquire(Format::R16F, level.depth.width, level.depth.height);
+    std::vector<NamedTexture> inputs{{"depth", level.depth}};
+    if (with_normals_) inputs.push_back({"normal", level.normal});
+    base_->execute(*frame.camera, inputs, std::vector<NamedTexture>{{"ao", level.ao}});
+    if (!blur_ || index == 0) return;  // the finest level stays sharp, as in the paper
+    const Texture blurred = host_.acquire(Format::R16F, level.depth.width, level.depth.height);
+    blur_->execute(*frame.camera, std::vector<NamedTexture>{{"ao", level.ao}, {"depth", level.depth}},
+                   std::vector<NamedTexture>{{"ao", blurred}});
+    host_.release(level.ao);
+    level.ao = blurred;
+  }
+
+  // Merges level `index` with `carry` (the coarser levels, or nothing at the coarsest) into a new
+  // carry, or at the finest level into the frame's output.
+  Texture combine(const Frame& frame, const std::vector<Level>& levels, int index, Texture carry) {
+    const Level& level = levels[index];
+    const bool final_level = index == 0;
+    const Texture target = final_level ? frame.output("ao") : host_.acquire(Format::RG16F, level.depth.width, level.depth.height);
+    DrawArgs args{.textures = {{"ao", level.ao}, {"depth", level.depth}, {"normal", level.normal}},
+                  .targets = {target},
+                  .uniforms = {{"u_has_coarser", carry ? 1 : 0}, {"u_final", final_level ? 1 : 0},
+                               {"u_weight", weight(index)}, {"u_levels", static_cast<int>(levels.size())}}};
+    if (carry) {
+      const Level& coarser = levels[index + 1];
+      args.textures.push_back({"coarse_depth", coarser.depth});
+      args.textures.push_back({"coarse_normal", coarser.normal});
+      args.textures.push_back({"coarse_carry", carry});
+    }
+    host_.fullscreen(frame, combine_, args);
+    if (carry) host_.release(carry);
+    return target;
+  }
+
+  float weight(int level) const {
+    const std::vector<double>& weights = params_.list("weights");
+    if (weights.empty()) return 1.0f;
+    return static_cast<float>(weights[std::min<std::size_t>(level, weights.size() - 1)]);
+  }
+
+  void release(const std::vector<Level>& levels) {
+    for (std::size_t l = 0; l < levels.size(); ++l) {
+      host_.release(levels[l].ao);
+      if (l == 0) continue;  // level 0 is the frame's input
+      host_.release(levels[l].depth);
+      if (with_normals_) host_.release(levels[l].normal);
+    }
+  }
+
+  Host& host_;
+  const ParamValues& params_;
+  std::unique_ptr<ChildPass> base_;
+  std::unique_ptr<ChildPass> blur_;
+  bool with_normals_;
+  ProgramId downsample_ = 0;
+  ProgramId combine_ = 0;
+};
+
+constexpr PluginDescriptor kDescriptor{
+    .abi_version = kAbiVersion,
+    .id = "mssao",
+    .version = "1.0",
+    .summary = "Multi-scale AO (Hoang & Low 2012) over any base technique: a pyramid, AO per level, combined.",
+    .params = kParams, .param_count = std::size(kParams),
+    .inputs = kInputs, .input_count = std::size(kInputs),
+    .outputs = kOutputs, .output_count = std::size(kOutputs),
+    .base_technique = false,
+    .create = create_pass<Mssao>, .destroy = destroy_pass,
+    .wraps_base = true};
+
+}  // namespace
+
+AOLAB_PLUGIN(kDescriptor)

@@ -1,0 +1,176 @@
+// What every AO technique must do, checked on the smallest scenes that show it.
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace aolab::test {
+namespace {
+
+struct Technique {
+  std::string name;
+  std::string ao_pass;        // YAML of the AO pass, with {R} for its radius
+  std::string radius_key;     // the --set key of that radius
+  std::string intensity_key;  // and of its intensity
+  double radius;              // for the crease tests
+  bool radius_falloff;        // the estimator fades occluders out at the radius, so more radius darkens
+  float oblique_floor_min;    // lowest visibility on a floor seen at a grazing angle
+};
+
+std::ostream& operator<<(std::ostream& out, const Technique& technique) { return out << technique.name; }
+
+const std::string kGeometry = "inputs: {depth: gbuffer.depth, normal: gbuffer.normal}";
+
+const Technique kTechniques[] = {
+    {"alchemy", "{name: ao, plugin: alchemy, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", "ao.sigma", 1.0,
+     false, 0.98f},
+    {"sao", "{name: ao, plugin: sao, params: {radius: {R}}, inputs: {depth: gbuffer.depth}}", "ao.radius", "ao.sigma",
+     1.0, true, 0.98f},
+    {"mssao_alchemy", "{name: ao, plugin: mssao, base: {plugin: alchemy, params: {radius: {R}}}, " + kGeometry + "}",
+     "ao.base.radius", "ao.base.sigma", 1.0, false, 0.94f},
+    {"mssao_sao", "{name: ao, plugin: mssao, base: {plugin: sao, params: {radius: {R}}}, inputs: {depth: gbuffer.depth}}",
+     "ao.base.radius", "ao.base.sigma", 1.0, true, 0.98f},
+};
+
+std::string pipeline(const Technique& technique, const std::string& scene, const std::string& camera) {
+  std::string ao = technique.ao_pass;
+  ao.replace(ao.find("{R}"), 3, std::to_string(technique.radius));
+  return "output: {width: 96, height: 64}\nscene: " + scene + "\ncamera: " + camera +
+         "\npasses:\n  - {name: gbuffer, plugin: gbuffer}\n  - " + ao + "\n";
+}
+
+const std::string kTopDown = "{eye: [0, 6, 0], target: [0, 0, 0], up: [0, 0, -1], fov_y_deg: 60}";
+const std::string kOblique = "{eye: [0, 3, 8], target: [0, 0, 2], fov_y_deg: 60}";
+const std::string kBoxView = "{eye: [0, 2.5, 4], target: [0, 0.3, 0], fov_y_deg: 50}";
+const std::string kWithSky = "{eye: [5.5, 1.5, 6.5], target: [0, 1.5, 0], fov_y_deg: 60}";
+
+class EveryTechnique : public ::testing::TestWithParam<Technique> {};
+
+TEST_P(EveryTechnique, KeepsAPlaneFacingTheCameraUnoccluded) {
+  auto run = make_run(pipeline(GetParam(), "plane", kTopDown));
+  run->render(1);
+  EXPECT_GE(channel_stats(run->read("ao", "ao")).min, 0.98f);
+}
+
+// MSSAO over alchemy self-occludes a grazing floor by a few percent at its coarse levels (see
+// docs/techniques/mssao.md); the bound pins that down so it cannot grow unnoticed.
+TEST_P(EveryTechnique, KeepsAnObliqueFloorNearlyUnoccluded) {
+  auto run = make_run(pipeline(GetParam(), "plane", kOblique));
+  run->render(1);
+  EXPECT_GE(channel_stats(run->read("ao", "ao")).min, GetParam().oblique_floor_min);
+}
+
+TEST_P(EveryTechnique, DarkensAContactCrease) {
+  auto run = make_run(pipeline(GetParam(), "box", kBoxView));
+  run->render(1);
+  const Image ao = run->read("ao", "ao");
+  const glm::ivec2 crease = project(*run, {0.0f, 0.02f, 0.53f});     // the unit box's front face is at z = 0.5
+  const glm::ivec2 open_floor = project(*run, {0.0f, 0.0f, 2.2f});   // 1.7 m from it
+  EXPECT_LT(ao.at(crease.x, crease.y), 0.8f);
+  EXPECT_GT(ao.at(open_floor.x, open_floor.y), 0.95f);
+}
+
+// Mean visibility over a 5x5 window: single pixels carry the per-pixel rotation's noise.
+float window_mean(const Image& image, glm::ivec2 centre) {
+  float sum = 0;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx) sum += image.at(centre.x + dx, centre.y + dy);
+  return sum / 25.0f;
+}
+
+// Visibility around `point` on the box scene for each value of `key`.
+std::vector<float> sweep(const Technique& technique, const std::string& key, std::initializer_list<double> values,
+                         glm::vec3 point) {
+  std::vector<float> result;
+  for (double value : values) {
+    auto run = make_run(pipeline(technique, "box", kBoxView), {key + "=" + std::to_string(value)});
+    run->render(1);
+    result.push_back(window_mean(run->read("ao", "ao"), project(*run, point)));
+  }
+  return result;
+}
+
+TEST_P(EveryTechnique, DarkensWithIntensity) {
+  const std::vector<float> crease = sweep(GetParam(), GetParam().intensity_key, {0.1, 0.3, 0.6}, {0.0f, 0.02f, 0.55f});
+  EXPECT_GT(crease[0], crease[1] + 0.02f);
+  EXPECT_GT(crease[1], crease[2] + 0.02f);
+}
+
+TEST_P(EveryTechnique, RadiusActsAsTheEstimatorSays) {
+  if (GetParam().radius_falloff) {
+    // Floor 0.4 m in front of the box: out of reach of a small radius, more occluded as it grows.
+    const std::vector<float> near_box = sweep(GetParam(), GetParam().radius_key, {0.25, 0.75, 1.5}, {0.0f, 0.0f, 0.9f});
+    EXPECT_GT(near_box[0], 0.97f);
+    EXPECT_GT(near_box[0], near_box[1] + 0.02f);
+    EXPECT_GT(near_box[1], near_box[2] + 0.02f);
+  } else {
+    // Alchemy's 1/|v|^2 weight: a wider disk puts the taps on the wall farther up, so the crease
+    // washes out as the radius grows (the study saw it past ~10 m).
+    const std::vector<float> crease = sweep(GetParam(), GetParam().radius_key, {0.5, 2.0, 8.0}, {0.0f, 0.02f, 0.55f});
+    EXPECT_LT(crease[0] + 0.02f, crease[1]);
+    EXPECT_LT(crease[1] + 0.02f, crease[2]);
+  }
+}
+
+TEST_P(EveryTechnique, StaysInUnitRangeWithSkyAndWritesOneOnSky) {
+  auto run = make_run(pipeline(GetParam(), "default", kWithSky));
+  run->render(1);
+  const Image ao = run->read("ao", "ao");
+  for (float value : ao.pixels) {
+    ASSERT_FALSE(std::isnan(value));
+    ASSERT_GE(value, 0.0f);
+    ASSERT_LE(value, 1.0f);
+  }
+  EXPECT_EQ(ao.at(ao.width / 2, ao.height - 1), 1.0f);
+}
+
+INSTANTIATE_TEST_SUITE_P(Techniques, EveryTechnique, ::testing::ValuesIn(kTechniques),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(Sao, AllocatesNoNormalTarget) {
+  auto run = make_run(pipeline(kTechniques[1], "box", kBoxView));
+  run->render(1);
+  for (const Renderer::Output& output : run->renderer().outputs()) EXPECT_NE(output.slot, "normal") << output.pass;
+}
+
+TEST(Sao, DepthPyramidKeepsTheImageAtLargeRadius) {
+  // More levels change where far taps read, not what the estimator sees at the crease.
+  auto coarse = make_run(pipeline(kTechniques[1], "box", kBoxView), {"ao.radius=4", "ao.levels=5"});
+  auto fine = make_run(pipeline(kTechniques[1], "box", kBoxView), {"ao.radius=4", "ao.levels=1"});
+  coarse->render(1);
+  fine->render(1);
+  EXPECT_NEAR(channel_stats(coarse->read("ao", "ao")).mean, channel_stats(fine->read("ao", "ao")).mean, 0.02);
+}
+
+TEST(Mssao, OneLevelReproducesItsBase) {
+  for (const char* combine : {"weighted", "hoang_low"}) {
+    auto wrapped = make_run(pipeline(kTechniques[2], "default", kWithSky), {"ao.levels=1", std::string("ao.combine=") + combine});
+    auto base = make_run(pipeline(kTechniques[0], "default", kWithSky));
+    wrapped->render(1);
+    base->render(1);
+    const Image a = wrapped->read("ao", "ao");
+    const Image b = base->read("ao", "ao");
+    float worst = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, std::abs(a.pixels[i] - b.pixels[i]));
+    EXPECT_LT(worst, 1e-3f) << combine;  // both round through r16f once
+  }
+}
+
+TEST(Mssao, CoarseLevelsAddOcclusion) {
+  auto one = make_run(pipeline(kTechniques[2], "default", kWithSky), {"ao.levels=1"});
+  auto five = make_run(pipeline(kTechniques[2], "default", kWithSky), {"ao.levels=5"});
+  one->render(1);
+  five->render(1);
+  EXPECT_LT(channel_stats(five->read("ao", "ao")).mean, channel_stats(one->read("ao", "ao")).mean - 0.005);
+}
+
+TEST(Mssao, TimesEachLevel) {
+  auto run = make_run(pipeline(kTechniques[2], "box", kBoxView), {"ao.levels=3"});
+  run->render(1);
+  const auto& sections = run->renderer().timings().passes[1].sections_ms;
+  for (const char* name : {"pyramid", "level 0", "level 1", "level 2"}) EXPECT_EQ(sections.count(name), 1u) << name;
+}
+
+}  // namespace
+}  // namespace aolab::test
