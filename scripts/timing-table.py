@@ -1,0 +1,38 @@
+#!/usr/bin/env python3
+"""Runs `aolab run` for each (label, config, extra arguments) and prints a Markdown table of the
+per-pass median wall milliseconds, as docs/results.md quotes them.
+
+Usage: timing-table.py AOLAB LABEL=CONFIG[@ARG,ARG...] ...
+e.g.   timing-table.py build/aolab "alchemy 1080p=configs/alchemy.yaml@--size,1920x1080"
+"""
+import json
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+
+def measure(aolab, config, extra):
+    with tempfile.TemporaryDirectory() as out:
+        subprocess.run([aolab, "run", config, "--out", out, *extra], check=True, capture_output=True, text=True)
+        return json.loads((pathlib.Path(out) / "timings.json").read_text())
+
+
+def main():
+    aolab, runs = sys.argv[1], sys.argv[2:]
+    rows, renderer = [], ""
+    for run in runs:
+        label, spec = run.split("=", 1)
+        config, _, extra = spec.partition("@")
+        timings = measure(aolab, config, [a for a in extra.split(",") if a])
+        renderer = timings["renderer"]
+        passes = " / ".join(f"{p['name']} {p['wall_ms_median']:.1f}" for p in timings["passes"])
+        rows.append(f"| {label} | {timings['width']}x{timings['height']} | {passes} | {timings['frame_wall_ms_median']:.1f} |")
+        print(f"measured {label}", file=sys.stderr)
+    print(f"Renderer: {renderer}\n")
+    print("| run | size | per-pass median wall ms | frame ms |\n|---|---|---|---|")
+    print("\n".join(rows))
+
+
+if __name__ == "__main__":
+    main()
