@@ -1,7 +1,7 @@
 #include "pipeline/pipeline_run.hpp"
 
 #include "gl/readback.hpp"
-#include "scene/builtin_scenes.hpp"
+#include "scene/scene_loader.hpp"
 
 #include <stdexcept>
 
@@ -9,7 +9,7 @@ namespace aolab {
 
 PipelineRun::PipelineRun(const PluginRegistry& plugins, PipelineConfig config)
     : config_(std::move(config)),
-      scene_(builtin_scene(config_.scene)),
+      scene_(load_scene(config_.scene)),
       programs_(ShaderSearchPath::standard()),
       renderer_(std::make_unique<Renderer>(config_, plugins, scene_, programs_)) {}
 

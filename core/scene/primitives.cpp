@@ -1,15 +1,15 @@
-#include "scene/scene.hpp"
+#include "scene/primitives.hpp"
 
+#include "scene/lathe.hpp"
+#include "scene/mesh_ops.hpp"
+
+#include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
+#include <cmath>
+#include <vector>
+
 namespace aolab {
-
-std::size_t Scene::triangle_count() const {
-  std::size_t count = 0;
-  for (const Mesh& mesh : meshes) count += mesh.indices.size() / 3;
-  return count;
-}
-
 namespace {
 
 // Appends the quad corner, corner + u, corner + u + v, corner + v facing along cross(u, v).
@@ -23,18 +23,29 @@ void add_quad(Mesh& mesh, glm::vec3 corner, glm::vec3 u, glm::vec3 v) {
   for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) mesh.indices.push_back(base + i);
 }
 
+// Appends the triangle a, b, c facing along cross(b - a, c - a).
+void add_flat_triangle(Mesh& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+  const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+  const glm::vec3 normal = glm::normalize(glm::cross(b - a, c - a));
+  for (glm::vec3 p : {a, b, c}) {
+    mesh.positions.push_back(p);
+    mesh.normals.push_back(normal);
+  }
+  for (std::uint32_t i : {0u, 1u, 2u}) mesh.indices.push_back(base + i);
+}
+
 }  // namespace
 
-Mesh make_plane(const std::string& name, glm::vec3 center, glm::vec2 size, glm::vec3 albedo) {
-  Mesh mesh{name, {}, {}, {}, albedo};
+Mesh make_plane(glm::vec2 size) {
+  Mesh mesh;
   const glm::vec3 half(size.x * 0.5f, 0.0f, size.y * 0.5f);
-  add_quad(mesh, center - half, {0, 0, size.y}, {size.x, 0, 0});
+  add_quad(mesh, -half, {0, 0, size.y}, {size.x, 0, 0});
   return mesh;
 }
 
-Mesh make_box(const std::string& name, glm::vec3 center, glm::vec3 size, glm::vec3 albedo) {
-  Mesh mesh{name, {}, {}, {}, albedo};
-  const glm::vec3 lo = center - size * 0.5f;
+Mesh make_box(glm::vec3 size) {
+  Mesh mesh;
+  const glm::vec3 lo = -size * 0.5f;
   const glm::vec3 x(size.x, 0, 0), y(0, size.y, 0), z(0, 0, size.z);
   add_quad(mesh, lo, y, x);          // -z
   add_quad(mesh, lo + z, x, y);      // +z
@@ -45,25 +56,51 @@ Mesh make_box(const std::string& name, glm::vec3 center, glm::vec3 size, glm::ve
   return mesh;
 }
 
-Mesh make_sphere(const std::string& name, glm::vec3 center, float radius, glm::vec3 albedo, int rings) {
-  Mesh mesh{name, {}, {}, {}, albedo};
-  const int segments = 2 * rings;
+Mesh make_sphere(float radius, int rings) {
+  std::vector<ProfilePoint> profile;
   for (int ring = 0; ring <= rings; ++ring) {
     const float theta = glm::pi<float>() * static_cast<float>(ring) / static_cast<float>(rings);
-    for (int segment = 0; segment <= segments; ++segment) {
-      const float phi = glm::two_pi<float>() * static_cast<float>(segment) / static_cast<float>(segments);
-      const glm::vec3 normal(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
-      mesh.positions.push_back(center + radius * normal);
-      mesh.normals.push_back(normal);
-    }
+    const glm::vec2 normal(std::sin(theta), -std::cos(theta));
+    profile.push_back({radius * normal, normal});
   }
-  const auto row = static_cast<std::uint32_t>(segments + 1);
-  for (std::uint32_t ring = 0; ring < static_cast<std::uint32_t>(rings); ++ring)
-    for (std::uint32_t segment = 0; segment < static_cast<std::uint32_t>(segments); ++segment) {
-      const std::uint32_t a = ring * row + segment, b = a + row;
-      for (std::uint32_t i : {a, a + 1, b, a + 1, b + 1, b}) mesh.indices.push_back(i);
-    }
+  return make_lathe(profile, 2 * rings);
+}
+
+Mesh make_cylinder(float radius, float height, int segments) {
+  const float h = height * 0.5f;
+  const glm::vec2 outline[] = {{0, -h}, {radius, -h}, {radius, h}, {0, h}};
+  return make_lathe(flat_profile(outline), segments);
+}
+
+Mesh make_cone(float radius, float height, int segments) {
+  const glm::vec2 outline[] = {{0, 0}, {radius, 0}, {0, height}};
+  return make_lathe(flat_profile(outline), segments);
+}
+
+Mesh make_prism(glm::vec3 size) {
+  Mesh mesh;
+  const glm::vec3 half = size * 0.5f;
+  const glm::vec3 width(size.x, 0, 0);
+  add_quad(mesh, {-half.x, -half.y, -half.z}, width, {0, 0, size.z});               // bottom
+  add_quad(mesh, {-half.x, -half.y, half.z}, width, {0, size.y, -half.z});          // front slope
+  add_quad(mesh, {half.x, -half.y, -half.z}, -width, {0, size.y, half.z});          // back slope
+  add_flat_triangle(mesh, {-half.x, -half.y, -half.z}, {-half.x, -half.y, half.z}, {-half.x, half.y, 0});
+  add_flat_triangle(mesh, {half.x, -half.y, half.z}, {half.x, -half.y, -half.z}, {half.x, half.y, 0});
   return mesh;
+}
+
+Mesh make_torus(float radius, float tube_radius, int segments, int sides) {
+  std::vector<ProfilePoint> profile;
+  for (int side = 0; side <= sides; ++side) {
+    const float psi = glm::two_pi<float>() * static_cast<float>(side) / static_cast<float>(sides);
+    const glm::vec2 normal(std::cos(psi), std::sin(psi));
+    profile.push_back({glm::vec2(radius, 0) + tube_radius * normal, normal});
+  }
+  return make_lathe(profile, segments);
+}
+
+void add_box(Mesh& into, glm::vec3 center, glm::vec3 size, glm::vec3 rotate_deg) {
+  append(into, make_box(size), placement(center, rotate_deg));
 }
 
 }  // namespace aolab
