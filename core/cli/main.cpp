@@ -1,6 +1,7 @@
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
 #include "pipeline/config_error.hpp"
+#include "scene/scene_error.hpp"
 
 #include <iostream>
 #include <string>
@@ -11,10 +12,15 @@ namespace {
 constexpr const char* kUsage = R"(usage: aolab <command> [options]
 
 commands:
-  run CONFIG [--out DIR] [--size WxH] [--scene NAME] [--set KEY=VALUE]... [--frames N] [--warmup N]
-             [--dump]
+  run CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--frames N]
+             [--warmup N] [--dump]
       Renders the pipeline headless (OSMesa) and writes DIR/final.png and DIR/timings.json; --dump
       also writes every pass output as DIR/<pass>.<slot>.pfm and .png, and DIR/camera.json.
+      SCENE is a built-in name or a scene, glTF or OBJ file; --view puts the camera at one of the
+      scene's views (--set camera.* still changes it).
+  scenes [--json] | scenes --export SCENE FILE.glb
+      Lists the built-in scenes with their triangle counts, bounds, views and camera paths;
+      --export writes any scene (a built-in name or a scene, glTF or OBJ file) as binary glTF.
   plugins [--json | --markdown ID]
       Lists every plugin found with its declared parameters, inputs and outputs; --markdown
       prints one plugin's parameter table for the docs.
@@ -33,8 +39,12 @@ int main(int argc, char** argv) {
   try {
     if (command == "run") return aolab::run_command(rest);
     if (command == "plugins") return aolab::plugins_command(rest);
-    throw aolab::UsageError("unknown command '" + command + "' (commands: run, plugins)");
+    if (command == "scenes") return aolab::scenes_command(rest);
+    throw aolab::UsageError("unknown command '" + command + "' (commands: run, plugins, scenes)");
   } catch (const aolab::ConfigError& error) {
+    std::cerr << error.what() << "\n";
+    return 2;
+  } catch (const aolab::SceneError& error) {
     std::cerr << error.what() << "\n";
     return 2;
   } catch (const aolab::UsageError& error) {

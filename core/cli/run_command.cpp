@@ -43,6 +43,7 @@ void add_size_overrides(const std::string& text, std::vector<std::string>& overr
 RunArgs parse_run_args(std::span<const std::string> args) {
   RunArgs parsed;
   std::optional<std::filesystem::path> config;
+  std::optional<std::string> view;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     auto next = [&]() -> const std::string& {
@@ -52,6 +53,7 @@ RunArgs parse_run_args(std::span<const std::string> args) {
     if (arg == "--out") parsed.out = next();
     else if (arg == "--size") add_size_overrides(next(), parsed.overrides);
     else if (arg == "--scene") parsed.overrides.push_back("scene=" + next());
+    else if (arg == "--view") view = next();
     else if (arg == "--set") parsed.overrides.push_back(next());
     else if (arg == "--frames") parsed.frames = parse_count(arg, next(), 1);
     else if (arg == "--warmup") parsed.warmup = parse_count(arg, next(), 0);
@@ -61,6 +63,8 @@ RunArgs parse_run_args(std::span<const std::string> args) {
     else config = arg;
   }
   if (!config) throw UsageError("'run' needs a config file, e.g. aolab run configs/alchemy.yaml");
+  // --view replaces the config's camera with the view, before any --set, so --set camera.* wins.
+  if (view) parsed.overrides.insert(parsed.overrides.begin(), "camera={view: " + *view + "}");
   parsed.config = *config;
   return parsed;
 }

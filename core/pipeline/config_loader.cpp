@@ -8,33 +8,17 @@
 #include "pipeline/input_wiring.hpp"
 #include "pipeline/pass_reader.hpp"
 #include "pipeline/source_map.hpp"
+#include "pipeline/yaml_file.hpp"
+#include "scene/scene_loader.hpp"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
-#include <fstream>
-#include <iterator>
 
 namespace aolab {
 namespace {
 
 constexpr NumberRange kImageSize{1, 16384, ""};
-
-std::string read_text(const std::filesystem::path& file, const SourceMap& sources) {
-  std::error_code error;
-  std::ifstream stream(file, std::ios::binary);
-  if (!std::filesystem::is_regular_file(file, error) || !stream)
-    throw ConfigError(sources.whole_file(), "cannot read file");
-  return {std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
-}
-
-YAML::Node parse_yaml(const std::string& text, const SourceMap& sources) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::ParserException& error) {
-    throw ConfigError(sources.position(error.mark), "YAML syntax error: " + error.msg);
-  }
-}
 
 void read_output(const ConfigNode& output, PipelineConfig& config) {
   output.expect_keys({"width", "height"});
@@ -42,9 +26,23 @@ void read_output(const ConfigNode& output, PipelineConfig& config) {
   config.height = static_cast<int>(read_integer(output.at("height"), kImageSize));
 }
 
-std::string read_scene(const ConfigNode& node, std::span<const std::string> scene_names) {
+// A scene file named in the config is relative to the config's folder; one named on the command
+// line (--scene, --set scene=...) to the working directory, as the shell's paths are.
+std::string resolve_scene_file(const ConfigNode& node, const std::string& scene, const std::filesystem::path& config_file) {
+  const bool from_command_line = !node.location().origin.empty();
+  const std::filesystem::path path =
+      from_command_line ? std::filesystem::path(scene) : (config_file.parent_path() / scene).lexically_normal();
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    node.fail("scene file '" + scene + "' not found: no file " + path.string());
+  return path.string();
+}
+
+std::string read_scene(const ConfigNode& node, std::span<const std::string> scene_names,
+                       const std::filesystem::path& config_file) {
   const std::string scene = read_name(node);
   if (std::find(scene_names.begin(), scene_names.end(), scene) != scene_names.end()) return scene;
+  if (scene_file_kind(scene)) return resolve_scene_file(node, scene, config_file);
   const std::vector<std::string_view> known(scene_names.begin(), scene_names.end());
   node.fail("unknown scene '" + scene + "'" + did_you_mean(scene, known) + "; the scenes are " + list_names(known));
 }
@@ -71,23 +69,63 @@ void read_depth_range(const ConfigNode& camera_node, CameraConfig& camera) {
 
 void check_view_direction(const ConfigNode& camera_node, const CameraConfig& camera) {
   const glm::vec3 forward = camera.target - camera.eye;
-  if (glm::length(forward) == 0.0f) camera_node.at("target").fail("camera.target must differ from camera.eye");
+  if (glm::length(forward) == 0.0f) {
+    const std::optional<ConfigNode> target = camera_node.find("target");
+    (target ? *target : camera_node).fail("camera.target must differ from camera.eye");
+  }
   if (glm::length(glm::cross(forward, camera.up)) == 0.0f) {
     const std::optional<ConfigNode> up = camera_node.find("up");
     (up ? *up : camera_node).fail("camera.up must be non-zero and not parallel to the view direction");
   }
 }
 
-CameraConfig read_camera(const ConfigNode& node) {
-  node.expect_keys({"eye", "target", "up", "fov_y_deg", "near", "far"});
+const Viewpoint& find_view(const ConfigNode& node, std::span<const Viewpoint> views, const std::string& scene) {
+  const std::string name = read_name(node);
+  std::vector<std::string_view> known;
+  for (const Viewpoint& view : views) {
+    if (view.name == name) return view;
+    known.push_back(view.name);
+  }
+  if (views.empty()) node.fail("scene '" + scene + "' has no views; give camera.eye, camera.target and camera.fov_y_deg");
+  node.fail("unknown view '" + name + "' of scene '" + scene + "'" + did_you_mean(name, known) + "; its views are " +
+            list_names(known));
+}
+
+// A camera key's value: the config's if it gives one, else the view's; without a view the key is
+// required.
+template <class T, class Read>
+T camera_value(const ConfigNode& node, std::string_view key, const std::optional<Pose>& view, T Pose::*member, Read read) {
+  if (const std::optional<ConfigNode> given = node.find(key)) return read(*given);
+  if (view) return (*view).*member;
+  return read(node.at(key));
+}
+
+CameraConfig read_camera_keys(const ConfigNode& node, const std::optional<Pose>& view) {
   CameraConfig camera;
-  camera.eye = read_vec3(node.at("eye"));
-  camera.target = read_vec3(node.at("target"));
+  camera.eye = camera_value(node, "eye", view, &Pose::eye, read_vec3);
+  camera.target = camera_value(node, "target", view, &Pose::target, read_vec3);
   if (const std::optional<ConfigNode> up = node.find("up")) camera.up = read_vec3(*up);
-  camera.fov_y_deg = read_fov(node.at("fov_y_deg"));
+  camera.fov_y_deg = camera_value(node, "fov_y_deg", view, &Pose::fov_y_deg, read_fov);
   read_depth_range(node, camera);
   check_view_direction(node, camera);
   return camera;
+}
+
+// The camera starts from a view of the scene: camera.view, or else the scene's first view; the keys
+// the config gives replace the view's values. Without a view, the camera and its eye, target and
+// fov_y_deg are required.
+CameraConfig read_camera(const ConfigNode& root, const std::string& scene) {
+  const std::vector<Viewpoint> views = scene_views(scene);
+  const std::optional<ConfigNode> node = root.find("camera");
+  if (!node) {
+    if (views.empty()) root.at("camera");  // fails: without a view the camera is required
+    return views.front().pose.camera();
+  }
+  node->expect_keys({"view", "eye", "target", "up", "fov_y_deg", "near", "far"});
+  std::optional<Pose> pose;
+  if (!views.empty()) pose = views.front().pose;
+  if (const std::optional<ConfigNode> view = node->find("view")) pose = find_view(*view, views, scene).pose;
+  return read_camera_keys(*node, pose);
 }
 
 void check_unique_name(const std::vector<PassConfig>& earlier, const PassConfig& pass) {
@@ -114,8 +152,9 @@ PipelineConfig read_pipeline(const ConfigNode& root, const PluginRegistry& plugi
   root.expect_keys({"output", "scene", "camera", "passes"});
   PipelineConfig config;
   read_output(root.at("output"), config);
-  if (const std::optional<ConfigNode> scene = root.find("scene")) config.scene = read_scene(*scene, scene_names);
-  config.camera = read_camera(root.at("camera"));
+  if (const std::optional<ConfigNode> scene = root.find("scene"))
+    config.scene = read_scene(*scene, scene_names, root.location().file);
+  config.camera = read_camera(root, config.scene);
   config.passes = read_passes(root.at("passes"), plugins);
   return config;
 }
@@ -125,7 +164,7 @@ PipelineConfig read_pipeline(const ConfigNode& root, const PluginRegistry& plugi
 PipelineConfig load_pipeline(const std::filesystem::path& file, std::span<const std::string> overrides,
                              const PluginRegistry& plugins, std::span<const std::string> scene_names) {
   SourceMap sources(file);
-  YAML::Node tree = parse_yaml(read_text(file, sources), sources);
+  YAML::Node tree = read_yaml_file(file, sources);
   ConfigNode(tree, sources).expect_map();  // before overrides, which write into the map
   apply_overrides(tree, overrides, sources);
   PipelineConfig config = read_pipeline(ConfigNode(tree, sources), plugins, scene_names);
