@@ -1,5 +1,8 @@
 #include <aolab/host.hpp>
 
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +30,22 @@ ParamValues ParamValues::defaults(const PluginDescriptor& plugin) {
       result.values.push_back({info.default_value});
   }
   return result;
+}
+
+std::string param_define(const ParamValues& params, std::string_view id) {
+  std::string name(id);
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::toupper(c); });
+  const int index = params.index_of(id);
+  const ParamInfo& info = params.plugin->params[index];
+  const double value = params.values[index].front();
+  char text[64];
+  if (info.type == ParamType::Float)
+    std::snprintf(text, sizeof text, "%.9g", value);
+  else
+    std::snprintf(text, sizeof text, "%d", static_cast<int>(value));
+  std::string literal = text;
+  if (info.type == ParamType::Float && literal.find_first_of(".e") == std::string::npos) literal += ".0";
+  return name + " " + literal;
 }
 
 const char* format_name(Format format) {

@@ -28,7 +28,12 @@ constexpr SlotInfo kOutputs[] = {
     {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."},
 };
 
-constexpr char kShader[] = "alchemy/alchemy.frag";
+// The sample count is compiled in, so the tap loop unrolls.
+class Alchemy final : public FullscreenPass {
+ public:
+  Alchemy(Host& host, const PassSetup& setup)
+      : FullscreenPass(host, "alchemy/alchemy.frag", {param_define(*setup.params, "samples")}) {}
+};
 
 constexpr PluginDescriptor kDescriptor{
     .abi_version = kAbiVersion,
@@ -39,7 +44,7 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = true,
-    .create = create_fullscreen_pass<kShader>, .destroy = destroy_pass};
+    .create = create_pass<Alchemy>, .destroy = destroy_pass};
 
 }  // namespace
 

@@ -10,7 +10,6 @@
 uniform sampler2D u_depth;
 uniform sampler2D u_normal;
 uniform float u_radius;
-uniform int u_samples;
 uniform float u_sigma;
 uniform float u_beta;
 uniform float u_k;
@@ -35,11 +34,11 @@ void main() {
   float rotation = rotation_angle(pixel);
 
   float sum = 0.0;
-  for (int i = 0; i < u_samples; ++i) {
-    ivec2 tap = clamp(ivec2(gl_FragCoord.xy + disk_pixels * vogel_disk(i, u_samples, rotation)), ivec2(0), last);
+  for (int i = 0; i < SAMPLES; ++i) {
+    ivec2 tap = clamp(ivec2(gl_FragCoord.xy + disk_pixels * vogel_disk(i, SAMPLES, rotation)), ivec2(0), last);
     vec3 v = view_position(vec2(tap) + 0.5, texelFetch(u_depth, tap, 0).r, size) - center;
     sum += max(0.0, dot(v, normal) - u_beta * depth) / (dot(v, v) + u_epsilon);
   }
-  float visibility = max(0.0, 1.0 - 2.0 * u_sigma / float(u_samples) * sum);
+  float visibility = max(0.0, 1.0 - 2.0 * u_sigma / float(SAMPLES) * sum);
   o_ao = pow(visibility, u_k);
 }

@@ -29,9 +29,9 @@ constexpr SlotInfo kOutputs[] = {
 
 class Blur final : public Pass {
  public:
-  Blur(Host& host, const PassSetup& setup) : host_(host), program_(host.program("blur/blur.frag")) {
-    bilateral_ = setup.params->choice("mode") == std::string_view("bilateral");
-  }
+  Blur(Host& host, const PassSetup& setup)
+      : host_(host), bilateral_(setup.params->choice("mode") == std::string_view("bilateral")),
+        program_(host.program("blur/blur.frag", defines(*setup.params, bilateral_))) {}
 
   void execute(Frame& frame) override {
     if (bilateral_ && !frame.input("depth"))
@@ -44,9 +44,15 @@ class Blur final : public Pass {
   }
 
  private:
+  static std::vector<std::string> defines(const ParamValues& params, bool bilateral) {
+    std::vector<std::string> result{param_define(params, "radius"), param_define(params, "sigma")};
+    if (bilateral) result.push_back("BILATERAL");
+    return result;
+  }
+
   Host& host_;
+  bool bilateral_;
   ProgramId program_;
-  bool bilateral_ = false;
 };
 
 constexpr PluginDescriptor kDescriptor{

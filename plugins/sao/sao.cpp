@@ -27,8 +27,10 @@ constexpr SlotInfo kOutputs[] = {{"ao", Format::R16F, 1.0f, false, "Visibility i
 
 class Sao final : public Pass {
  public:
-  Sao(Host& host, const PassSetup&)
-      : host_(host), downsample_(host.program("sao/depth_downsample.frag")), ao_(host.program("sao/sao.frag")) {}
+  // Samples and turns are compiled in: the tap loop unrolls and the spiral's rotation folds.
+  Sao(Host& host, const PassSetup& setup)
+      : host_(host), downsample_(host.program("sao/depth_downsample.frag")),
+        ao_(host.program("sao/sao.frag", {param_define(*setup.params, "samples"), param_define(*setup.params, "turns")})) {}
 
   void execute(Frame& frame) override {
     const Texture depth = frame.input("depth");

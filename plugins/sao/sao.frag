@@ -1,7 +1,7 @@
 #version 450 core
 // Scalable Ambient Obscurance (McGuire, Mara, Luebke, HPG 2012), from depth alone.
 // Position C from depth, normal n from the screen-space derivatives of C. Taps on a spiral of
-// `u_turns` turns, rotated per pixel; tap i at offset h_i = disk * (i + 0.5) / s pixels reads the
+// TURNS turns, rotated per pixel; tap i at offset h_i = disk * (i + 0.5) / s pixels reads the
 // pyramid level clamp(floor(log2 h_i) - 3, 0, levels - 1), so far taps touch few cache lines.
 // Per tap, with v = P - C:   f = max(0, 1 - v.v / r^2) * max(0, (v.n - beta) / sqrt(v.v + eps))
 // (a cosine, scale-free, fading to zero at the radius: the falloff that softens sharp corners),
@@ -11,8 +11,6 @@
 
 uniform sampler2D u_depth_pyramid;
 uniform float u_radius;
-uniform int u_samples;
-uniform int u_turns;
 uniform int u_levels;
 uniform float u_sigma;
 uniform float u_beta;
@@ -47,13 +45,13 @@ void main() {
   float disk_pixels = u_proj_scale * u_radius / depth;
   float inverse_radius_squared = 1.0 / (u_radius * u_radius);
   // The spiral advances by a fixed angle per tap: rotate the direction instead of calling cos/sin.
-  float step_angle = kTwoPi * float(u_turns) / float(u_samples);
+  float step_angle = kTwoPi * float(TURNS) / float(SAMPLES);
   mat2 step_rotation = mat2(cos(step_angle), sin(step_angle), -sin(step_angle), cos(step_angle));
-  float first_angle = kTwoPi * 0.5 * float(u_turns) / float(u_samples) + rotation_angle(pixel);
+  float first_angle = kTwoPi * 0.5 * float(TURNS) / float(SAMPLES) + rotation_angle(pixel);
   vec2 direction = vec2(cos(first_angle), sin(first_angle));
   float sum = 0.0;
-  for (int i = 0; i < u_samples; ++i) {
-    float alpha = (float(i) + 0.5) / float(u_samples);
+  for (int i = 0; i < SAMPLES; ++i) {
+    float alpha = (float(i) + 0.5) / float(SAMPLES);
     float offset_pixels = max(alpha * disk_pixels, 0.75);
     ivec2 tap = clamp(ivec2(gl_FragCoord.xy + offset_pixels * direction), ivec2(0), last);
     direction = step_rotation * direction;
@@ -61,5 +59,5 @@ void main() {
     float vv = dot(v, v);
     sum += max(0.0, 1.0 - vv * inverse_radius_squared) * max(0.0, (dot(v, normal) - u_beta) * inversesqrt(vv + kEpsilon));
   }
-  o_ao = pow(max(0.0, 1.0 - 2.0 * u_sigma / float(u_samples) * sum), u_k);
+  o_ao = pow(max(0.0, 1.0 - 2.0 * u_sigma / float(SAMPLES) * sum), u_k);
 }

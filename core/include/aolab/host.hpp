@@ -69,6 +69,12 @@ struct ParamValues {
   static ParamValues defaults(const PluginDescriptor& plugin);
 };
 
+// "ID value" (the id upper-cased), a define that compiles a parameter's value into a program:
+// loops over it unroll and weights that depend on it fold into constants, which on llvmpipe
+// halves a pass's cost. Each distinct value builds a distinct program, so use it for parameters
+// that size loops (sample counts, blur radii), not for ones meant to be dragged continuously.
+std::string param_define(const ParamValues& params, std::string_view id);
+
 // What a pass sees when it runs. Outputs that nothing downstream reads are absent, so a pass can
 // skip writing them (the G-buffer writes only consumed attachments).
 struct Frame {
@@ -187,7 +193,8 @@ inline void destroy_pass(Pass* pass) { delete pass; }
 // bound by name. Such a plugin needs no class: `.create = create_fullscreen_pass<kShader>`.
 class FullscreenPass : public Pass {
  public:
-  FullscreenPass(Host& host, std::string_view fragment_path) : host_(host), program_(host.program(fragment_path)) {}
+  FullscreenPass(Host& host, std::string_view fragment_path, const std::vector<std::string>& defines = {})
+      : host_(host), program_(host.program(fragment_path, defines)) {}
   void execute(Frame& frame) override { host_.fullscreen(frame, program_); }
 
  protected:
