@@ -15,7 +15,6 @@ struct Technique {
   std::string intensity_key;  // and of its intensity
   double radius;              // for the crease tests
   bool radius_falloff;        // the estimator fades occluders out at the radius, so more radius darkens
-  float oblique_floor_min;    // lowest visibility on a floor seen at a grazing angle
 };
 
 std::ostream& operator<<(std::ostream& out, const Technique& technique) { return out << technique.name; }
@@ -24,13 +23,13 @@ const std::string kGeometry = "inputs: {depth: gbuffer.depth, normal: gbuffer.no
 
 const Technique kTechniques[] = {
     {"alchemy", "{name: ao, plugin: alchemy, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", "ao.sigma", 1.0,
-     false, 0.98f},
+     false},
     {"sao", "{name: ao, plugin: sao, params: {radius: {R}}, inputs: {depth: gbuffer.depth}}", "ao.radius", "ao.sigma",
-     1.0, true, 0.98f},
+     1.0, true},
     {"mssao_alchemy", "{name: ao, plugin: mssao, base: {plugin: alchemy, params: {radius: {R}}}, " + kGeometry + "}",
-     "ao.base.radius", "ao.base.sigma", 1.0, false, 0.94f},
+     "ao.base.radius", "ao.base.sigma", 1.0, false},
     {"mssao_sao", "{name: ao, plugin: mssao, base: {plugin: sao, params: {radius: {R}}}, inputs: {depth: gbuffer.depth}}",
-     "ao.base.radius", "ao.base.sigma", 1.0, true, 0.98f},
+     "ao.base.radius", "ao.base.sigma", 1.0, true},
 };
 
 std::string pipeline(const Technique& technique, const std::string& scene, const std::string& camera) {
@@ -47,18 +46,12 @@ const std::string kWithSky = "{eye: [5.5, 1.5, 6.5], target: [0, 1.5, 0], fov_y_
 
 class EveryTechnique : public ::testing::TestWithParam<Technique> {};
 
-TEST_P(EveryTechnique, KeepsAPlaneFacingTheCameraUnoccluded) {
-  auto run = make_run(pipeline(GetParam(), "plane", kTopDown));
-  run->render(1);
-  EXPECT_GE(channel_stats(run->read("ao", "ao")).min, 0.98f);
-}
-
-// MSSAO over alchemy self-occludes a grazing floor by a few percent at its coarse levels (see
-// docs/techniques/mssao.md); the bound pins that down so it cannot grow unnoticed.
-TEST_P(EveryTechnique, KeepsAnObliqueFloorNearlyUnoccluded) {
-  auto run = make_run(pipeline(GetParam(), "plane", kOblique));
-  run->render(1);
-  EXPECT_GE(channel_stats(run->read("ao", "ao")).min, GetParam().oblique_floor_min);
+TEST_P(EveryTechnique, KeepsAFlatPlaneUnoccluded) {
+  for (const std::string& camera : {kTopDown, kOblique}) {
+    auto run = make_run(pipeline(GetParam(), "plane", camera));
+    run->render(1);
+    EXPECT_GE(channel_stats(run->read("ao", "ao")).min, 0.98f) << camera;
+  }
 }
 
 TEST_P(EveryTechnique, DarkensAContactCrease) {

@@ -1,7 +1,11 @@
 #version 450 core
-// One level of the MSSAO geometry pyramid (Hoang & Low 2012): of a 2x2 block, if its depths span
-// little, the middle two are averaged (depth and normal); across a depth edge the second nearest
-// is kept, so coarse levels never invent surfaces between foreground and background.
+// One level of the MSSAO geometry pyramid. Hoang & Low (2012) average the middle two of a 2x2
+// block's depths when the block spans little depth and keep the second nearest across an edge.
+// Here "spans little" is "is planar": 1/z is affine across a plane on screen, so on a plane
+// 1/z00 + 1/z11 = 1/z10 + 1/z01. A planar block gets the depth whose 1/z is the block's mean (the
+// plane at the block centre, exactly; a span test sends grazing floors down the edge branch, whose
+// off-centre depth then self-occludes); a block across an edge keeps the paper's second nearest,
+// so coarse levels never invent surfaces between foreground and background.
 uniform sampler2D u_source_depth;
 uniform sampler2D u_source_normal;
 uniform float u_merge_threshold;
@@ -18,6 +22,9 @@ void main() {
                             min(origin + ivec2(1, 1), last));
   float depth[4];
   for (int i = 0; i < 4; ++i) depth[i] = texelFetch(u_source_depth, texel[i], 0).r;
+  vec4 inverse = 1.0 / vec4(depth[0], depth[1], depth[2], depth[3]);
+  float mean_inverse = 0.25 * (inverse.x + inverse.y + inverse.z + inverse.w);
+  bool planar = abs((inverse.x + inverse.w) - (inverse.y + inverse.z)) <= u_merge_threshold * mean_inverse;
 
   // Sort the four (depth, texel) pairs nearest first: a five-comparator network.
   const ivec2 kNetwork[5] = ivec2[5](ivec2(0, 1), ivec2(2, 3), ivec2(0, 2), ivec2(1, 3), ivec2(1, 2));
@@ -29,13 +36,10 @@ void main() {
     }
   }
 
-  bool smooth_block = depth[3] - depth[0] <= u_merge_threshold * depth[0];
-  // The harmonic mean: 1/z is what varies linearly across a plane on screen, so the merged depth
-  // stays on the surface (an arithmetic mean would sink into it and self-occlude at coarse levels).
-  o_depth = smooth_block ? 2.0 / (1.0 / depth[1] + 1.0 / depth[2]) : depth[1];
+  o_depth = planar ? 1.0 / mean_inverse : depth[1];
 #ifdef WITH_NORMALS
   vec3 normal = texelFetch(u_source_normal, texel[1], 0).xyz;
-  if (smooth_block) normal = normalize(normal + texelFetch(u_source_normal, texel[2], 0).xyz);
+  if (planar) normal = normalize(normal + texelFetch(u_source_normal, texel[2], 0).xyz);
   o_normal = vec4(normal, 0.0);
 #endif
 }

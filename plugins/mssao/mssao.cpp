@@ -27,7 +27,8 @@ constexpr ParamInfo kParams[] = {
     {"blur", "Blur levels", ParamType::Bool, 1, 0, 1, "",
      "Blurs every level but the finest (depth-aware) before it is upsampled."},
     {"merge_threshold", "Merge threshold", ParamType::Float, 0.05, 0.0, 1.0, "",
-     "Pyramid: a 2x2 block whose relative depth span is below this is averaged, else its second nearest kept."},
+     "Pyramid: a 2x2 block this close to planar (relative, in 1/z) merges to its centre, else keeps its second "
+     "nearest depth."},
     {"depth_tolerance", "Upsampling depth tolerance", ParamType::Float, 0.1, 0.001, 1.0, "",
      "Relative depth difference at which a coarse texel stops contributing to a fine pixel."},
 };
