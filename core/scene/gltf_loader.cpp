@@ -10,6 +10,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numeric>
@@ -74,7 +75,7 @@ class GltfReader {
 
   std::vector<Mesh> read() && {
     note_unused_parts();
-    for (int node : root_nodes()) visit(node, glm::mat4(1), 0);
+    for (int node : root_nodes()) visit(node, glm::mat4(1));
     return std::move(meshes_);
   }
 
@@ -101,9 +102,11 @@ class GltfReader {
     return element(model_.scenes, scene, "scene").nodes;
   }
 
-  void visit(int index, const glm::mat4& parent, std::size_t depth) {
+  void visit(int index, const glm::mat4& parent) {
     const tinygltf::Node& node = element(model_.nodes, index, "node");
-    if (depth > model_.nodes.size()) throw GltfDataError("node " + std::to_string(index) + " is its own ancestor");
+    if (std::find(path_.begin(), path_.end(), index) != path_.end())
+      throw GltfDataError("node " + std::to_string(index) + " is its own ancestor");
+    path_.push_back(index);
     const glm::mat4 world = parent * local_transform(node);
     if (node.camera >= 0) note_ignored(file_, "cameras are ignored");
     if (node.skin >= 0) note_ignored(file_, "skins are ignored: skinned meshes stay in their bind pose");
@@ -111,13 +114,15 @@ class GltfReader {
       const tinygltf::Mesh& mesh = element(model_.meshes, node.mesh, "mesh");
       for (std::size_t i = 0; i < mesh.primitives.size(); ++i) meshes_.push_back(placed_primitive(mesh, i, world));
     }
-    for (int child : node.children) visit(child, world, depth + 1);
+    for (int child : node.children) visit(child, world);
+    path_.pop_back();
   }
 
   Mesh placed_primitive(const tinygltf::Mesh& mesh, std::size_t index, const glm::mat4& world) const {
     const tinygltf::Primitive& primitive = mesh.primitives[index];
-    const std::string name = (mesh.name.empty() ? "mesh" : mesh.name) + "/" + std::to_string(index);
-    const std::string where = "mesh '" + name + "' primitive " + std::to_string(index);
+    const std::string mesh_name = mesh.name.empty() ? "mesh" : mesh.name;
+    const std::string name = mesh.primitives.size() > 1 ? mesh_name + "/" + std::to_string(index) : mesh_name;
+    const std::string where = "mesh '" + mesh_name + "' primitive " + std::to_string(index);
     if (primitive.mode != -1 && primitive.mode != TINYGLTF_MODE_TRIANGLES)
       throw GltfDataError(where + " has mode " + mode_name(primitive.mode) + "; aolab reads only TRIANGLES");
     const auto position = primitive.attributes.find("POSITION");
@@ -186,6 +191,7 @@ class GltfReader {
 
   const fs::path& file_;
   const tinygltf::Model& model_;
+  std::vector<int> path_;  // the nodes from the root to the one being visited
   std::vector<Mesh> meshes_;
 };
 

@@ -18,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr NumberRange kLength{0.0001, 100000, "m"};
+constexpr NumberRange kLength{0.001, 10000, "m"};
 constexpr NumberRange kFov{1, 179, "degrees"};
 constexpr NumberRange kColour{0, 1, ""};
 
@@ -87,7 +87,7 @@ std::string read_shape(const ConfigNode& node) {
 
 glm::vec3 read_scale(const ConfigNode& node) {
   if (node.yaml().IsSequence()) return read_size3(node);
-  return glm::vec3(static_cast<float>(read_number(node, {0.0001, 100000, ""})));
+  return glm::vec3(static_cast<float>(read_number(node, {0.001, 1000, ""})));
 }
 
 glm::mat4 read_transform(const ConfigNode& node) {

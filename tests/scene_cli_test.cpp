@@ -1,0 +1,99 @@
+// The command line's scene features, run as a user would: `aolab scenes`, --scene with a file,
+// --view, and bad scene files.
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <iterator>
+#include <sstream>
+
+namespace aolab::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kConfig = AOLAB_SOURCE_DIR "/configs/alchemy.yaml";
+const std::string kSmallRun = " --size 32x18 --frames 1 --warmup 0 --out ";
+
+// The words of the listing's line for `scene`.
+std::vector<std::string> listing_line(const std::string& output, const std::string& scene) {
+  const std::size_t start = output.find("\n" + scene + " ");
+  if (start == std::string::npos) return {};
+  std::istringstream line(output.substr(start + 1, output.find('\n', start + 1) - start - 1));
+  return {std::istream_iterator<std::string>(line), std::istream_iterator<std::string>()};
+}
+
+TEST(ScenesCli, ListsEveryBuiltinSceneWithTrianglesBoundsAndViews) {
+  const CommandResult result = run_cli("scenes");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(listing_line(result.output, "corner"),
+            (std::vector<std::string>{"corner", "4", "[-50,", "0,", "0]", "to", "[50,", "50,", "50]", "front,", "oblique", "-"}));
+  EXPECT_EQ(listing_line(result.output, "forge")[1], "10266");
+  EXPECT_EQ(listing_line(result.output, "creature")[1], "15826");
+  EXPECT_EQ(listing_line(result.output, "village")[1], "26126");
+  EXPECT_EQ(listing_line(result.output, "village").back(), "street_walk");
+}
+
+TEST(ScenesCli, JsonListsNameTrianglesBoundsAndViews) {
+  const CommandResult result = run_cli("scenes --json");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const std::size_t corner = result.output.find("\"name\": \"corner\"");
+  ASSERT_NE(corner, std::string::npos) << result.output;
+  const std::string entry = result.output.substr(corner, result.output.find("\"name\": \"sphere_on_plane\"") - corner);
+  EXPECT_NE(entry.find("\"triangles\": 4"), std::string::npos) << entry;
+  EXPECT_NE(entry.find("\"min\": [-50, 0, 0]"), std::string::npos) << entry;
+  EXPECT_NE(entry.find("\"max\": [50, 50, 50]"), std::string::npos) << entry;
+  EXPECT_NE(entry.find("\"name\": \"oblique\""), std::string::npos) << entry;
+  EXPECT_NE(entry.find("\"eye\": [3, 2, 4]"), std::string::npos) << entry;
+}
+
+TEST(ScenesCli, ExportsABuiltinSceneAsGlbThatRunsAsAScene) {
+  const fs::path glb = temp_dir() / "corner.glb";
+  const CommandResult exported = run_cli("scenes --export corner " + glb.string());
+  ASSERT_EQ(exported.exit_code, 0) << exported.output;
+  EXPECT_NE(exported.output.find("wrote " + glb.string() + ": 4 triangles in 2 meshes"), std::string::npos);
+  const CommandResult run = run_cli("run " + kConfig + " --scene " + glb.string() +
+                                    " --set camera.eye=[0,2,5] --set camera.target=[0,0,0] --set camera.fov_y_deg=50" +
+                                    kSmallRun + (temp_dir() / "out").string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+TEST(ScenesCli, RunFromAView) {
+  const fs::path out = temp_dir() / "out";
+  const CommandResult result = run_cli("run " + kConfig + " --scene forge --view anvil --dump" + kSmallRun + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(fs::exists(out / "final.png"));
+}
+
+TEST(ScenesCli, UnknownViewExitsWithCodeTwo) {
+  const CommandResult result = run_cli("run " + kConfig + " --scene forge --view anvill" + kSmallRun + (temp_dir() / "o").string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("--set camera={view: anvill}: error: unknown view 'anvill' of scene 'forge' (did you mean "
+                               "'anvil'?); its views are front, anvil"),
+            std::string::npos)
+      << result.output;
+}
+
+TEST(ScenesCli, BadGltfExitsWithCodeTwoNamingTheFile) {
+  const fs::path file = write_file(temp_dir() / "broken.gltf", "{\"asset\": ");
+  const CommandResult result = run_cli("run " + kConfig + " --scene " + file.string() + kSmallRun + (temp_dir() / "o").string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find(file.string() + ": error: cannot read glTF: "), std::string::npos) << result.output;
+}
+
+TEST(ScenesCli, BadSceneFileExitsWithCodeTwoAtTheLine) {
+  const fs::path file = write_file(temp_dir() / "bad.yaml", "instances:\n  - {shape: cube, size: [1, 1, 1]}\n");
+  const CommandResult result = run_cli("scenes --export " + file.string() + " " + (temp_dir() / "x.glb").string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find(file.string() + ":2:13: error: unknown shape 'cube'"), std::string::npos) << result.output;
+}
+
+TEST(ScenesCli, BadArgumentsAreUsageErrors) {
+  EXPECT_EQ(run_cli("scenes --xml").exit_code, 2);
+  const CommandResult unknown = run_cli("scenes --export atlantis out.glb");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find("unknown scene 'atlantis'"), std::string::npos) << unknown.output;
+}
+
+}  // namespace
+}  // namespace aolab::test
