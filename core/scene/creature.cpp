@@ -1,4 +1,4 @@
-// The creature: a pangolin-like animal lying on the ground, its back and tail armoured with
+// The creature: a pangolin-like animal standing low on the ground, its back and tail armoured with
 // overlapping plates, each plate ridged with scutes, on four legs with clawed paws. Occlusion
 // all over: under every plate edge, between the scutes, where legs meet body and body meets ground.
 #include "scene/mesh_ops.hpp"
@@ -9,8 +9,9 @@
 #include <glm/common.hpp>
 #include <glm/gtc/constants.hpp>
 
-#include <array>
+#include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace aolab {
 namespace {
@@ -94,11 +95,8 @@ Mesh make_leg(glm::vec3 hip, glm::vec3 knee, glm::vec3 paw) {
   return make_swept_surface({kLegRings, kLegSegments, position, false, true});
 }
 
-std::vector<Mesh> creature_geometry() {
-  const glm::vec3 kHide{0.55f, 0.45f, 0.33f};
-  const std::vector<SpineFrame> frames = body_frames();
-  Mesh body = placed("body", kHide, make_body(frames));
-  Mesh claws{"claws", {}, {}, {}, {0.2f, 0.18f, 0.16f}};
+// Four legs from the body's flanks at the hips and shoulders, each paw with three claws.
+void add_legs(const std::vector<SpineFrame>& frames, Mesh& body, Mesh& claws) {
   for (float s : {0.36f, 0.62f})
     for (float side : {-1.0f, 1.0f}) {
       const SpineFrame& at = frames[static_cast<std::size_t>(s * kBodyRings)];
@@ -112,12 +110,19 @@ std::vector<Mesh> creature_geometry() {
       for (float spread : {-0.05f, 0.0f, 0.05f})
         append(claws, make_cone(0.018f, 0.09f, 8), placement({paw.x + 0.07f, 0.05f, paw.z + spread}, {0, 0, -105}));
     }
+}
+
+std::vector<Mesh> creature_geometry() {
+  const std::vector<SpineFrame> frames = body_frames();
+  Mesh body = placed("body", {0.55f, 0.45f, 0.33f}, make_body(frames));
+  Mesh claws{"claws", {}, {}, {}, {0.2f, 0.18f, 0.16f}};
+  add_legs(frames, body, claws);
   Mesh eyes{"eyes", {}, {}, {}, {0.05f, 0.05f, 0.05f}};
   const SpineFrame& head = frames[static_cast<std::size_t>(0.9f * kBodyRings)];
-  for (float side : {-1.0f, 1.0f}) {
-    const float r = body_radius(0.9f);
-    append(eyes, make_sphere(0.035f, 8), placement(head.point + 0.85f * r * side * head.binormal + 0.4f * r * head.normal));
-  }
+  const float head_radius = body_radius(0.9f);
+  for (float side : {-1.0f, 1.0f})
+    append(eyes, make_sphere(0.035f, 8),
+           placement(head.point + head_radius * (0.85f * side * head.binormal + 0.4f * head.normal)));
   return {placed("ground", {0.55f, 0.52f, 0.45f}, make_plane({16, 16})), std::move(body), std::move(claws), std::move(eyes)};
 }
 

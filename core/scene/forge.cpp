@@ -120,31 +120,40 @@ void add_barrel(Materials& m, const glm::mat4& where) {
   }
 }
 
-// Along the right wall: a workbench with tools on it, a rack of hanging tools above, a log pile
-// by the front, and a grindstone on its frame.
+// Along the right wall: a workbench with a vice, hammers and tongs on it.
 void add_workbench(Materials& m) {
   add_box(m.timber, {3.35f, 0.9f, -1.1f}, {0.8f, 0.08f, 2.6f});
   add_box(m.timber, {3.35f, 0.25f, -1.1f}, {0.7f, 0.04f, 2.4f});
   for (float x : {3.05f, 3.65f})
     for (float z : {-2.3f, 0.1f}) add_box(m.timber, {x, 0.43f, z}, {0.08f, 0.86f, 0.08f});
-  add_box(m.iron, {3.1f, 1.0f, 0.05f}, {0.14f, 0.12f, 0.18f});  // a vice
-  for (int i = 0; i < 3; ++i) {  // hammers lying on the bench
-    const float z = -2.0f + 0.35f * i;
+  add_box(m.iron, {3.1f, 1.0f, 0.05f}, {0.14f, 0.12f, 0.18f});
+  for (int i = 0; i < 3; ++i) {
+    const float z = -2.0f + 0.35f * static_cast<float>(i);
     append(m.timber, make_cylinder(0.016f, 0.34f, 12), placement({3.3f, 0.96f, z}, {0, 0, 90}));
     add_box(m.iron, {3.1f, 0.97f, z}, {0.05f, 0.05f, 0.12f});
   }
   for (float angle : {-4.0f, 4.0f}) add_box(m.iron, {3.4f, 0.955f, -0.7f}, {0.5f, 0.015f, 0.02f}, {0, angle, 0});
-  add_box(m.timber, {3.76f, 1.75f, -1.2f}, {0.05f, 0.1f, 2.4f});  // the rack's batten
+}
+
+// Above the bench, six tools hanging from pegs in a batten.
+void add_tool_rack(Materials& m) {
+  add_box(m.timber, {3.76f, 1.75f, -1.2f}, {0.05f, 0.1f, 2.4f});
   for (int i = 0; i < 6; ++i) {
-    const float z = -2.2f + 0.4f * i;
+    const float z = -2.2f + 0.4f * static_cast<float>(i);
     append(m.timber, make_cylinder(0.012f, 0.1f, 8), placement({3.69f, 1.75f, z}, {0, 0, 90}));
     append(m.timber, make_cylinder(0.015f, 0.45f, 12), placement({3.66f, 1.48f, z}));
     add_box(m.iron, {3.66f, 1.22f, z}, {0.05f, 0.09f, i % 2 ? 0.16f : 0.05f});
   }
-  for (int row = 0; row < 4; ++row)  // logs lying along z, stacked 4, 3, 2, 1
+}
+
+// Logs lying along z, stacked 4, 3, 2, 1, and a grindstone on its frame, by the front.
+void add_yard(Materials& m) {
+  for (int row = 0; row < 4; ++row)
     for (int i = 0; i < 4 - row; ++i)
       append(m.timber, make_cylinder(0.08f, 0.9f, 14),
-             placement({2.95f + 0.165f * i + 0.0825f * row, 0.08f + 0.14f * row, 1.5f}, {90, 0, 0}));
+             placement({2.95f + 0.165f * static_cast<float>(i) + 0.0825f * static_cast<float>(row),
+                        0.08f + 0.14f * static_cast<float>(row), 1.5f},
+                       {90, 0, 0}));
   append(m.stone, make_cylinder(0.35f, 0.1f, 32), placement({1.9f, 0.75f, 2.2f}, {0, 0, 90}));
   append(m.iron, make_cylinder(0.02f, 0.5f, 8), placement({1.9f, 0.75f, 2.2f}, {0, 0, 90}));
   for (float x : {1.72f, 2.08f}) add_box(m.timber, {x, 0.37f, 2.2f}, {0.06f, 0.74f, 0.5f});
@@ -158,6 +167,8 @@ std::vector<Mesh> forge_geometry() {
   add_hearth(m);
   add_anvil(m);
   add_workbench(m);
+  add_tool_rack(m);
+  add_yard(m);
   add_barrel(m, placement({-3.2f, 0, 2.3f}));
   add_barrel(m, placement({-2.5f, 0, 2.55f}));
   add_barrel(m, placement({-3.25f, 0, 1.55f}));

@@ -167,7 +167,8 @@ class GltfReader {
     glm::vec3 colour = factor.size() >= 3 ? glm::vec3(factor[0], factor[1], factor[2]) : glm::vec3(1);
     if (material.pbrMetallicRoughness.baseColorTexture.index >= 0)
       colour *= texture_mean(material.pbrMetallicRoughness.baseColorTexture.index);
-    if (material.normalTexture.index >= 0 || material.occlusionTexture.index >= 0 || material.emissiveTexture.index >= 0)
+    if (material.normalTexture.index >= 0 || material.occlusionTexture.index >= 0 || material.emissiveTexture.index >= 0 ||
+        material.pbrMetallicRoughness.metallicRoughnessTexture.index >= 0)
       note_ignored(file_, "textures other than base colour are ignored");
     return colour;
   }

@@ -10,7 +10,6 @@
 
 #include <glm/geometric.hpp>
 
-#include <array>
 #include <string_view>
 
 namespace aolab {
@@ -51,38 +50,53 @@ int optional_count(const ConfigNode& node, std::string_view key, int fallback) {
   return found ? read_count(*found, 3, 1024) : fallback;
 }
 
-Mesh read_primitive(const ConfigNode& node, std::string_view shape) {
-  if (shape == "plane") {
-    node.expect_keys({"shape", "name", "translate", "rotate_deg", "scale", "colour", "size"});
-    return make_plane(read_size2(node.at("size")));
-  }
-  if (shape == "box") {
-    node.expect_keys({"shape", "name", "translate", "rotate_deg", "scale", "colour", "size"});
-    return make_box(read_size3(node.at("size")));
-  }
-  if (shape == "prism") {
-    node.expect_keys({"shape", "name", "translate", "rotate_deg", "scale", "colour", "size"});
-    return make_prism(read_size3(node.at("size")));
-  }
-  if (shape == "sphere") {
-    node.expect_keys({"shape", "name", "translate", "rotate_deg", "scale", "colour", "radius", "rings"});
-    return make_sphere(read_length(node.at("radius")), optional_count(node, "rings", 24));
-  }
-  if (shape == "cylinder") {
-    node.expect_keys({"shape", "name", "translate", "rotate_deg", "scale", "colour", "radius", "height", "segments"});
-    return make_cylinder(read_length(node.at("radius")), read_length(node.at("height")), optional_count(node, "segments", 32));
-  }
+Mesh read_plane(const ConfigNode& node) {
+  node.expect_keys({"shape", "name", "translate", "rotate_deg", "scale", "colour", "size"});
+  return make_plane(read_size2(node.at("size")));
+}
+
+Mesh read_box(const ConfigNode& node) {
+  node.expect_keys({"shape", "name", "translate", "rotate_deg", "scale", "colour", "size"});
+  return make_box(read_size3(node.at("size")));
+}
+
+Mesh read_prism(const ConfigNode& node) {
+  node.expect_keys({"shape", "name", "translate", "rotate_deg", "scale", "colour", "size"});
+  return make_prism(read_size3(node.at("size")));
+}
+
+Mesh read_sphere(const ConfigNode& node) {
+  node.expect_keys({"shape", "name", "translate", "rotate_deg", "scale", "colour", "radius", "rings"});
+  return make_sphere(read_length(node.at("radius")), optional_count(node, "rings", 24));
+}
+
+Mesh read_cylinder(const ConfigNode& node) {
+  node.expect_keys({"shape", "name", "translate", "rotate_deg", "scale", "colour", "radius", "height", "segments"});
+  return make_cylinder(read_length(node.at("radius")), read_length(node.at("height")), optional_count(node, "segments", 32));
+}
+
+Mesh read_torus(const ConfigNode& node) {
   node.expect_keys({"shape", "name", "translate", "rotate_deg", "scale", "colour", "radius", "tube_radius", "segments", "sides"});
   return make_torus(read_length(node.at("radius")), read_length(node.at("tube_radius")), optional_count(node, "segments", 48),
                     optional_count(node, "sides", 16));
 }
 
-std::string read_shape(const ConfigNode& node) {
-  static constexpr std::array<std::string_view, 6> kShapes{"plane", "box", "sphere", "cylinder", "prism", "torus"};
-  const std::string shape = read_name(node);
-  if (std::find(kShapes.begin(), kShapes.end(), shape) == kShapes.end())
-    node.fail("unknown shape '" + shape + "'" + did_you_mean(shape, kShapes) + "; the shapes are " + list_names(kShapes));
-  return shape;
+struct Shape {
+  std::string_view name;
+  Mesh (*read)(const ConfigNode& instance);
+};
+
+constexpr Shape kShapes[] = {{"plane", read_plane},       {"box", read_box},     {"sphere", read_sphere},
+                             {"cylinder", read_cylinder}, {"prism", read_prism}, {"torus", read_torus}};
+
+const Shape& read_shape(const ConfigNode& node) {
+  const std::string name = read_name(node);
+  std::vector<std::string_view> names;
+  for (const Shape& shape : kShapes) {
+    if (shape.name == name) return shape;
+    names.push_back(shape.name);
+  }
+  node.fail("unknown shape '" + name + "'" + did_you_mean(name, names) + "; the shapes are " + list_names(names));
 }
 
 glm::vec3 read_scale(const ConfigNode& node) {
@@ -144,11 +158,12 @@ void read_instance(const ConfigNode& node, const fs::path& scene_file, Instances
     instances.models.push_back({path, name ? read_name(*name) : path.stem().string(), read_transform(node)});
     return;
   }
-  const std::string shape = read_shape(node.at("shape"));
-  const Mesh mesh = read_primitive(node, shape);
+  const Shape& shape = read_shape(node.at("shape"));
+  const Mesh mesh = shape.read(node);
   const std::optional<ConfigNode> colour = node.find("colour");
-  instances.primitives.push_back(placed(name ? read_name(*name) : shape + "_" + std::to_string(instances.primitives.size() + 1),
-                                        colour ? read_colour(*colour) : Mesh{}.albedo, mesh, read_transform(node)));
+  const std::string fallback_name = std::string(shape.name) + "_" + std::to_string(instances.primitives.size() + 1);
+  instances.primitives.push_back(placed(name ? read_name(*name) : fallback_name, colour ? read_colour(*colour) : Mesh{}.albedo,
+                                        mesh, read_transform(node)));
 }
 
 Pose read_pose(const ConfigNode& node) {
