@@ -26,7 +26,7 @@ TEST(Docs, ParameterTablesMatchThePluginDeclarations) {
       ++tables;
     }
   }
-  EXPECT_GE(tables, 3);
+  EXPECT_GE(tables, 4);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace aolab::test {
 namespace {
@@ -15,6 +16,7 @@ struct Technique {
   std::string intensity_key;  // and of its intensity
   double radius;              // for the crease tests
   bool radius_falloff;        // the estimator fades occluders out at the radius, so more radius darkens
+  std::vector<double> radii = {0.25, 0.75, 1.5};  // for that sweep: reaching past a 1 m box plateaus
 };
 
 std::ostream& operator<<(std::ostream& out, const Technique& technique) { return out << technique.name; }
@@ -30,6 +32,10 @@ const Technique kTechniques[] = {
      "ao.base.radius", "ao.base.sigma", 1.0, false},
     {"mssao_sao", "{name: ao, plugin: mssao, base: {plugin: sao, params: {radius: {R}}}, inputs: {depth: gbuffer.depth}}",
      "ao.base.radius", "ao.base.sigma", 1.0, true},
+    {"ue4", "{name: ao, plugin: ue4, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", "ao.intensity", 0.5, true,
+     {0.25, 0.5, 1.0}},
+    {"mssao_ue4", "{name: ao, plugin: mssao, base: {plugin: ue4, params: {radius: {R}}}, " + kGeometry + "}",
+     "ao.base.radius", "ao.base.intensity", 0.5, true, {0.25, 0.5, 1.0}},
 };
 
 std::string pipeline(const Technique& technique, const std::string& scene, const std::string& camera) {
@@ -73,7 +79,7 @@ float window_mean(const Image& image, glm::ivec2 centre) {
 }
 
 // Visibility around `point` on the box scene for each value of `key`.
-std::vector<float> sweep(const Technique& technique, const std::string& key, std::initializer_list<double> values,
+std::vector<float> sweep(const Technique& technique, const std::string& key, const std::vector<double>& values,
                          glm::vec3 point) {
   std::vector<float> result;
   for (double value : values) {
@@ -93,7 +99,7 @@ TEST_P(EveryTechnique, DarkensWithIntensity) {
 TEST_P(EveryTechnique, RadiusActsAsTheEstimatorSays) {
   if (GetParam().radius_falloff) {
     // Floor 0.4 m in front of the box: out of reach of a small radius, more occluded as it grows.
-    const std::vector<float> near_box = sweep(GetParam(), GetParam().radius_key, {0.25, 0.75, 1.5}, {0.0f, 0.0f, 0.9f});
+    const std::vector<float> near_box = sweep(GetParam(), GetParam().radius_key, GetParam().radii, {0.0f, 0.0f, 0.9f});
     EXPECT_GT(near_box[0], 0.97f);
     EXPECT_GT(near_box[0], near_box[1] + 0.02f);
     EXPECT_GT(near_box[1], near_box[2] + 0.02f);
