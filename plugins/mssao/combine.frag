@@ -4,16 +4,14 @@
 // occlusion terms (O = 1 - visibility):
 //   weighted (the study):      S = sum_l w_l O_l                    final visibility 1 - S
 //   hoang_low (Hoang & Low):   M = max_l O_l, S = sum_{l>0} O_l     final 1 - (1 - M)(1 - S / (L - 1))
-// Levels run coarsest first; at the finest level (u_final) the visibility is written.
+// Levels run coarsest first; at the finest level (FINAL) the visibility is written. FINAL,
+// COARSER (a coarser level exists) and HOANG_LOW are compiled in, so no pixel pays for branches.
 uniform sampler2D u_ao;
 uniform sampler2D u_depth;
 uniform sampler2D u_normal;
 uniform sampler2D u_coarse_depth;
 uniform sampler2D u_coarse_normal;
 uniform sampler2D u_coarse_carry;
-uniform bool u_has_coarser;
-uniform bool u_final;
-uniform int u_combine;  // 0 weighted, 1 hoang_low
 uniform int u_levels;
 uniform float u_weight;
 uniform float u_depth_tolerance;
@@ -57,14 +55,28 @@ void main() {
   normal = texelFetch(u_normal, pixel, 0).xyz;
 #endif
   float occlusion = 1.0 - texelFetch(u_ao, pixel, 0).r;
-  vec2 coarser = u_has_coarser ? coarse_carry(pixel, depth, normal) : vec2(0.0);
-
+#ifdef COARSER
+  vec2 coarser = coarse_carry(pixel, depth, normal);
+#else
+  vec2 coarser = vec2(0.0);
+#endif
   float max_occlusion = max(occlusion, coarser.x);
-  float sum = coarser.y + (u_combine == 0 ? u_weight * occlusion : (u_final ? 0.0 : occlusion));
-  if (!u_final) {
-    o_result = vec4(max_occlusion, sum, 0.0, 0.0);
-    return;
-  }
-  float combined = u_combine == 0 ? sum : 1.0 - (1.0 - max_occlusion) * (1.0 - sum / float(max(u_levels - 1, 1)));
+#if !defined(HOANG_LOW)
+  float sum = coarser.y + u_weight * occlusion;
+#elif defined(FINAL)
+  float sum = coarser.y;  // the mean runs over the coarser levels only
+#else
+  float sum = coarser.y + occlusion;
+#endif
+
+#ifdef FINAL
+#ifdef HOANG_LOW
+  float combined = 1.0 - (1.0 - max_occlusion) * (1.0 - sum / float(max(u_levels - 1, 1)));
+#else
+  float combined = sum;
+#endif
   o_result = vec4(clamp(1.0 - combined, 0.0, 1.0));
+#else
+  o_result = vec4(max_occlusion, sum, 0.0, 0.0);
+#endif
 }

@@ -48,9 +48,17 @@ class Mssao final : public Pass {
   Mssao(Host& host, const PassSetup& setup)
       : host_(host), params_(*setup.params), base_(host.create_child(setup.base_plugin, *setup.base_params)),
         with_normals_(reads_normals(base_->plugin())) {
-    const std::vector<std::string> defines = with_normals_ ? std::vector<std::string>{"WITH_NORMALS"} : std::vector<std::string>{};
+    std::vector<std::string> defines;
+    if (with_normals_) defines.push_back("WITH_NORMALS");
     downsample_ = host.program("mssao/downsample.frag", defines);
-    combine_ = host.program("mssao/combine.frag", defines);
+    if (params_.choice("combine") == "hoang_low") defines.push_back("HOANG_LOW");
+    for (bool final_level : {false, true})
+      for (bool coarser : {false, true}) {
+        std::vector<std::string> variant = defines;
+        if (final_level) variant.push_back("FINAL");
+        if (coarser) variant.push_back("COARSER");
+        combine_[final_level][coarser] = host.program("mssao/combine.frag", variant);
+      }
     if (params_.flag("blur")) blur_ = host.create_child("blur", level_blur_params(host));
   }
 
@@ -122,15 +130,14 @@ class Mssao final : public Pass {
     const Texture target = final_level ? frame.output("ao") : host_.acquire(Format::RG16F, level.depth.width, level.depth.height);
     DrawArgs args{.textures = {{"ao", level.ao}, {"depth", level.depth}, {"normal", level.normal}},
                   .targets = {target},
-                  .uniforms = {{"u_has_coarser", carry ? 1 : 0}, {"u_final", final_level ? 1 : 0},
-                               {"u_weight", weight(index)}, {"u_levels", static_cast<int>(levels.size())}}};
+                  .uniforms = {{"u_weight", weight(index)}, {"u_levels", static_cast<int>(levels.size())}}};
     if (carry) {
       const Level& coarser = levels[index + 1];
       args.textures.push_back({"coarse_depth", coarser.depth});
       args.textures.push_back({"coarse_normal", coarser.normal});
       args.textures.push_back({"coarse_carry", carry});
     }
-    host_.fullscreen(frame, combine_, args);
+    host_.fullscreen(frame, combine_[final_level][static_cast<bool>(carry)], args);
     if (carry) host_.release(carry);
     return target;
   }
@@ -156,7 +163,7 @@ class Mssao final : public Pass {
   std::unique_ptr<ChildPass> blur_;
   bool with_normals_;
   ProgramId downsample_ = 0;
-  ProgramId combine_ = 0;
+  ProgramId combine_[2][2] = {};  // [finest level][has a coarser level]
 };
 
 constexpr PluginDescriptor kDescriptor{
