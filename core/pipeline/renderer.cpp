@@ -106,7 +106,6 @@ Renderer::~Renderer() {
 }
 
 void Renderer::create_live_passes(const PassGraph& graph) {
-  std::vector<const LivePass*> live_pass_of(config_.passes.size(), nullptr);  // by config index
   for (const PassGraph::Node& node : graph.nodes) {
     const PassConfig& pass_config = config_.passes[node.pass];
     auto live = std::make_unique<LivePass>();
@@ -123,13 +122,13 @@ void Renderer::create_live_passes(const PassGraph& graph) {
           {slot, pool_.acquire(info.format, scaled(config_.width, info.scale), scaled(config_.height, info.scale))});
     }
     for (const PassGraph::Input& input : node.inputs) {
-      live->frame.inputs.push_back({input.slot, live_pass_of[input.producer]->frame.output(input.output)});
+      const LivePass& producer = *passes_[graph.position_of(input.producer)];
+      live->frame.inputs.push_back({input.slot, producer.frame.output(input.output)});
     }
     glCreateQueries(GL_TIME_ELAPSED, 1, &live->timer_query);
     timing_pass_ = &timings_.passes.emplace_back(PassTimings{pass_config.name, pass_config.plugin, {}, {}, {}});
     live->pass = live->plugin->create(*this, live->setup);
     live->pass->resize(config_.width, config_.height);
-    live_pass_of[node.pass] = live.get();
     passes_.push_back(std::move(live));
   }
   timing_pass_ = nullptr;

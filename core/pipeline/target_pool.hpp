@@ -18,7 +18,6 @@ class TargetPool {
   Texture acquire(Format format, int width, int height, int levels = 1);
   void release(Texture texture);
   std::size_t bytes_allocated() const { return bytes_allocated_; }
-  std::size_t targets_allocated() const { return all_.size(); }
 
  private:
   std::vector<Texture> all_;

@@ -37,9 +37,9 @@ constexpr SlotInfo kOutputs[] = {
 };
 
 // Pairs and steps are compiled in as constants: llvmpipe runs loops with uniform bounds about 1.7x
-// slower than the same loops with constant bounds (16 taps at 960x540: 34 vs 20 ms). The program
-// for each (pairs, steps) is built the first time the parameters ask for it, so a parameter
-// change between frames needs no new pass.
+// slower than the same loops with constant bounds (16 taps at 960x540: 34 vs 20 ms). The host's
+// program cache builds each (pairs, steps) program once, so a parameter change between frames
+// needs no new pass.
 class Ue4 final : public Pass {
  public:
   Ue4(Host& host, const PassSetup& setup) : host_(host) { program_for(*setup.params); }
@@ -47,27 +47,16 @@ class Ue4 final : public Pass {
   void execute(Frame& frame) override { host_.fullscreen(frame, program_for(*frame.params)); }
 
  private:
-  struct Variant {
-    int pairs, steps;
-    ProgramId program;
-  };
-
   // The shader's sampling scheme (docs/techniques/ue4.md): samples = 2 * pairs * steps taps,
   // rounded down, at least one pair of one step.
   ProgramId program_for(const ParamValues& params) {
     const int samples = params.integer("samples");
     const int steps = std::clamp(std::min(params.integer("steps"), samples / 2), 1, 4);
     const int pairs = std::max(1, samples / (2 * steps));
-    for (const Variant& variant : variants_)
-      if (variant.pairs == pairs && variant.steps == steps) return variant.program;
-    const ProgramId program =
-        host_.program("ue4/ue4.frag", {"PAIRS " + std::to_string(pairs), "STEPS " + std::to_string(steps)});
-    variants_.push_back({pairs, steps, program});
-    return program;
+    return host_.program("ue4/ue4.frag", {"PAIRS " + std::to_string(pairs), "STEPS " + std::to_string(steps)});
   }
 
   Host& host_;
-  std::vector<Variant> variants_;
 };
 
 constexpr PluginDescriptor kDescriptor{
