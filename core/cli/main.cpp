@@ -24,6 +24,12 @@ commands:
   plugins [--json | --markdown ID]
       Lists every plugin found with its declared parameters, inputs and outputs; --markdown
       prints one plugin's parameter table for the docs.
+  compare A.pfm B.pfm [--mask M.pfm] [--depth D.pfm] [--json]
+      Compares the estimate B with the reference A over A's geometry pixels (A marks sky -1; with
+      --mask, only where M is nonzero as well): RMSE, MAE, bias, p99 absolute error, SSIM and a
+      linear fit, over all pixels and the border, open floor and silhouette regions (the silhouette
+      needs depth: --depth D, or depth.pfm beside A). Colour (3-channel) images give the percent of
+      pixels different instead, ignoring nothing and ignoring less (Resemble.js-style).
 )";
 
 }  // namespace
@@ -40,7 +46,8 @@ int main(int argc, char** argv) {
     if (command == "run") return aolab::run_command(rest);
     if (command == "plugins") return aolab::plugins_command(rest);
     if (command == "scenes") return aolab::scenes_command(rest);
-    throw aolab::UsageError("unknown command '" + command + "' (commands: run, plugins, scenes)");
+    if (command == "compare") return aolab::compare_command(rest);
+    throw aolab::UsageError("unknown command '" + command + "' (commands: run, compare, plugins, scenes)");
   } catch (const aolab::ConfigError& error) {
     std::cerr << error.what() << "\n";
     return 2;

@@ -1,0 +1,154 @@
+#include "cli/commands.hpp"
+#include "cli/usage_error.hpp"
+#include "image/image.hpp"
+#include "metrics/error_metrics.hpp"
+#include "metrics/image_difference.hpp"
+#include "metrics/metrics_json.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+namespace aolab {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CompareArgs {
+  fs::path reference;
+  fs::path estimate;
+  std::optional<fs::path> mask;
+  std::optional<fs::path> depth;
+  bool json = false;
+};
+
+CompareArgs parse_compare_args(std::span<const std::string> args) {
+  CompareArgs parsed;
+  std::vector<fs::path> images;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    auto next = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(arg + " expects a file");
+      return args[++i];
+    };
+    if (arg == "--mask") parsed.mask = next();
+    else if (arg == "--depth") parsed.depth = next();
+    else if (arg == "--json") parsed.json = true;
+    else if (arg.starts_with("-")) throw UsageError("unknown option '" + arg + "' for 'compare'");
+    else images.push_back(arg);
+  }
+  if (images.size() != 2)
+    throw UsageError("'compare' takes two images, the reference and the estimate: aolab compare A.pfm B.pfm");
+  parsed.reference = images[0];
+  parsed.estimate = images[1];
+  return parsed;
+}
+
+// Any file that cannot be used is one line naming it, exit code 2.
+Image read_input(const fs::path& file) {
+  if (!fs::exists(file)) throw UsageError(file.string() + ": no such file");
+  try {
+    return read_pfm(file);
+  } catch (const std::runtime_error& error) {
+    throw UsageError(error.what());
+  }
+}
+
+std::string size_text(const Image& image) { return std::to_string(image.width) + "x" + std::to_string(image.height); }
+
+void require_same_size(const fs::path& file, const Image& image, const fs::path& reference_file, const Image& reference) {
+  if (image.width != reference.width || image.height != reference.height)
+    throw UsageError(reference_file.string() + " is " + size_text(reference) + ", " + file.string() + " is " +
+                     size_text(image) + ": sizes must match");
+}
+
+Image read_single_channel(const fs::path& file, const fs::path& reference_file, const Image& reference) {
+  Image image = read_input(file);
+  require_same_size(file, image, reference_file, reference);
+  if (image.channels != 1)
+    throw UsageError(file.string() + " has " + std::to_string(image.channels) +
+                     " channels: masks and depth images have 1");
+  return image;
+}
+
+// `aolab reference` writes DIR/reference.pfm beside DIR/depth.pfm.
+std::optional<fs::path> depth_beside(const fs::path& reference) {
+  const fs::path beside = reference.parent_path() / "depth.pfm";
+  if (fs::exists(beside) && !fs::equivalent(beside, reference)) return beside;
+  return std::nullopt;
+}
+
+void print_title(const CompareArgs& args) {
+  std::printf("reference %s, estimate %s\n", args.reference.c_str(), args.estimate.c_str());
+}
+
+void print_stats_row(const std::string& region, const ErrorStats& s) {
+  std::printf("%-11s %9zu %9.6f %9.6f %+10.6f %9.6f %9.6f %9.6f %+10.6f %11.6f %9zu\n", region.c_str(), s.pixels,
+              s.rmse, s.mae, s.bias, s.p99_abs, s.ssim, s.fit_gain, s.fit_offset, s.fitted_rmse, s.nonfinite);
+}
+
+void print_comparison(const CompareArgs& args, const AoComparison& comparison) {
+  print_title(args);
+  std::printf("%-11s %9s %9s %9s %10s %9s %9s %9s %10s %11s %9s\n", "region", "pixels", "rmse", "mae", "bias",
+              "p99_abs", "ssim", "fit_gain", "fit_offset", "fitted_rmse", "nonfinite");
+  print_stats_row("all", comparison.all);
+  for (const RegionStats& region : comparison.regions) print_stats_row(region.region, region.stats);
+}
+
+template <class WriteMetrics>
+void print_json(const CompareArgs& args, const Image& reference, const char* key, WriteMetrics write_metrics) {
+  JsonWriter json(std::cout);
+  json.begin_object()
+      .field("reference", args.reference.string())
+      .field("estimate", args.estimate.string())
+      .field("width", reference.width)
+      .field("height", reference.height)
+      .key(key);
+  write_metrics(json);
+  json.end_object();
+}
+
+int compare_ao_images(const CompareArgs& args, const Image& reference, const Image& estimate) {
+  const Image geometry = args.mask ? read_single_channel(*args.mask, args.reference, reference) : geometry_mask(reference);
+  const std::optional<fs::path> depth_file = args.depth ? args.depth : depth_beside(args.reference);
+  if (!args.depth && depth_file)
+    std::cerr << "aolab: silhouette band from " << depth_file->string() << ", found beside " << args.reference.string() << "\n";
+  std::optional<Image> depth;
+  if (depth_file) depth = read_single_channel(*depth_file, args.reference, reference);
+  const AoComparison comparison = compare_ao(reference, estimate, geometry, depth ? &*depth : nullptr);
+  if (args.json) print_json(args, reference, "ao", [&](JsonWriter& json) { write_comparison(json, comparison); });
+  else print_comparison(args, comparison);
+  return 0;
+}
+
+int compare_colour_images(const CompareArgs& args, const Image& reference, const Image& estimate) {
+  if (args.mask || args.depth) throw UsageError("--mask and --depth apply to 1-channel AO images, not colour images");
+  const DifferentPixels difference = different_pixels(reference, estimate);
+  if (args.json) {
+    print_json(args, reference, "different_pixels", [&](JsonWriter& json) { write_different_pixels(json, difference); });
+    return 0;
+  }
+  print_title(args);
+  std::printf("pixels different (of %d): ignore nothing %.4f %%, ignore less %.4f %%\n", reference.width * reference.height,
+              difference.ignore_nothing_percent, difference.ignore_less_percent);
+  return 0;
+}
+
+}  // namespace
+
+int compare_command(std::span<const std::string> args) {
+  const CompareArgs parsed = parse_compare_args(args);
+  const Image reference = read_input(parsed.reference);
+  const Image estimate = read_input(parsed.estimate);
+  require_same_size(parsed.estimate, estimate, parsed.reference, reference);
+  if (estimate.channels != reference.channels)
+    throw UsageError(parsed.reference.string() + " has " + std::to_string(reference.channels) + " channel(s), " +
+                     parsed.estimate.string() + " has " + std::to_string(estimate.channels) +
+                     ": channel counts must match");
+  if (reference.channels == 1) return compare_ao_images(parsed, reference, estimate);
+  return compare_colour_images(parsed, reference, estimate);
+}
+
+}  // namespace aolab
