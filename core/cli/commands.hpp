@@ -10,5 +10,6 @@ int run_command(std::span<const std::string> args);
 int plugins_command(std::span<const std::string> args);
 int scenes_command(std::span<const std::string> args);
 int compare_command(std::span<const std::string> args);
+int reference_command(std::span<const std::string> args);
 
 }  // namespace aolab

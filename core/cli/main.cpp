@@ -18,6 +18,13 @@ commands:
       also writes every pass output as DIR/<pass>.<slot>.pfm and .png, and DIR/camera.json.
       SCENE is a built-in name or a scene, glTF or OBJ file; --view puts the camera at one of the
       scene's views (--set camera.* still changes it).
+  reference CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]...
+                   [--rays N] [--radius R] [--falloff none|linear|quadratic|smooth] [--no-cache]
+      Ray-traces the ground truth (Embree) for the pixels the pipeline's G-buffer produced: N
+      cosine-weighted rays (default 256) of length R (default: the AO pass's radius) per pixel.
+      Writes DIR/reference.pfm (visibility, sky = -1) and .png, DIR/depth.pfm and DIR/camera.json.
+      Falloffs other than none give obscurance instead of occlusion. Results are cached in
+      $AOLAB_CACHE_DIR (default ~/.cache/aolab); --no-cache traces anew.
   scenes [--json] | scenes --export SCENE FILE.glb
       Lists the built-in scenes with their triangle counts, bounds, views and camera paths;
       --export writes any scene (a built-in name or a scene, glTF or OBJ file) as binary glTF.
@@ -46,8 +53,9 @@ int main(int argc, char** argv) {
     if (command == "run") return aolab::run_command(rest);
     if (command == "plugins") return aolab::plugins_command(rest);
     if (command == "scenes") return aolab::scenes_command(rest);
+    if (command == "reference") return aolab::reference_command(rest);
     if (command == "compare") return aolab::compare_command(rest);
-    throw aolab::UsageError("unknown command '" + command + "' (commands: run, compare, plugins, scenes)");
+    throw aolab::UsageError("unknown command '" + command + "' (commands: run, reference, compare, plugins, scenes)");
   } catch (const aolab::ConfigError& error) {
     std::cerr << error.what() << "\n";
     return 2;

@@ -26,6 +26,7 @@ class PipelineRun {
   void render(int frames, int warmup_frames = 0);
 
   const PipelineConfig& config() const { return config_; }
+  const Scene& scene() const { return scene_; }
   Renderer& renderer() { return *renderer_; }
   const Renderer& renderer() const { return *renderer_; }
   ProgramCache& programs() { return programs_; }

@@ -8,11 +8,24 @@
 
 namespace aolab {
 
-int ParamValues::index_of(std::string_view id) const {
-  for (std::uint32_t i = 0; i < plugin->param_count; ++i)
-    if (plugin->params[i].id == id) return static_cast<int>(i);
-  throw std::out_of_range("plugin '" + std::string(plugin->id) + "' has no parameter '" + std::string(id) + "'");
+namespace {
+
+int find_param(const PluginDescriptor& plugin, std::string_view id) {
+  for (std::uint32_t i = 0; i < plugin.param_count; ++i)
+    if (plugin.params[i].id == id) return static_cast<int>(i);
+  return -1;
 }
+
+}  // namespace
+
+int ParamValues::index_of(std::string_view id) const {
+  const int index = find_param(*plugin, id);
+  if (index < 0)
+    throw std::out_of_range("plugin '" + std::string(plugin->id) + "' has no parameter '" + std::string(id) + "'");
+  return index;
+}
+
+bool ParamValues::has(std::string_view id) const { return find_param(*plugin, id) >= 0; }
 
 std::string_view ParamValues::choice(std::string_view id) const {
   const int index = index_of(id);

@@ -58,7 +58,8 @@ struct ParamValues {
   const PluginDescriptor* plugin = nullptr;
   std::vector<std::vector<double>> values;
 
-  int index_of(std::string_view id) const;
+  int index_of(std::string_view id) const;  // throws std::out_of_range for an unknown id
+  bool has(std::string_view id) const;
   double number(std::string_view id) const { return values[index_of(id)].front(); }
   float real(std::string_view id) const { return static_cast<float>(number(id)); }
   int integer(std::string_view id) const { return static_cast<int>(number(id)); }

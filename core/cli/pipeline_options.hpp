@@ -1,0 +1,46 @@
+// The options every command that renders a pipeline takes: the config file and what changes it.
+#pragma once
+
+#include "pipeline/pipeline_config.hpp"
+#include "plugin/plugin_registry.hpp"
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace aolab {
+
+// Reads the next option's value, or throws UsageError naming the option.
+class ArgumentReader {
+ public:
+  ArgumentReader(std::span<const std::string> args) : args_(args) {}
+  bool done() const { return index_ >= args_.size(); }
+  const std::string& next() { return args_[index_++]; }
+  const std::string& value_of(const std::string& option);
+
+ private:
+  std::span<const std::string> args_;
+  std::size_t index_ = 0;
+};
+
+int parse_count(const std::string& option, const std::string& text, int minimum);
+float parse_positive(const std::string& option, const std::string& text);
+
+struct PipelineOptions {
+  std::optional<std::filesystem::path> config;
+  std::vector<std::string> overrides;  // as given to load_pipeline
+  std::optional<std::string> view;
+
+  // Takes `arg` when it is the config file, --size, --scene, --view or --set; false otherwise.
+  bool parse(const std::string& command, const std::string& arg, ArgumentReader& reader);
+  // The validated pipeline; `command` names the subcommand in usage errors.
+  PipelineConfig load(const std::string& command, const PluginRegistry& plugins) const;
+};
+
+// Every plugin on the search path; problems with single plugins are printed as warnings.
+PluginRegistry load_plugins_or_warn();
+
+}  // namespace aolab

@@ -1,0 +1,65 @@
+#include "cli/commands.hpp"
+#include "cli/reference_options.hpp"
+#include "cli/usage_error.hpp"
+#include "gl/context.hpp"
+#include "pipeline/run_report.hpp"
+
+#include <iostream>
+
+namespace aolab {
+
+namespace {
+
+struct ReferenceArgs {
+  PipelineOptions pipeline;
+  ReferenceOptions reference;
+  std::filesystem::path out = "out";
+};
+
+ReferenceArgs parse_reference_args(std::span<const std::string> args) {
+  ReferenceArgs parsed;
+  ArgumentReader reader(args);
+  while (!reader.done()) {
+    const std::string& arg = reader.next();
+    if (arg == "--out") parsed.out = reader.value_of(arg);
+    else if (!parsed.pipeline.parse("reference", arg, reader) && !parsed.reference.parse(arg, reader))
+      throw UsageError("unknown option '" + arg + "' for 'reference'");
+  }
+  return parsed;
+}
+
+// Grey visibility; sky, which has none, in light blue.
+Image for_display(const Image& visibility) {
+  Image shown{visibility.width, visibility.height, 3, {}};
+  shown.pixels.reserve(visibility.pixels.size() * 3);
+  for (float value : visibility.pixels) {
+    const bool sky = value == kNoGeometry;
+    shown.pixels.insert(shown.pixels.end(), {sky ? 0.55f : value, sky ? 0.7f : value, sky ? 0.9f : value});
+  }
+  return shown;
+}
+
+}  // namespace
+
+int reference_command(std::span<const std::string> args) {
+  const ReferenceArgs parsed = parse_reference_args(args);
+  const PluginRegistry plugins = load_plugins_or_warn();
+  PipelineConfig config = parsed.pipeline.load("reference", plugins);
+  parsed.reference.settings(config);  // fails now, before any rendering, when there is no radius
+
+  std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
+  PipelineRun run(plugins, std::move(config));
+  run.render(1);
+  const RunReference reference = trace_with_progress(run, parsed.reference);
+
+  std::filesystem::create_directories(parsed.out);
+  write_pfm(parsed.out / "reference.pfm", reference.visibility);
+  write_png(parsed.out / "reference.png", for_display(reference.visibility));
+  write_pfm(parsed.out / "depth.pfm", reference.depth);
+  write_camera_json(parsed.out / "camera.json", run);
+  std::cout << "wrote " << (parsed.out / "reference.pfm").string() << " (sky = " << kNoGeometry << "), "
+            << (parsed.out / "reference.png").string() << ", depth.pfm and camera.json\n";
+  return 0;
+}
+
+}  // namespace aolab

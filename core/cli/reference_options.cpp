@@ -1,0 +1,59 @@
+#include "cli/reference_options.hpp"
+
+#include "cli/progress_bar.hpp"
+#include "cli/usage_error.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <stdexcept>
+
+namespace aolab {
+
+bool ReferenceOptions::parse(const std::string& arg, ArgumentReader& reader) {
+  if (arg == "--rays") rays = parse_count(arg, reader.value_of(arg), 1);
+  else if (arg == "--radius") radius = parse_positive(arg, reader.value_of(arg));
+  else if (arg == "--falloff") {
+    try {
+      falloff = parse_falloff(reader.value_of(arg));
+    } catch (const std::invalid_argument& error) {
+      throw UsageError(std::string("--falloff: ") + error.what());
+    }
+  } else if (arg == "--no-cache") cache = false;
+  else return false;
+  return true;
+}
+
+ReferenceSettings ReferenceOptions::settings(const PipelineConfig& config) const {
+  const std::optional<float> chosen = radius ? radius : ao_radius(config);
+  if (!chosen)
+    throw UsageError(config.file.string() + ": no pass has a 'radius' parameter; give the reference's with --radius R");
+  return {rays, *chosen, falloff};
+}
+
+RunReference trace_with_progress(const PipelineRun& run, const ReferenceOptions& options) {
+  const ReferenceSettings settings = options.settings(run.config());
+  const auto start = std::chrono::steady_clock::now();
+  ProgressBar bar("reference");
+  RunReference reference =
+      reference_for_run(run, settings, options.cache_dir(), [&](int done, int total) { bar.update(done, total); });
+  bar.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int width = reference.depth.width, height = reference.depth.height;
+  char summary[256];
+  if (reference.from_cache) {
+    std::snprintf(summary, sizeof summary, "reference: cache hit, %s", reference.cache_file.string().c_str());
+  } else {
+    std::size_t geometry_pixels = 0;
+    for (float value : reference.visibility.pixels) geometry_pixels += value != kNoGeometry;
+    const double rays = static_cast<double>(geometry_pixels) * settings.rays;
+    std::snprintf(summary, sizeof summary,
+                  "reference: %dx%d, %d rays of %g m per pixel, falloff %s: %.1f s, %.2f M rays/s",
+                  width, height, settings.rays, settings.radius, std::string(falloff_name(settings.falloff)).c_str(),
+                  seconds, rays / seconds * 1e-6);
+  }
+  std::cerr << summary << "\n";
+  return reference;
+}
+
+}  // namespace aolab

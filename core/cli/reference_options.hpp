@@ -1,0 +1,26 @@
+// How `aolab reference` and `aolab run --reference` trace their ground truth.
+#pragma once
+
+#include "cli/pipeline_options.hpp"
+#include "reference/run_reference.hpp"
+
+#include <optional>
+
+namespace aolab {
+
+struct ReferenceOptions {
+  int rays = 256;
+  std::optional<float> radius;  // default: the pipeline's AO radius
+  Falloff falloff = Falloff::None;
+  bool cache = true;
+
+  // Takes --rays, --radius, --falloff and --no-cache; false for any other argument.
+  bool parse(const std::string& arg, ArgumentReader& reader);
+  ReferenceSettings settings(const PipelineConfig& config) const;  // throws UsageError without a radius
+  std::filesystem::path cache_dir() const { return cache ? reference_cache_dir() : std::filesystem::path(); }
+};
+
+// Traces (or finds in the cache) the reference of a rendered run, with a progress bar on stderr.
+RunReference trace_with_progress(const PipelineRun& run, const ReferenceOptions& options);
+
+}  // namespace aolab

@@ -1,0 +1,122 @@
+#include "reference/run_reference.hpp"
+
+#include "gl/readback.hpp"
+#include "gl/texture_format.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <span>
+#include <stdexcept>
+
+namespace aolab {
+
+namespace {
+
+// Bump when the tracer changes what it computes, so stale cache entries are never read.
+constexpr std::string_view kReferenceVersion = "aolab-reference-1";
+
+class Fnv1a {
+ public:
+  template <class T>
+  void add(std::span<const T> values) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
+    for (std::size_t i = 0; i < values.size_bytes(); ++i) hash_ = (hash_ ^ bytes[i]) * 0x100000001b3ull;
+  }
+  template <class T>
+  void add_value(const T& value) {
+    add(std::span<const T>(&value, 1));
+  }
+  std::uint64_t value() const { return hash_; }
+
+ private:
+  std::uint64_t hash_ = 0xcbf29ce484222325ull;
+};
+
+std::string cache_key(const PipelineRun& run, const Image& depth, const ReferenceSettings& settings) {
+  Fnv1a hash;
+  hash.add(std::span(kReferenceVersion));
+  for (const Mesh& mesh : run.scene().meshes) {
+    hash.add(std::span(mesh.positions));
+    hash.add(std::span(mesh.indices));
+  }
+  const Camera& camera = run.renderer().camera();
+  hash.add_value(camera.view);
+  hash.add_value(camera.projection);
+  hash.add_value(camera.far);
+  hash.add_value(depth.width);
+  hash.add_value(depth.height);
+  hash.add(std::span(depth.pixels));
+  hash.add_value(settings.rays);
+  hash.add_value(settings.radius);
+  hash.add_value(settings.falloff);
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash.value()));
+  return text;
+}
+
+Image gbuffer_depth(const PipelineRun& run) {
+  for (const Renderer::Output& output : run.renderer().outputs())
+    if (output.slot == "depth" && output.texture.format == Format::R32F) return read_texture(output.texture);
+  throw std::runtime_error(run.config().file.string() + ": the pipeline computes no depth output to trace a reference for");
+}
+
+std::optional<float> radius_in(const ParamValues& params) {
+  if (params.plugin == nullptr || !params.has("radius")) return std::nullopt;
+  return params.real("radius");
+}
+
+// Written beside its final name and renamed, so an interrupted run never leaves half a file.
+void store(const std::filesystem::path& file, const Image& image) {
+  std::filesystem::create_directories(file.parent_path());
+  const std::filesystem::path partial = file.string() + ".partial";
+  write_pfm(partial, image);
+  std::filesystem::rename(partial, file);
+}
+
+}  // namespace
+
+std::optional<float> ao_radius(const PipelineConfig& config) {
+  for (const PassConfig& pass : config.passes) {
+    if (auto radius = radius_in(pass.params)) return radius;
+    if (pass.base)
+      if (auto radius = radius_in(pass.base->params)) return radius;
+  }
+  return std::nullopt;
+}
+
+std::filesystem::path reference_cache_dir() {
+  if (const char* dir = std::getenv("AOLAB_CACHE_DIR"); dir && *dir) return std::filesystem::path(dir) / "reference";
+  if (const char* dir = std::getenv("XDG_CACHE_HOME"); dir && *dir)
+    return std::filesystem::path(dir) / "aolab" / "reference";
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return std::filesystem::path(home) / ".cache" / "aolab" / "reference";
+  return std::filesystem::temp_directory_path() / "aolab" / "reference";
+}
+
+RunReference reference_for_run(const PipelineRun& run, const ReferenceSettings& settings,
+                               const std::filesystem::path& cache_dir, const ReferenceProgress& progress) {
+  RunReference reference;
+  reference.depth = gbuffer_depth(run);
+  if (!cache_dir.empty()) {
+    reference.cache_file = cache_dir / (cache_key(run, reference.depth, settings) + ".pfm");
+    if (std::filesystem::exists(reference.cache_file)) {
+      reference.visibility = read_pfm(reference.cache_file);
+      reference.from_cache = true;
+      return reference;
+    }
+  }
+  reference.visibility = trace_reference(run.scene(), run.renderer().camera(), reference.depth, settings, progress);
+  if (!cache_dir.empty()) store(reference.cache_file, reference.visibility);
+  return reference;
+}
+
+std::vector<AoImage> ao_images(const PipelineRun& run) {
+  std::vector<AoImage> images;
+  for (const Renderer::Output& output : run.renderer().outputs())
+    if (output.slot == "ao" && gl_format(output.texture.format).channels == 1)
+      images.push_back({output.pass, output.slot, read_texture(output.texture)});
+  return images;
+}
+
+}  // namespace aolab

@@ -1,0 +1,205 @@
+// The ray-traced reference proven against closed forms, and its bookkeeping: sky, determinism, cache.
+#include "test_support.hpp"
+
+#include "metrics/error_metrics.hpp"
+#include "reference/run_reference.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <numbers>
+
+namespace aolab::test {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::unique_ptr<PipelineRun> rendered(const std::string& scene, const std::string& camera, int width = 96,
+                                      int height = 72) {
+  auto run = make_run("output: {width: " + std::to_string(width) + ", height: " + std::to_string(height) +
+                      "}\nscene: " + scene + "\ncamera: " + camera +
+                      "\npasses:\n  - {name: gbuffer, plugin: gbuffer}\n"
+                      "  - {name: ao, plugin: sao, params: {radius: 1}, inputs: {depth: gbuffer.depth}}\n");
+  run->render(1);
+  return run;
+}
+
+struct TracedPixel {
+  glm::vec3 world;
+  double visibility;
+};
+
+// Every geometry pixel of a fresh (uncached) reference, with the world point it stands for.
+std::vector<TracedPixel> trace(const PipelineRun& run, const ReferenceSettings& settings) {
+  const RunReference reference = reference_for_run(run, settings, {});
+  const Camera& camera = run.renderer().camera();
+  const glm::mat4 inverse = glm::inverse(camera.projection * camera.view);
+  std::vector<TracedPixel> pixels;
+  for (int y = 0; y < reference.depth.height; ++y)
+    for (int x = 0; x < reference.depth.width; ++x) {
+      const float visibility = reference.visibility.at(x, y);
+      if (visibility == kNoGeometry) continue;
+      const glm::vec2 ndc{(x + 0.5f) / reference.depth.width * 2 - 1, (y + 0.5f) / reference.depth.height * 2 - 1};
+      const glm::vec4 far = inverse * glm::vec4(ndc, 1, 1);
+      const glm::vec3 eye = glm::vec3(glm::inverse(camera.view)[3]);
+      const glm::vec3 direction = glm::vec3(far) / far.w - eye;
+      const glm::vec3 forward = -glm::vec3(glm::inverse(camera.view)[2]);
+      const float depth = reference.depth.at(x, y);
+      pixels.push_back({eye + direction * (depth / glm::dot(direction, forward)), visibility});
+    }
+  return pixels;
+}
+
+// A binary estimate from N rays has standard error sqrt(p (1 - p) / N); a mean over K pixels of
+// about the same p has that over sqrt(K). Stratified directions do better than independent ones,
+// so 4 standard errors (plus what the tessellation or the surface offset explain) is a bound
+// that fails only when the estimator is biased.
+double standard_error(double p, double samples) { return std::sqrt(std::max(p * (1 - p), 1e-4) / samples); }
+
+struct Bin {
+  double measured = 0, expected = 0;
+  int pixels = 0;
+};
+
+// Floor pixels binned by `coordinate`, comparing the mean visibility with the mean closed form.
+void expect_profile(const std::vector<TracedPixel>& pixels, int rays, double bin_width, double model_tolerance,
+                    const std::function<double(glm::vec3)>& coordinate, const std::function<double(double)>& visibility) {
+  std::map<int, Bin> bins;
+  int floor_pixels = 0;
+  for (const TracedPixel& pixel : pixels) {
+    if (std::abs(pixel.world.y) > 1e-3f) continue;
+    ++floor_pixels;
+    const double at = coordinate(pixel.world);
+    const double expected = visibility(at);
+    EXPECT_NEAR(pixel.visibility, expected, 5 * standard_error(expected, rays) + model_tolerance) << "at " << at;
+    Bin& bin = bins[static_cast<int>(at / bin_width)];
+    bin.measured += pixel.visibility, bin.expected += expected, ++bin.pixels;
+  }
+  ASSERT_GT(floor_pixels, 1000);
+  for (const auto& [index, bin] : bins) {
+    const double expected = bin.expected / bin.pixels;
+    EXPECT_NEAR(bin.measured / bin.pixels, expected, 4 * standard_error(expected, rays * bin.pixels) + model_tolerance)
+        << "bin at " << index * bin_width << " with " << bin.pixels << " pixels";
+  }
+}
+
+// A floor point at distance d from an infinite wall: the cosine-weighted directions that reach
+// the wall within R are the disk's segment beyond a = d / R.
+double corner_visibility(double d, double radius) {
+  const double a = std::min(d / radius, 1.0);
+  return 1 - (std::acos(a) - a * std::sqrt(1 - a * a)) / kPi;
+}
+
+TEST(Reference, MatchesTheCornerClosedFormAcrossTheFloor) {
+  const float radius = 1.5f;
+  const int rays = 256;
+  auto run = rendered("corner", "{eye: [0, 2.2, 2.6], target: [0, 0, 0.9], fov_y_deg: 60}", 128, 96);
+  expect_profile(trace(*run, {rays, radius, Falloff::None}), rays, 0.05, 2e-3,
+                 [](glm::vec3 p) { return static_cast<double>(p.z); },
+                 [&](double d) { return corner_visibility(d, radius); });
+}
+
+// Obscurance sees each wall hit at t = d / x, x the disk coordinate toward the wall:
+// 1 - (1/pi) * integral over x in [a, 1] of 2 sqrt(1 - x^2) rho(a / x).
+double corner_obscurance(double d, double radius, const std::function<double(double)>& rho) {
+  const double a = d / radius;
+  if (a >= 1) return 1;
+  const int steps = 4000;
+  double integral = 0;
+  for (int i = 0; i < steps; ++i) {
+    const double x = a + (1 - a) * (i + 0.5) / steps;
+    integral += 2 * std::sqrt(1 - x * x) * rho(a / x);
+  }
+  return 1 - integral * (1 - a) / steps / kPi;
+}
+
+TEST(Reference, MatchesTheCornerClosedFormForEachFalloff) {
+  const float radius = 1.5f;
+  const int rays = 128;
+  auto run = rendered("corner", "{eye: [0, 2.2, 2.6], target: [0, 0, 0.9], fov_y_deg: 60}");
+  const std::pair<Falloff, std::function<double(double)>> falloffs[] = {
+      {Falloff::Linear, [](double x) { return 1 - x; }},
+      {Falloff::Quadratic, [](double x) { return 1 - x * x; }},
+      {Falloff::Smooth, [](double x) { return std::pow(1 - x * x, 3); }},
+  };
+  for (const auto& [falloff, rho] : falloffs) {
+    SCOPED_TRACE(std::string(falloff_name(falloff)));
+    // A weighted hit varies less than a binary one, so the binary error bounds it.
+    expect_profile(trace(*run, {rays, radius, falloff}), rays, 0.05, 2e-3,
+                   [](glm::vec3 p) { return static_cast<double>(p.z); },
+                   [&](double d) { return corner_obscurance(d, radius, rho); });
+  }
+}
+
+// A unit sphere resting on the floor, seen from a floor point at distance x from the contact
+// point: form factor r^3 / (x^2 + r^2)^(3/2) when R reaches past the whole sphere.
+TEST(Reference, MatchesTheSphereOnPlaneClosedForm) {
+  const int rays = 256;
+  auto run = rendered("sphere_on_plane", "{eye: [0, 4, 3], target: [0, 0.5, 0], fov_y_deg: 60}", 128, 96);
+  // The 48 x 96 tessellation is inscribed in the sphere: it subtends up to ~0.3 % less.
+  expect_profile(trace(*run, {rays, 50.0f, Falloff::None}), rays, 0.1, 3e-3,
+                 [](glm::vec3 p) { return std::hypot(static_cast<double>(p.x), static_cast<double>(p.z)); },
+                 [](double x) { return 1 - 1 / std::pow(x * x + 1, 1.5); });
+}
+
+TEST(Reference, SeesAnOpenPlaneExactlyUnoccluded) {
+  auto run = rendered("plane", "{eye: [0, 1.6, 0], target: [0, 0, -4], fov_y_deg: 60}");
+  const auto pixels = trace(*run, {64, 5.0f, Falloff::None});
+  ASSERT_GT(pixels.size(), 2000u);
+  for (const TracedPixel& pixel : pixels) ASSERT_EQ(pixel.visibility, 1.0);
+}
+
+TEST(Reference, MarksSkyAndKeepsGeometryInTheUnitInterval) {
+  auto run = rendered("default", "{eye: [5.5, 1.5, 6.5], target: [0, 1.5, 0], fov_y_deg: 60}");
+  const RunReference reference = reference_for_run(*run, {32, 1.0f, Falloff::None}, {});
+  const float far = run->renderer().camera().far;
+  int sky = 0;
+  for (std::size_t i = 0; i < reference.visibility.pixels.size(); ++i) {
+    const float value = reference.visibility.pixels[i];
+    const bool no_geometry = reference.depth.pixels[i] >= far;
+    sky += no_geometry;
+    if (no_geometry) EXPECT_EQ(value, kNoGeometry);
+    else EXPECT_TRUE(value >= 0 && value <= 1) << value;
+  }
+  EXPECT_GT(sky, 500);
+}
+
+TEST(Reference, GivesTheSameBytesEveryRun) {
+  auto run = rendered("box", "{eye: [2.5, 1.8, 3], target: [0, 0.4, 0], fov_y_deg: 50}");
+  const ReferenceSettings settings{48, 1.0f, Falloff::None};
+  EXPECT_EQ(reference_for_run(*run, settings, {}).visibility.pixels,
+            reference_for_run(*run, settings, {}).visibility.pixels);
+}
+
+TEST(Reference, CachesByWhatDeterminesIt) {
+  const auto cache = temp_dir();
+  auto run = rendered("box", "{eye: [2.5, 1.8, 3], target: [0, 0.4, 0], fov_y_deg: 50}");
+  const ReferenceSettings settings{16, 1.0f, Falloff::None};
+  const RunReference first = reference_for_run(*run, settings, cache);
+  const RunReference second = reference_for_run(*run, settings, cache);
+  EXPECT_FALSE(first.from_cache);
+  EXPECT_TRUE(second.from_cache);
+  EXPECT_EQ(first.cache_file, second.cache_file);
+  EXPECT_EQ(first.visibility.pixels, second.visibility.pixels);
+  for (const ReferenceSettings& other : {ReferenceSettings{17, 1.0f, Falloff::None}, ReferenceSettings{16, 1.1f, Falloff::None},
+                                         ReferenceSettings{16, 1.0f, Falloff::Linear}})
+    EXPECT_FALSE(reference_for_run(*run, other, cache).from_cache);
+  auto moved = rendered("box", "{eye: [2.5, 1.9, 3], target: [0, 0.4, 0], fov_y_deg: 50}");
+  EXPECT_FALSE(reference_for_run(*moved, settings, cache).from_cache);
+}
+
+TEST(Reference, RadiusDefaultsToTheAoPassAndItsBase) {
+  auto direct = make_run(
+      "output: {width: 32, height: 32}\ncamera: {eye: [0, 2, 4], target: [0, 0, 0], fov_y_deg: 60}\npasses:\n  - {name: gbuffer, plugin: gbuffer}\n"
+      "  - {name: ao, plugin: sao, params: {radius: 2.5}, inputs: {depth: gbuffer.depth}}\n");
+  EXPECT_EQ(ao_radius(direct->config()), 2.5f);
+  auto wrapped = make_run(
+      "output: {width: 32, height: 32}\ncamera: {eye: [0, 2, 4], target: [0, 0, 0], fov_y_deg: 60}\npasses:\n  - {name: gbuffer, plugin: gbuffer}\n"
+      "  - {name: ao, plugin: mssao, base: {plugin: sao, params: {radius: 0.75}}, inputs: {depth: gbuffer.depth}}\n");
+  EXPECT_EQ(ao_radius(wrapped->config()), 0.75f);
+}
+
+}  // namespace
+}  // namespace aolab::test
