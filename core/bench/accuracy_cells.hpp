@@ -1,0 +1,24 @@
+// The cells of a result row that say how close the run came to ray-traced AO: the reference at the
+// AO pass's radius (cached, so once per scene, view, size and radius), compared with every AO image
+// the pipeline computed: the technique's raw output and the blurred one.
+#pragma once
+
+#include "bench/combination.hpp"
+#include "bench/result_row.hpp"
+#include "bench/sweep.hpp"
+#include "pipeline/pipeline_run.hpp"
+#include "reference/reference_ao.hpp"
+
+#include <filesystem>
+
+namespace aolab {
+
+// ref.rays, ref.falloff, radius, final_ao (the last AO image's pass), and per AO image of pass P
+// err.P.{pixels,rmse,mae,bias,p99_abs,ssim,fit_gain,fit_offset,fitted_rmse}, the same per region
+// as err.P.<region>.<stat>. A combination that saves images writes them under folder/images/ and
+// names them in `images` and `ref.image`. A pipeline with no radius gets no error cells.
+void add_accuracy_cells(ResultRow& row, const PipelineRun& run, const Combination& combination,
+                        const ReferenceSpec& spec, const std::filesystem::path& folder,
+                        const ReferenceProgress& progress);
+
+}  // namespace aolab

@@ -1,0 +1,92 @@
+#include "bench/bench_run.hpp"
+
+#include "bench/accuracy_cells.hpp"
+#include "bench/machine_info.hpp"
+#include "bench/results_store.hpp"
+#include "bench/row_cells.hpp"
+#include "bench/sweep_check.hpp"
+#include "bench/sweep_file.hpp"
+#include "gl/context.hpp"
+#include "pipeline/config_values.hpp"
+#include "pipeline/pipeline_run.hpp"
+#include "reference/run_reference.hpp"
+#include "scene/builtin_scenes.hpp"
+
+#include <algorithm>
+
+namespace aolab {
+namespace {
+
+constexpr int kQuickDivisor = 8;
+constexpr int kQuickMinSide = 8;
+constexpr int kQuickRays = 16;
+
+// --quick: the same sweep at an eighth of each side, one frame and few rays, to try a sweep out.
+void make_quick(Sweep& sweep) {
+  sweep.name += "-quick";
+  sweep.frames = 1;
+  sweep.warmup = 0;
+  sweep.reference.rays = std::min(sweep.reference.rays, kQuickRays);
+  for (SweepSeries& series : sweep.series)
+    for (SweepSize& size : series.sizes) {
+      size.width = std::max(size.width / kQuickDivisor, kQuickMinSide);
+      size.height = std::max(size.height / kQuickDivisor, kQuickMinSide);
+    }
+}
+
+ResultRow measure(const BenchPlan& plan, const Combination& combination, const PluginRegistry& plugins,
+                  const std::filesystem::path& folder, const std::string& renderer, const MachineInfo& machine,
+                  const BenchProgress& progress) {
+  PipelineRun run(plugins, plan.configs[static_cast<std::size_t>(combination.index)]);
+  run.render(plan.sweep.frames, plan.sweep.warmup);
+  ResultRow row;
+  add_identity_cells(row, plan.identity, combination, run.config(), plan.sweep.frames, plan.sweep.warmup);
+  add_timing_cells(row, run.renderer().timings());
+  const std::optional<float> radius = ao_radius(run.config());
+  const std::string what = image_set_name(combination) + (radius ? " r " + format_number(*radius) + " m" : "");
+  add_accuracy_cells(row, run, combination, plan.sweep.reference, folder, [&](int done, int total) {
+    if (progress.reference) progress.reference(what, done, total);
+  });
+  add_machine_cells(row, machine, renderer);
+  return row;
+}
+
+}  // namespace
+
+BenchPlan plan_bench(const std::filesystem::path& sweep_file, const Shard& shard, bool quick,
+                     const PluginRegistry& plugins) {
+  BenchPlan plan{load_sweep(sweep_file), {}, {}, shard, {}};
+  if (quick) make_quick(plan.sweep);
+  plan.combinations = expand_sweep(plan.sweep);
+  plan.configs = check_combinations(plan.combinations, plugins, builtin_scene_names());
+  plan.identity = {plan.sweep.name, sweep_hash(plan.sweep, plan.combinations), sweep_file.string(),
+                   static_cast<int>(plan.combinations.size()), shard.whole() ? "all" : shard.str()};
+  return plan;
+}
+
+BenchOutcome run_bench(const BenchPlan& plan, const PluginRegistry& plugins, const std::filesystem::path& folder,
+                       const BenchProgress& progress) {
+  claim_folder(folder, plan.identity);
+  ResultsStore store(folder);
+  BenchOutcome outcome;
+  std::vector<const Combination*> todo;
+  for (const Combination& combination : plan.combinations) {
+    if (!plan.shard.contains(combination.index)) continue;
+    ++outcome.in_shard;
+    if (store.has(combination.key)) ++outcome.already_done;
+    else todo.push_back(&combination);
+  }
+  if (todo.empty()) return outcome;
+  // Passes render into their own targets; the context's default framebuffer is never read.
+  const std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
+  const MachineInfo machine = machine_info();
+  if (progress.rows) progress.rows(0, static_cast<int>(todo.size()));
+  for (const Combination* combination : todo) {
+    store.append(measure(plan, *combination, plugins, folder, context->renderer(), machine, progress));
+    ++outcome.rendered;
+    if (progress.rows) progress.rows(outcome.rendered, static_cast<int>(todo.size()));
+  }
+  return outcome;
+}
+
+}  // namespace aolab

@@ -1,0 +1,48 @@
+#include "bench/report_script.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace aolab {
+namespace {
+
+std::filesystem::path report_script() {
+  for (const std::filesystem::path& candidate :
+       {std::filesystem::path(AOLAB_SOURCE_DIR "/scripts/report.py"),
+        std::filesystem::path(AOLAB_INSTALL_DATA_DIR "/scripts/report.py")})
+    if (std::filesystem::is_regular_file(candidate)) return candidate;
+  throw std::runtime_error("scripts/report.py not found in " AOLAB_SOURCE_DIR " or " AOLAB_INSTALL_DATA_DIR);
+}
+
+std::string python() {
+  if (const char* chosen = std::getenv("AOLAB_PYTHON"); chosen && *chosen) return chosen;
+  return access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+}
+
+}  // namespace
+
+int run_report_script(const std::filesystem::path& folder) {
+  const std::string interpreter = python();
+  const std::string script = report_script().string();
+  const std::string target = folder.string();
+  const pid_t child = fork();
+  if (child < 0) throw std::runtime_error(std::string("cannot start the report script: ") + std::strerror(errno));
+  if (child == 0) {
+    execlp(interpreter.c_str(), interpreter.c_str(), script.c_str(), target.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error(std::string("waiting for the report script: ") + std::strerror(errno));
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+    throw std::runtime_error("cannot run " + interpreter + " for " + script + " (set AOLAB_PYTHON)");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+}  // namespace aolab

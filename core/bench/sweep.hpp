@@ -1,0 +1,81 @@
+// A benchmark sweep as its YAML file describes it: techniques (a pipeline config each), and series
+// of measurements, each the product of scenes x views, sizes and a parameter grid.
+#pragma once
+
+#include "pipeline/source_location.hpp"
+#include "reference/reference_ao.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace aolab {
+
+// One `--set`-style change to a technique's config, with the place in the sweep file it comes
+// from, so that load_pipeline's complaints about it can point there.
+struct SweepOverride {
+  std::string key;    // "ao.radius", "output.width", "camera"
+  std::string value;  // YAML text, canonical: "1" for 1.0, "[1,0.5]"
+  SourceLocation location;
+
+  std::string text() const { return key + "=" + value; }
+};
+
+struct SweepTechnique {
+  std::string name;
+  std::filesystem::path config;        // resolved against the sweep file's folder
+  std::vector<SweepOverride> set;      // always applied to this technique
+  SourceLocation location;
+};
+
+struct SweepSize {
+  int width = 0;
+  int height = 0;
+  SourceLocation location;
+};
+
+struct SweepScene {
+  std::string scene;
+  SourceLocation location;
+  std::vector<std::string> views;              // empty: the config's own camera
+  std::vector<SourceLocation> view_locations;  // one per view
+};
+
+// One grid axis: a key and the values it takes.
+struct SweepAxis {
+  std::string key;
+  std::vector<SweepOverride> values;
+};
+
+struct SweepSeries {
+  std::string name;
+  std::vector<std::string> techniques;  // names from Sweep::techniques
+  std::vector<SourceLocation> technique_locations;
+  std::vector<SweepScene> scenes;
+  std::vector<SweepSize> sizes;
+  std::vector<SweepOverride> set;  // applied to every combination of the series
+  std::vector<SweepAxis> grid;     // every combination of values, the first axis slowest
+};
+
+struct ReferenceSpec {
+  int rays = 256;
+  Falloff falloff = Falloff::None;
+};
+
+struct Sweep {
+  std::filesystem::path file;
+  std::string name;
+  int frames = 10;
+  int warmup = 3;
+  ReferenceSpec reference;
+  std::vector<SweepTechnique> techniques;
+  std::vector<SweepSeries> series;
+
+  const SweepTechnique* technique(const std::string& name) const {
+    for (const SweepTechnique& t : techniques)
+      if (t.name == name) return &t;
+    return nullptr;
+  }
+};
+
+}  // namespace aolab
