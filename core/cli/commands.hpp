@@ -11,5 +11,7 @@ int plugins_command(std::span<const std::string> args);
 int scenes_command(std::span<const std::string> args);
 int compare_command(std::span<const std::string> args);
 int reference_command(std::span<const std::string> args);
+int bench_command(std::span<const std::string> args);  // also `bench merge`
+int report_command(std::span<const std::string> args);
 
 }  // namespace aolab

@@ -25,6 +25,18 @@ commands:
       Writes DIR/reference.pfm (visibility, sky = -1) and .png, DIR/depth.pfm and DIR/camera.json.
       Falloffs other than none give obscurance instead of occlusion. Results are cached in
       $AOLAB_CACHE_DIR (default ~/.cache/aolab); --no-cache traces anew.
+  bench SWEEP.yaml [--out DIR] [--quick] [--shard I/N] [--no-report]
+      Renders every combination of the sweep (techniques x scenes and views x sizes x parameter
+      grid), times every pass (median, p10, p90) and compares the AO with the ray-traced
+      reference; appends each row to DIR/results.csv and DIR/results.jsonl (default DIR:
+      bench/<sweep name>) as it finishes, so a rerun skips finished rows. --shard I/N runs every
+      Nth combination from the Ith; --quick runs the sweep at 1/8 size, 1 frame, 16 rays. Then
+      writes the charts and DIR/report.html (see report).
+  bench merge DIR... --out DIR [--no-report]
+      Joins shard folders of one sweep into one, checking they come from the same sweep and do
+      not overlap.
+  report DIR
+      Writes DIR/charts/*.png and DIR/report.html from DIR/results.csv (python3-matplotlib).
   scenes [--json] | scenes --export SCENE FILE.glb
       Lists the built-in scenes with their triangle counts, bounds, views and camera paths;
       --export writes any scene (a built-in name or a scene, glTF or OBJ file) as binary glTF.
@@ -55,7 +67,9 @@ int main(int argc, char** argv) {
     if (command == "scenes") return aolab::scenes_command(rest);
     if (command == "reference") return aolab::reference_command(rest);
     if (command == "compare") return aolab::compare_command(rest);
-    throw aolab::UsageError("unknown command '" + command + "' (commands: run, reference, compare, plugins, scenes)");
+    if (command == "bench") return aolab::bench_command(rest);
+    if (command == "report") return aolab::report_command(rest);
+    throw aolab::UsageError("unknown command '" + command + "' (commands: run, reference, compare, bench, report, plugins, scenes)");
   } catch (const aolab::ConfigError& error) {
     std::cerr << error.what() << "\n";
     return 2;

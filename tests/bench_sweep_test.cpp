@@ -1,0 +1,147 @@
+// Sweep files: what a sweep expands to, and the one located line each kind of mistake gets before
+// anything renders.
+#include "bench/bench_run.hpp"
+#include "bench/sweep_file.hpp"
+#include "pipeline/config_error.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace aolab::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kTechniques = "techniques: {alchemy: " AOLAB_SOURCE_DIR "/configs/alchemy.yaml, sao: " AOLAB_SOURCE_DIR
+                                "/configs/sao.yaml}\n";
+
+fs::path sweep_file(const std::string& text) { return write_file(temp_dir() / "sweep.yaml", text); }
+
+BenchPlan plan(const std::string& text) { return plan_bench(sweep_file(text), {}, false, plugins()); }
+
+// The message plan_bench throws for the sweep, with the file's path cut to its name.
+std::string error_of(const std::string& text) {
+  const fs::path file = sweep_file(text);
+  try {
+    plan_bench(file, {}, false, plugins());
+  } catch (const ConfigError& error) {
+    std::string message = error.what();
+    if (message.starts_with(file.string())) message.replace(0, file.string().size(), "sweep.yaml");
+    return message;
+  }
+  return "no error";
+}
+
+std::vector<std::string> keys(const BenchPlan& plan) {
+  std::vector<std::string> result;
+  for (const Combination& c : plan.combinations) result.push_back(c.key);
+  return result;
+}
+
+TEST(BenchSweep, ExpandsTechniquesThenViewsThenSizesThenTheGrid) {
+  const BenchPlan p = plan(kTechniques +
+                           "series:\n"
+                           "  - name: grid\n"
+                           "    scenes: {forge: [front, anvil]}\n"
+                           "    sizes: [64x36, 32x18]\n"
+                           "    grid: {ao.samples: [4, 8], ao.radius: {from: 0.5, to: 1.0, step: 0.5}}\n");
+  ASSERT_EQ(p.combinations.size(), 2u * 2 * 2 * 2 * 2);
+  EXPECT_EQ(p.configs.size(), p.combinations.size());
+  const std::vector<std::string> k = keys(p);
+  EXPECT_EQ(k[0], "alchemy|forge|front|64x36|ao.radius=0.5,ao.samples=4");
+  EXPECT_EQ(k[1], "alchemy|forge|front|64x36|ao.radius=1,ao.samples=4");
+  EXPECT_EQ(k[2], "alchemy|forge|front|64x36|ao.radius=0.5,ao.samples=8");
+  EXPECT_EQ(k[4], "alchemy|forge|front|32x18|ao.radius=0.5,ao.samples=4");
+  EXPECT_EQ(k[8], "alchemy|forge|anvil|64x36|ao.radius=0.5,ao.samples=4");
+  EXPECT_EQ(k[16], "sao|forge|front|64x36|ao.radius=0.5,ao.samples=4");
+  for (int i = 0; i < 32; ++i) EXPECT_EQ(p.combinations[i].index, i);
+  // Images for the first combination of each technique, view and size.
+  EXPECT_EQ(std::count_if(p.combinations.begin(), p.combinations.end(), [](const Combination& c) { return c.saves_images; }), 8);
+  EXPECT_TRUE(p.combinations[4].saves_images);
+  EXPECT_FALSE(p.combinations[5].saves_images);
+  // The overrides reached the validated pipelines.
+  EXPECT_EQ(p.configs[3].width, 64);
+  EXPECT_EQ(p.configs[3].scene, "forge");
+  EXPECT_EQ(p.configs[3].passes[1].params.integer("samples"), 8);
+  EXPECT_FLOAT_EQ(p.configs[3].passes[1].params.real("radius"), 1.0f);
+  EXPECT_EQ(p.identity.combinations, 32);
+  EXPECT_EQ(p.identity.shard, "all");
+}
+
+TEST(BenchSweep, ACombinationTwoSeriesAskForIsRenderedOnce) {
+  const BenchPlan p = plan(kTechniques +
+                           "series:\n"
+                           "  - {name: a, techniques: [sao], scenes: {forge: [front]}, sizes: [64x36], grid: {ao.samples: [8, 16]}}\n"
+                           "  - {name: b, techniques: [sao], scenes: {forge: [front]}, sizes: [64x36], grid: {ao.samples: [8.0]}}\n");
+  ASSERT_EQ(keys(p), (std::vector<std::string>{"sao|forge|front|64x36|ao.samples=8", "sao|forge|front|64x36|ao.samples=16"}));
+  EXPECT_EQ(p.combinations[0].series, (std::vector<std::string>{"a", "b"}));
+}
+
+TEST(BenchSweep, TheHashFollowsValuesNotComments) {
+  const std::string text = kTechniques + "series: [{name: a, scenes: {forge: [front]}, sizes: [64x36]}]\n";
+  const std::string hash = plan(text).identity.hash;
+  EXPECT_EQ(hash.size(), 16u);
+  EXPECT_EQ(plan("# a comment\n" + text).identity.hash, hash);
+  EXPECT_NE(plan("frames: 4\n" + text).identity.hash, hash);
+  EXPECT_NE(plan(kTechniques + "series: [{name: a, scenes: {forge: [anvil]}, sizes: [64x36]}]\n").identity.hash, hash);
+}
+
+TEST(BenchSweep, QuickShrinksSizesFramesAndRays) {
+  const fs::path file = sweep_file(kTechniques + "reference: {rays: 256}\nseries: [{name: a, scenes: {forge: [front]}, sizes: [1920x1080]}]\n");
+  const BenchPlan p = plan_bench(file, {}, true, plugins());
+  EXPECT_EQ(p.sweep.name, "sweep-quick");
+  EXPECT_EQ(p.sweep.frames, 1);
+  EXPECT_EQ(p.sweep.reference.rays, 16);
+  EXPECT_EQ(p.configs[0].width, 240);
+  EXPECT_EQ(p.configs[0].height, 135);
+}
+
+TEST(BenchSweep, EachMistakeIsOneLocatedLine) {
+  const std::string series = "series: [{name: a, scenes: {forge: [front]}, sizes: [64x36]}]\n";
+  EXPECT_EQ(error_of("frame: 3\n" + kTechniques + series),
+            "sweep.yaml:1:1: error: unknown key 'frame' (did you mean 'frames'?)");
+  EXPECT_EQ(error_of(kTechniques + "series: [{name: a, scenes: {forge: [front]}, sizes: [64by36]}]\n"),
+            "sweep.yaml:2:54: error: series[0].sizes[0] must be WIDTHxHEIGHT with each from 1 to 16384 (e.g. "
+            "1920x1080), got '64by36'");
+  const std::string missing = error_of("techniques: {alchemy: no/such.yaml}\n" + series);
+  EXPECT_EQ(missing.substr(0, 60), "sweep.yaml:1:23: error: techniques.alchemy: no config file /") << missing;
+  EXPECT_TRUE(missing.ends_with("/no/such.yaml")) << missing;
+  EXPECT_EQ(error_of(kTechniques + "series: [{name: a, techniques: [alchemi], scenes: {forge: [front]}, sizes: [64x36]}]\n"),
+            "sweep.yaml:2:33: error: unknown technique 'alchemi' (did you mean 'alchemy'?); the sweep's techniques are "
+            "alchemy, sao");
+  EXPECT_EQ(error_of(kTechniques + "reference: {rays: 0}\n" + series).substr(0, 30), "sweep.yaml:2:19: error: refere");
+  EXPECT_EQ(error_of(kTechniques + series + "series: []\n"), "sweep.yaml:3:1: error: duplicate key 'series'");
+  EXPECT_EQ(error_of(kTechniques + "series: [{name: a, scenes: {forge: [front]}, sizes: [64x36]}, "
+                                   "{name: a, scenes: {forge: [front]}, sizes: [64x36]}]\n"),
+            "sweep.yaml:2:70: error: duplicate series name 'a'");
+}
+
+// Whether a technique takes a value is load_pipeline's to say; the sweep file's line is where.
+TEST(BenchSweep, ValuesAreValidatedThroughTheTechniquesConfig) {
+  const std::string head = kTechniques + "series:\n  - name: a\n    scenes: {forge: [front]}\n    sizes: [64x36]\n";
+  const std::string wrong_name = error_of(head + "    grid: {ao.smaples: [4]}\n");
+  EXPECT_EQ(wrong_name.substr(0, 51), "sweep.yaml:6:25: error: technique 'alchemy': unknow") << wrong_name;
+  EXPECT_NE(wrong_name.find("did you mean 'samples'?"), std::string::npos) << wrong_name;
+  const std::string out_of_range = error_of(head + "    grid: {ao.samples: [4, 500]}\n");
+  EXPECT_EQ(out_of_range.substr(0, 44), "sweep.yaml:6:28: error: technique 'alchemy':") << out_of_range;
+  EXPECT_NE(out_of_range.find("500"), std::string::npos) << out_of_range;
+  const std::string wrong_view = error_of(kTechniques + "series: [{name: a, scenes: {forge: [frnt]}, sizes: [64x36]}]\n");
+  EXPECT_EQ(wrong_view.substr(0, 73), "sweep.yaml:2:37: error: technique 'alchemy': unknown view 'frnt' of scene") << wrong_view;
+  const std::string wrong_scene = error_of(kTechniques + "series: [{name: a, scenes: {frge: [front]}, sizes: [64x36]}]\n");
+  EXPECT_EQ(wrong_scene.substr(0, 58), "sweep.yaml:2:29: error: technique 'alchemy': unknown scene") << wrong_scene;
+}
+
+TEST(BenchSweep, TheCommandExitsWithCode2AndOneLine) {
+  const fs::path file = sweep_file("frame: 3\n" + kTechniques);
+  const fs::path out = temp_dir() / "out";
+  const CommandResult result = run_cli("bench " + file.string() + " --out " + out.string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.output, file.string() + ":1:1: error: unknown key 'frame' (did you mean 'frames'?)\n");
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run_cli("bench " + file.string() + " --shard 3/2").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace aolab::test
