@@ -1,0 +1,347 @@
+#!/usr/bin/env python3
+"""Charts and an HTML report from the results folder of `aolab bench`.
+
+Usage: report.py DIR
+Reads DIR/results.csv (and DIR/sweep.json), writes DIR/charts/*.png and DIR/report.html, which
+opens from disk with no server. Needs python3-matplotlib (Debian's; `aolab` runs /usr/bin/python3).
+"""
+import collections
+import csv
+import html
+import json
+import math
+import pathlib
+import re
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+
+SHORT_NAMES = {"samples": "s", "radius": "r", "levels": "L"}
+LEVEL_COLUMN = re.compile(r"^(?P<pass>[^.]+)\.level_(?P<level>\d+)\.wall_ms\.median$")
+
+
+def number(row, column):
+    try:
+        value = float(row.get(column, ""))
+    except ValueError:
+        return None
+    return value if math.isfinite(value) else None
+
+
+def ao_ms(row):
+    return number(row, row["ao_pass"] + ".wall_ms.median")
+
+
+def error(row, stat, image="final"):
+    image_pass = row.get("final_ao", "") if image == "final" else row["ao_pass"]
+    return number(row, f"err.{image_pass}.{stat}")
+
+
+def size(row):
+    return f"{row['width']}x{row['height']}"
+
+
+def setting(row):
+    view = f"/{row['view']}" if row["view"] else ""
+    return f"{row['scene']}{view} {size(row)}"
+
+
+def label(row):
+    parts = []
+    for change in filter(None, row["params"].split(",")):
+        key, value = change.split("=", 1)
+        name = key.split(".")[-1]
+        parts.append(f"{SHORT_NAMES.get(name, name + '=')}{value}")
+    return " ".join([row["technique"]] + parts)
+
+
+def slug(text):
+    return re.sub(r"[^A-Za-z0-9]+", "-", text).strip("-")
+
+
+def technique_colours(rows):
+    techniques = list(dict.fromkeys(row["technique"] for row in rows))
+    cycle = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    return {t: cycle[i % len(cycle)] for i, t in enumerate(techniques)}
+
+
+def pareto_front(points, better_high):
+    """Points (ms, accuracy, row) that no other point beats in both time and accuracy."""
+    front, best = [], None
+    for ms, value, row in sorted(points, key=lambda p: (p[0], -p[1] if better_high else p[1])):
+        if best is None or (value > best if better_high else value < best):
+            front.append((ms, value, row))
+            best = value
+    return front
+
+
+def speed_accuracy_chart(rows, colours, out):
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5.5))
+    fronts = {}
+    for ax, stat, better_high, name in ((axes[0], "rmse", False, "RMSE"), (axes[1], "ssim", True, "SSIM")):
+        points = [(ao_ms(r), error(r, stat), r) for r in rows if ao_ms(r) is not None and error(r, stat) is not None]
+        for technique, colour in colours.items():
+            mine = [p for p in points if p[2]["technique"] == technique]
+            if mine:
+                ax.scatter([p[0] for p in mine], [p[1] for p in mine], color=colour, label=technique, s=28, zorder=3)
+        front = pareto_front(points, better_high)
+        fronts[name] = front
+        if front:
+            ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="black", lw=1, zorder=2,
+                    label="Pareto front")
+            for ms, value, row in front:
+                ax.annotate(label(row), (ms, value), textcoords="offset points", xytext=(4, 4), fontsize=7)
+        ax.set_xlabel("AO pass, median wall ms")
+        ax.set_ylabel(f"{name} of the final AO against the reference ({'higher' if better_high else 'lower'} is better)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"Speed against accuracy: {setting(rows[0])}")
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+    return fronts
+
+
+def parameter_chart(rows, colours, x_param, line_param, out):
+    """AO ms against one parameter, a line per value of another, a panel per technique."""
+    by_technique = collections.defaultdict(list)
+    for row in rows:
+        if number(row, x_param) is not None and ao_ms(row) is not None:
+            by_technique[row["technique"]].append(row)
+    panels = {t: rs for t, rs in by_technique.items() if len({number(r, x_param) for r in rs}) > 1}
+    if not panels:
+        return False
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.5 * len(panels), 4), squeeze=False)
+    for ax, (technique, mine) in zip(axes[0], panels.items()):
+        lines = collections.defaultdict(list)
+        for row in mine:
+            lines[number(row, line_param)].append((number(row, x_param), ao_ms(row)))
+        for value, points in sorted(lines.items(), key=lambda item: (item[0] is None, item[0] or 0)):
+            points.sort()
+            ax.plot([p[0] for p in points], [p[1] for p in points], marker="o",
+                    label=f"{line_param} {value:g}" if value is not None else None)
+        ax.set_title(technique, color=colours[technique])
+        ax.set_xlabel(x_param)
+        ax.set_ylabel("AO pass, median wall ms")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"Time against {x_param}: {setting(rows[0])}")
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+    return True
+
+
+def resolution_chart(rows, colours, out):
+    series = collections.defaultdict(list)
+    for row in rows:
+        if ao_ms(row) is not None:
+            series[(row["technique"], row["scene"], row["view"], row["params"])].append(row)
+    series = {k: v for k, v in series.items() if len({size(r) for r in v}) > 1}
+    if not series:
+        return False
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for (technique, scene, view, _), mine in series.items():
+        mine.sort(key=lambda r: int(r["width"]) * int(r["height"]))
+        pixels = [int(r["width"]) * int(r["height"]) / 1e6 for r in mine]
+        ax.plot(pixels, [ao_ms(r) for r in mine], marker="o", color=colours[technique],
+                label=f"{label(mine[0])} ({scene}/{view})")
+        for x, r in zip(pixels, mine):
+            ax.annotate(size(r), (x, ao_ms(r)), textcoords="offset points", xytext=(3, -10), fontsize=6)
+    ax.set_xlabel("megapixels")
+    ax.set_ylabel("AO pass, median wall ms")
+    ax.set_title("Time against resolution")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+    return True
+
+
+def level_times(row):
+    levels = {}
+    for column in row:
+        match = LEVEL_COLUMN.match(column)
+        if match and match["pass"] == row["ao_pass"] and number(row, column) is not None:
+            levels[int(match["level"])] = number(row, column)
+    return [levels[k] for k in sorted(levels)]
+
+
+def level_chart(rows, out):
+    measured = [r for r in rows if level_times(r)]
+    if not measured:
+        return False
+    measured.sort(key=lambda r: (r["params"] != "", int(r["width"]) * int(r["height"])))
+    shown = measured[:6]
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    width = 0.8 / len(shown)
+    for i, row in enumerate(shown):
+        times = level_times(row)
+        ax.bar([level + i * width for level in range(len(times))], times, width, label=f"{label(row)}, {setting(row)}")
+    ax.set_xticks([level + 0.4 - width / 2 for level in range(max(len(level_times(r)) for r in shown))])
+    ax.set_xticklabels([f"level {level}" for level in range(max(len(level_times(r)) for r in shown))])
+    ax.set_yscale("log")
+    ax.set_ylabel("median wall ms (log)")
+    ax.set_title("MSSAO time per level (level 0 is full resolution)")
+    ax.grid(alpha=0.3, axis="y")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+    return True
+
+
+def image_grid(folder, rows, out):
+    """Per technique: the reference at its radius, the raw AO, the final AO and its error."""
+    rows = sorted(rows, key=lambda r: r["technique"])
+    fig, axes = plt.subplots(4, len(rows), figsize=(3.2 * len(rows), 8.4), squeeze=False)
+    titles = ("reference", "AO pass", "final AO", "final - reference")
+    for column, row in enumerate(rows):
+        files = (row["ref.image"], f"{row['images']}.{row['ao_pass']}.png", f"{row['images']}.{row['final_ao']}.png",
+                 f"{row['images']}.{row['final_ao']}.error.png")
+        for line, (file, title) in enumerate(zip(files, titles)):
+            ax = axes[line][column]
+            ax.axis("off")
+            if not (folder / file).exists():
+                continue
+            image = plt.imread(folder / file)
+            if line == 3:
+                shown = ax.imshow((image - 0.5) * 2, cmap="coolwarm", vmin=-0.5, vmax=0.5)
+            else:
+                shown = ax.imshow(image, cmap="gray", vmin=0, vmax=1)
+            ax.set_title(f"{label(row)}\n{title}" if line == 0 else title, fontsize=8)
+        if column == len(rows) - 1:
+            fig.colorbar(shown, ax=axes[3][column], fraction=0.046, label="estimate - reference (> 0: too bright)")
+    fig.suptitle(f"{setting(rows[0])}")
+    fig.tight_layout()
+    fig.savefig(out, dpi=80)
+    plt.close(fig)
+
+
+def cell(value, digits=3):
+    if value is None:
+        return '<td data-v="">&ndash;</td>'
+    return f'<td data-v="{value}">{value:.{digits}f}</td>'
+
+
+TABLE_COLUMNS = ("technique", "params", "scene", "view", "size", "AO ms", "p10", "p90", "blur ms", "frame ms",
+                 "RMSE (AO)", "RMSE (final)", "SSIM (AO)", "SSIM (final)", "bias (final)")
+
+
+def rows_table(rows):
+    head = "".join(f"<th>{html.escape(c)}</th>" for c in TABLE_COLUMNS)
+    body = []
+    for row in rows:
+        ao = row["ao_pass"]
+        final = row.get("final_ao", "")
+        texts = (row["technique"], row["params"] or "defaults", row["scene"], row["view"], size(row))
+        cells = "".join(f'<td data-v="{html.escape(t)}">{html.escape(t)}</td>' for t in texts)
+        cells += cell(ao_ms(row), 2) + cell(number(row, ao + ".wall_ms.p10"), 2) + cell(number(row, ao + ".wall_ms.p90"), 2)
+        cells += cell(number(row, final + ".wall_ms.median") if final != ao else None, 2)
+        cells += cell(number(row, "frame.wall_ms.median"), 2)
+        cells += cell(error(row, "rmse", "ao"), 4) + cell(error(row, "rmse"), 4)
+        cells += cell(error(row, "ssim", "ao"), 4) + cell(error(row, "ssim"), 4) + cell(error(row, "bias"), 4)
+        body.append(f"<tr>{cells}</tr>")
+    return f'<table class="sortable"><thead><tr>{head}</tr></thead><tbody>{"".join(body)}</tbody></table>'
+
+
+SORT_SCRIPT = """
+for (const table of document.querySelectorAll('table.sortable')) {
+  table.querySelectorAll('th').forEach((th, column) => th.addEventListener('click', () => {
+    const body = table.tBodies[0], up = th.dataset.up !== '1';
+    const key = row => row.cells[column].dataset.v, asNumber = v => v === '' ? Infinity : Number(v);
+    const rows = [...body.rows].sort((a, b) => {
+      const x = key(a), y = key(b);
+      const order = isNaN(asNumber(x)) || isNaN(asNumber(y)) ? x.localeCompare(y) : asNumber(x) - asNumber(y);
+      return up ? order : -order;
+    });
+    th.dataset.up = up ? '1' : '0';
+    rows.forEach(row => body.appendChild(row));
+  }));
+}
+"""
+
+STYLE = """
+body { font-family: sans-serif; margin: 2em; max-width: 1400px; }
+table { border-collapse: collapse; font-size: 12px; margin: 1em 0; }
+th, td { border: 1px solid #ccc; padding: 2px 6px; text-align: right; }
+th { background: #eee; cursor: pointer; position: sticky; top: 0; }
+td:nth-child(-n+5) { text-align: left; }
+img { max-width: 100%; border: 1px solid #ddd; margin: 0.5em 0; }
+"""
+
+
+def front_list(fronts):
+    items = []
+    for name, front in fronts.items():
+        members = ", ".join(f"{html.escape(label(r))} ({ms:.2f} ms, {value:.4f})" for ms, value, r in front)
+        items.append(f"<li>Pareto front by {name}: {members}</li>")
+    return "<ul>" + "".join(items) + "</ul>"
+
+
+def main():
+    folder = pathlib.Path(sys.argv[1])
+    with open(folder / "results.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    sweep = json.loads((folder / "sweep.json").read_text()) if (folder / "sweep.json").exists() else {}
+    charts = folder / "charts"
+    charts.mkdir(exist_ok=True)
+    colours = technique_colours(rows)
+    by_setting = collections.defaultdict(list)
+    for row in rows:
+        by_setting[setting(row)].append(row)
+    settings = sorted(by_setting, key=lambda s: -len(by_setting[s]))
+
+    sections = []
+    for name in settings:
+        if len(by_setting[name]) < 2:
+            continue
+        chart = f"charts/speed-accuracy-{slug(name)}.png"
+        fronts = speed_accuracy_chart(by_setting[name], colours, folder / chart)
+        sections.append(f"<h3>{html.escape(name)}</h3><img src='{chart}'>{front_list(fronts)}")
+    speed = "<h2>Speed against accuracy</h2>" + "".join(sections)
+
+    busiest = by_setting[settings[0]] if settings else []
+    parameters = []
+    for x_param, line_param in (("samples", "radius"), ("radius", "samples")):
+        chart = f"charts/time-vs-{x_param}.png"
+        if busiest and parameter_chart(busiest, colours, x_param, line_param, folder / chart):
+            parameters.append(f"<img src='{chart}'>")
+    if resolution_chart(rows, colours, folder / "charts/time-vs-resolution.png"):
+        parameters.append("<img src='charts/time-vs-resolution.png'>")
+    if level_chart(rows, folder / "charts/mssao-levels.png"):
+        parameters.append("<img src='charts/mssao-levels.png'>")
+    timing = "<h2>Time against parameters</h2>" + "".join(parameters)
+
+    image_sets = collections.defaultdict(list)
+    for row in rows:
+        if row.get("images"):
+            image_sets[row["images"].rsplit("/", 1)[0]].append(row)
+    grids = []
+    for image_set, members in sorted(image_sets.items()):
+        chart = f"charts/images-{slug(image_set.split('/')[-1])}.png"
+        image_grid(folder, members, folder / chart)
+        grids.append(f"<img src='{chart}'>")
+    images = "<h2>Images</h2>" + "".join(grids)
+
+    first = rows[0] if rows else {}
+    meta = (f"<p>{len(rows)} rows of {sweep.get('combinations', '?')} combinations (shard {sweep.get('shard', '?')}), "
+            f"sweep hash {html.escape(sweep.get('hash', '?'))}.<br>Renderer {html.escape(first.get('renderer', '?'))}; "
+            f"{html.escape(first.get('cpu', '?'))}, {first.get('cores', '?')} cores, host "
+            f"{html.escape(first.get('host', '?'))}; git {html.escape(first.get('git', '?'))}.<br>"
+            "Times are medians of the measured frames (wall clock around glFinish); accuracy compares the "
+            "technique's raw output (AO) and the blurred output (final) with ray-traced AO at the same radius, "
+            "over geometry pixels. Click a column to sort.</p>")
+    title = html.escape(sweep.get("name", folder.name))
+    page = (f"<!doctype html><html><head><meta charset='utf-8'><title>aolab bench: {title}</title>"
+            f"<style>{STYLE}</style></head><body><h1>aolab bench: {title}</h1>{meta}{speed}{timing}{images}"
+            f"<h2>Every row</h2>{rows_table(rows)}<script>{SORT_SCRIPT}</script></body></html>")
+    (folder / "report.html").write_text(page)
+
+
+if __name__ == "__main__":
+    main()
