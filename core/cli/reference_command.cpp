@@ -28,17 +28,6 @@ ReferenceArgs parse_reference_args(std::span<const std::string> args) {
   return parsed;
 }
 
-// Grey visibility; sky, which has none, in light blue.
-Image for_display(const Image& visibility) {
-  Image shown{visibility.width, visibility.height, 3, {}};
-  shown.pixels.reserve(visibility.pixels.size() * 3);
-  for (float value : visibility.pixels) {
-    const bool sky = value == kNoGeometry;
-    shown.pixels.insert(shown.pixels.end(), {sky ? 0.55f : value, sky ? 0.7f : value, sky ? 0.9f : value});
-  }
-  return shown;
-}
-
 }  // namespace
 
 int reference_command(std::span<const std::string> args) {
@@ -53,9 +42,7 @@ int reference_command(std::span<const std::string> args) {
   const RunReference reference = trace_with_progress(run, parsed.reference);
 
   std::filesystem::create_directories(parsed.out);
-  write_pfm(parsed.out / "reference.pfm", reference.visibility);
-  write_png(parsed.out / "reference.png", for_display(reference.visibility));
-  write_pfm(parsed.out / "depth.pfm", reference.depth);
+  write_reference_files(parsed.out, reference);
   write_camera_json(parsed.out / "camera.json", run);
   std::cout << "wrote " << (parsed.out / "reference.pfm").string() << " (sky = " << kNoGeometry << "), "
             << (parsed.out / "reference.png").string() << ", depth.pfm and camera.json\n";

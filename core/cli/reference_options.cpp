@@ -10,6 +10,21 @@
 
 namespace aolab {
 
+namespace {
+
+// Grey visibility; sky, which has none, in light blue.
+Image for_display(const Image& visibility) {
+  Image shown{visibility.width, visibility.height, 3, {}};
+  shown.pixels.reserve(visibility.pixels.size() * 3);
+  for (float value : visibility.pixels) {
+    const bool sky = value == kNoGeometry;
+    shown.pixels.insert(shown.pixels.end(), {sky ? 0.55f : value, sky ? 0.7f : value, sky ? 0.9f : value});
+  }
+  return shown;
+}
+
+}  // namespace
+
 bool ReferenceOptions::parse(const std::string& arg, ArgumentReader& reader) {
   if (arg == "--rays") rays = parse_count(arg, reader.value_of(arg), 1);
   else if (arg == "--radius") radius = parse_positive(arg, reader.value_of(arg));
@@ -54,6 +69,12 @@ RunReference trace_with_progress(const PipelineRun& run, const ReferenceOptions&
   }
   std::cerr << summary << "\n";
   return reference;
+}
+
+void write_reference_files(const std::filesystem::path& folder, const RunReference& reference) {
+  write_pfm(folder / "reference.pfm", reference.visibility);
+  write_png(folder / "reference.png", for_display(reference.visibility));
+  write_pfm(folder / "depth.pfm", reference.depth);
 }
 
 }  // namespace aolab

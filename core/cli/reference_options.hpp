@@ -23,4 +23,7 @@ struct ReferenceOptions {
 // Traces (or finds in the cache) the reference of a rendered run, with a progress bar on stderr.
 RunReference trace_with_progress(const PipelineRun& run, const ReferenceOptions& options);
 
+// DIR/reference.pfm (sky = kNoGeometry), DIR/reference.png (sky in blue) and DIR/depth.pfm.
+void write_reference_files(const std::filesystem::path& folder, const RunReference& reference);
+
 }  // namespace aolab

@@ -2,6 +2,7 @@
 
 #include "gl/readback.hpp"
 #include "pipeline/json_writer.hpp"
+#include "reference/run_accuracy.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -43,7 +44,8 @@ Image for_display(Image image, Format format, float far) {
 
 }  // namespace
 
-void write_timings_json(const std::filesystem::path& file, PipelineRun& run, const RunSummary& summary) {
+void write_timings_json(const std::filesystem::path& file, PipelineRun& run, const RunSummary& summary,
+                        const RunAccuracy* accuracy) {
   std::ofstream out = open_for_writing(file);
   FrameTimings& timings = run.renderer().timings();
   const double frame = median(timings.frame_ms);
@@ -70,7 +72,9 @@ void write_timings_json(const std::filesystem::path& file, PipelineRun& run, con
     for (const auto& [name, samples] : pass.sections_ms) json.field(name, median(samples));
     json.end_object().end_object();
   }
-  json.end_array().end_object();
+  json.end_array();
+  if (accuracy) write_accuracy(json.key("accuracy"), *accuracy);
+  json.end_object();
 }
 
 void write_camera_json(const std::filesystem::path& file, const PipelineRun& run) {

@@ -9,12 +9,16 @@
 
 namespace aolab {
 
+struct RunAccuracy;
+
 struct RunSummary {
   std::string renderer;  // GL_RENDERER / GL_VERSION
   int warmup_frames = 0;
 };
 
-void write_timings_json(const std::filesystem::path& file, PipelineRun& run, const RunSummary& summary);
+// With `accuracy`, timings.json also holds the error of every AO image against the reference.
+void write_timings_json(const std::filesystem::path& file, PipelineRun& run, const RunSummary& summary,
+                        const RunAccuracy* accuracy = nullptr);
 void write_camera_json(const std::filesystem::path& file, const PipelineRun& run);
 void print_timing_table(std::ostream& out, PipelineRun& run, const RunSummary& summary);
 // DIR/<pass>.<slot>.pfm (exact floats) and .png (for eyes) for every computed output.

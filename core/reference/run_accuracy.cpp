@@ -1,0 +1,93 @@
+#include "reference/run_accuracy.hpp"
+
+#include "metrics/metrics_json.hpp"
+
+#include <cstdio>
+
+namespace aolab {
+
+namespace {
+
+const InputBinding* color_input(const PassConfig& pass) {
+  for (const InputBinding& input : pass.inputs)
+    if (input.slot == "color") return &input;
+  return nullptr;
+}
+
+// What the blend pass's multiply mode makes of `color` with the reference as its AO.
+Image darkened_by(Image color, const Image& visibility) {
+  for (int y = 0; y < color.height; ++y)
+    for (int x = 0; x < color.width; ++x) {
+      const float value = visibility.at(x, y);
+      if (value == kNoGeometry) continue;
+      for (int channel = 0; channel < 3; ++channel) color.at(x, y, channel) *= value;
+    }
+  return color;
+}
+
+}  // namespace
+
+RunAccuracy measure_accuracy(const PipelineRun& run, const RunReference& reference, const ReferenceSettings& settings) {
+  RunAccuracy accuracy{settings, reference.from_cache, {}, {}, {}};
+  const Image geometry = geometry_mask(reference.visibility);
+  for (const AoImage& image : ao_images(run))
+    accuracy.images.push_back(
+        {image.pass, image.slot, compare_ao(reference.visibility, image.visibility, geometry, &reference.depth)});
+
+  const PassConfig& final_pass = run.config().passes.back();
+  if (const InputBinding* color = color_input(final_pass)) {
+    const Image final_image = run.read(final_pass.name, final_pass.descriptor->outputs[0].name);
+    const Image without_ao = run.read(color->pass, color->output);
+    accuracy.final_vs_no_ao = different_pixels(final_image, without_ao);
+    accuracy.final_vs_reference = different_pixels(final_image, darkened_by(without_ao, reference.visibility));
+  }
+  return accuracy;
+}
+
+void write_accuracy(JsonWriter& json, const RunAccuracy& accuracy) {
+  json.begin_object()
+      .field("reference_rays", accuracy.settings.rays)
+      .field("reference_radius_m", static_cast<double>(accuracy.settings.radius))
+      .field("reference_falloff", falloff_name(accuracy.settings.falloff))
+      .field("reference_from_cache", accuracy.reference_from_cache);
+  json.key("ao").begin_array();
+  for (const AoAccuracy& image : accuracy.images) {
+    json.begin_object().field("pass", image.pass).field("slot", image.slot).key("error");
+    write_comparison(json, image.comparison);
+    json.end_object();
+  }
+  json.end_array();
+  if (accuracy.final_vs_no_ao) write_different_pixels(json.key("final_vs_no_ao"), *accuracy.final_vs_no_ao);
+  if (accuracy.final_vs_reference)
+    write_different_pixels(json.key("final_vs_reference"), *accuracy.final_vs_reference);
+  json.end_object();
+}
+
+void print_accuracy_table(std::ostream& out, const RunAccuracy& accuracy) {
+  char line[200];
+  std::snprintf(line, sizeof line, "accuracy against the reference (%d rays of %g m, falloff %s%s):\n",
+                accuracy.settings.rays, static_cast<double>(accuracy.settings.radius),
+                std::string(falloff_name(accuracy.settings.falloff)).c_str(),
+                accuracy.reference_from_cache ? ", cached" : "");
+  out << line;
+  std::snprintf(line, sizeof line, "%-16s %8s %8s %8s %8s %8s %11s\n", "image", "rmse", "mae", "bias", "p99", "ssim",
+                "fitted rmse");
+  out << line;
+  for (const AoAccuracy& image : accuracy.images) {
+    const ErrorStats& all = image.comparison.all;
+    std::snprintf(line, sizeof line, "%-16s %8.4f %8.4f %+8.4f %8.4f %8.4f %11.4f\n",
+                  (image.pass + "." + image.slot).c_str(), all.rmse, all.mae, all.bias, all.p99_abs, all.ssim,
+                  all.fitted_rmse);
+    out << line;
+  }
+  if (accuracy.final_vs_no_ao && accuracy.final_vs_reference) {
+    std::snprintf(line, sizeof line,
+                  "pixels different, ignore nothing / ignore less: final vs no AO %.2f %% / %.2f %%, "
+                  "final vs reference-shaded %.2f %% / %.2f %%\n",
+                  accuracy.final_vs_no_ao->ignore_nothing_percent, accuracy.final_vs_no_ao->ignore_less_percent,
+                  accuracy.final_vs_reference->ignore_nothing_percent, accuracy.final_vs_reference->ignore_less_percent);
+    out << line;
+  }
+}
+
+}  // namespace aolab

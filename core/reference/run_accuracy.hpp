@@ -1,0 +1,38 @@
+// A run's accuracy: each AO image it computed against the reference, and the study's percent of
+// pixels different on the final colour image.
+#pragma once
+
+#include "metrics/error_metrics.hpp"
+#include "metrics/image_difference.hpp"
+#include "pipeline/json_writer.hpp"
+#include "reference/run_reference.hpp"
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace aolab {
+
+struct AoAccuracy {
+  std::string pass;
+  std::string slot;
+  AoComparison comparison;
+};
+
+struct RunAccuracy {
+  ReferenceSettings settings;
+  bool reference_from_cache = false;
+  std::vector<AoAccuracy> images;  // every computed AO image, in pass order
+  // When the final pass blends AO into a `color` input: the final image against that colour
+  // without AO (the study's measure of how much AO changes the picture), and against the colour
+  // darkened by the reference instead (how far the technique's picture is from the true one).
+  std::optional<DifferentPixels> final_vs_no_ao;
+  std::optional<DifferentPixels> final_vs_reference;
+};
+
+RunAccuracy measure_accuracy(const PipelineRun& run, const RunReference& reference, const ReferenceSettings& settings);
+void write_accuracy(JsonWriter& json, const RunAccuracy& accuracy);
+void print_accuracy_table(std::ostream& out, const RunAccuracy& accuracy);
+
+}  // namespace aolab

@@ -1,0 +1,112 @@
+// `aolab reference` and `aolab run --reference`, run as a user would.
+#include "image/image.hpp"
+#include "metrics/error_metrics.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdlib>
+
+namespace aolab::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kConfig = std::string(AOLAB_SOURCE_DIR) + "/configs/alchemy.yaml";
+const std::string kSmall = " --size 64x36 --rays 32";
+
+// Each test gets a cache of its own, which the CLI it starts inherits.
+class ReferenceCli : public ::testing::Test {
+ protected:
+  void SetUp() override { setenv("AOLAB_CACHE_DIR", temp_dir().c_str(), 1); }
+  void TearDown() override { unsetenv("AOLAB_CACHE_DIR"); }
+};
+
+TEST_F(ReferenceCli, WritesTheReferenceItsDepthAndCameraThenHitsTheCache) {
+  const fs::path out = temp_dir();
+  const CommandResult first = run_cli("reference " + kConfig + kSmall + " --out " + out.string());
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_NE(first.output.find("reference: 64x36, 32 rays of 1 m per pixel, falloff none"), std::string::npos)
+      << first.output;
+  EXPECT_NE(first.output.find("M rays/s"), std::string::npos);
+  for (const char* file : {"reference.pfm", "reference.png", "depth.pfm", "camera.json"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  const Image reference = read_pfm(out / "reference.pfm");
+  EXPECT_EQ(reference.width, 64);
+  EXPECT_EQ(reference.height, 36);
+  const Stats stats = channel_stats(reference);
+  EXPECT_EQ(stats.min, kNoGeometry);  // the config's camera sees sky
+  EXPECT_LT(stats.max, 1.0001f);
+
+  const fs::path again = temp_dir();
+  const CommandResult second = run_cli("reference " + kConfig + kSmall + " --out " + again.string());
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_NE(second.output.find("reference: cache hit"), std::string::npos) << second.output;
+  EXPECT_EQ(read_pfm(again / "reference.pfm").pixels, reference.pixels);
+}
+
+TEST_F(ReferenceCli, RunWithReferenceReportsTheSameErrorsAsCompare) {
+  const fs::path reference_dir = temp_dir(), run_dir = temp_dir();
+  ASSERT_EQ(run_cli("reference " + kConfig + kSmall + " --out " + reference_dir.string()).exit_code, 0);
+  const CommandResult run =
+      run_cli("run " + kConfig + kSmall + " --reference --frames 1 --warmup 0 --dump --out " + run_dir.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("accuracy against the reference (32 rays of 1 m, falloff none, cached)"), std::string::npos)
+      << run.output;
+
+  const YAML::Node accuracy = YAML::LoadFile((run_dir / "timings.json").string())["accuracy"];
+  ASSERT_TRUE(accuracy.IsMap());
+  EXPECT_EQ(accuracy["reference_rays"].as<int>(), 32);
+  ASSERT_EQ(accuracy["ao"].size(), 2u);  // the AO pass and the blurred AO
+  EXPECT_EQ(accuracy["ao"][0]["pass"].as<std::string>(), "ao");
+  EXPECT_EQ(accuracy["ao"][1]["pass"].as<std::string>(), "blur");
+  EXPECT_GT(accuracy["final_vs_no_ao"]["ignore_nothing_percent"].as<double>(), 1.0);
+
+  const CommandResult compared = run_cli("compare " + (reference_dir / "reference.pfm").string() + " " +
+                                         (run_dir / "ao.ao.pfm").string() + " --json");
+  ASSERT_EQ(compared.exit_code, 0) << compared.output;
+  const YAML::Node alone = YAML::Load(compared.output.substr(compared.output.find('{')))["ao"]["all"];
+  const YAML::Node in_run = accuracy["ao"][0]["error"]["all"];
+  EXPECT_GT(in_run["rmse"].as<double>(), 0.005);
+  EXPECT_DOUBLE_EQ(in_run["rmse"].as<double>(), alone["rmse"].as<double>());
+  EXPECT_DOUBLE_EQ(in_run["ssim"].as<double>(), alone["ssim"].as<double>());
+  EXPECT_EQ(in_run["pixels"].as<int>(), alone["pixels"].as<int>());
+}
+
+TEST_F(ReferenceCli, BadOptionsAreOneLineWithExitCode2) {
+  const CommandResult falloff = run_cli("reference " + kConfig + " --falloff cubic");
+  EXPECT_EQ(falloff.exit_code, 2);
+  EXPECT_NE(falloff.output.find("--falloff: unknown falloff 'cubic' (expected none, linear, quadratic or smooth)"),
+            std::string::npos)
+      << falloff.output;
+  const CommandResult rays = run_cli("reference " + kConfig + " --rays 0");
+  EXPECT_EQ(rays.exit_code, 2);
+  EXPECT_NE(rays.output.find("--rays expects an integer >= 1, got '0'"), std::string::npos) << rays.output;
+  const CommandResult without = run_cli("run " + kConfig + " --rays 64");
+  EXPECT_EQ(without.exit_code, 2);
+  EXPECT_NE(without.output.find("add --reference"), std::string::npos) << without.output;
+}
+
+// The test plugin depth_only computes AO with no radius at all.
+TEST_F(ReferenceCli, APipelineWithoutARadiusNeedsOne) {
+  setenv("AOLAB_PLUGIN_PATH", AOLAB_TEST_PLUGIN_DIR, 1);
+  setenv("AOLAB_SHADER_PATH", AOLAB_SOURCE_DIR "/tests/plugins", 1);  // as every test process has it
+  const fs::path config = write_file(temp_dir() / "depth.yaml",
+                                     "output: {width: 32, height: 32}\n"
+                                     "camera: {eye: [0, 2, 4], target: [0, 0, 0], fov_y_deg: 60}\n"
+                                     "passes:\n  - {name: gbuffer, plugin: gbuffer}\n"
+                                     "  - {name: ao, plugin: depth_only, inputs: {depth: gbuffer.depth}}\n");
+  const CommandResult result = run_cli("reference " + config.string());
+  const CommandResult given = run_cli("reference " + config.string() + " --radius 0.5 --rays 8 --out " + temp_dir().string());
+  unsetenv("AOLAB_PLUGIN_PATH");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find(config.string() + ": no pass has a 'radius' parameter; give the reference's with --radius R"),
+            std::string::npos)
+      << result.output;
+  EXPECT_EQ(given.exit_code, 0) << given.output;
+  EXPECT_NE(given.output.find("8 rays of 0.5 m"), std::string::npos) << given.output;
+}
+
+}  // namespace
+}  // namespace aolab::test
