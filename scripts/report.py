@@ -229,7 +229,8 @@ def cell(value, digits=3):
 
 
 TABLE_COLUMNS = ("technique", "params", "scene", "view", "size", "AO ms", "p10", "p90", "blur ms", "frame ms",
-                 "RMSE (AO)", "RMSE (final)", "SSIM (AO)", "SSIM (final)", "bias (final)")
+                 "RMSE (AO)", "RMSE (final)", "SSIM (AO)", "SSIM (final)", "bias (final)",
+                 "% pixels AO changes", "% pixels off the reference's")
 
 
 def rows_table(rows):
@@ -245,6 +246,8 @@ def rows_table(rows):
         cells += cell(number(row, "frame.wall_ms.median"), 2)
         cells += cell(error(row, "rmse", "ao"), 4) + cell(error(row, "rmse"), 4)
         cells += cell(error(row, "ssim", "ao"), 4) + cell(error(row, "ssim"), 4) + cell(error(row, "bias"), 4)
+        cells += cell(number(row, "diff.final_vs_no_ao.ignore_less_percent"), 2)
+        cells += cell(number(row, "diff.final_vs_reference.ignore_less_percent"), 2)
         body.append(f"<tr>{cells}</tr>")
     return f'<table class="sortable"><thead><tr>{head}</tr></thead><tbody>{"".join(body)}</tbody></table>'
 
@@ -335,7 +338,9 @@ def main():
             f"{html.escape(first.get('host', '?'))}; git {html.escape(first.get('git', '?'))}.<br>"
             "Times are medians of the measured frames (wall clock around glFinish); accuracy compares the "
             "technique's raw output (AO) and the blurred output (final) with ray-traced AO at the same radius, "
-            "over geometry pixels. Click a column to sort.</p>")
+            "over geometry pixels. The percent of pixels different (ignoring less, as the study's Resemble.js) "
+            "compares the final image with the image without AO, and with the image darkened by the reference. "
+            "Click a column to sort.</p>")
     title = html.escape(sweep.get("name", folder.name))
     page = (f"<!doctype html><html><head><meta charset='utf-8'><title>aolab bench: {title}</title>"
             f"<style>{STYLE}</style></head><body><h1>aolab bench: {title}</h1>{meta}{speed}{timing}{images}"

@@ -93,6 +93,7 @@ TEST(BenchSweep, QuickShrinksSizesFramesAndRays) {
   const BenchPlan p = plan_bench(file, {}, true, plugins());
   EXPECT_EQ(p.sweep.name, "sweep-quick");
   EXPECT_EQ(p.sweep.frames, 1);
+  EXPECT_EQ(p.sweep.warmup, 1);
   EXPECT_EQ(p.sweep.reference.rays, 16);
   EXPECT_EQ(p.configs[0].width, 240);
   EXPECT_EQ(p.configs[0].height, 135);

@@ -1,7 +1,7 @@
 #include "bench/accuracy_cells.hpp"
 
 #include "bench/bench_images.hpp"
-#include "reference/run_reference.hpp"
+#include "reference/run_accuracy.hpp"
 
 #include <cmath>
 
@@ -20,6 +20,11 @@ void add_stats(ResultRow& row, const std::string& prefix, const ErrorStats& stat
   row.set(prefix + ".fitted_rmse", stats.fitted_rmse);
 }
 
+void add_different(ResultRow& row, const std::string& prefix, const DifferentPixels& different) {
+  row.set(prefix + ".ignore_nothing_percent", different.ignore_nothing_percent);
+  row.set(prefix + ".ignore_less_percent", different.ignore_less_percent);
+}
+
 }  // namespace
 
 void add_accuracy_cells(ResultRow& row, const PipelineRun& run, const Combination& combination,
@@ -30,19 +35,19 @@ void add_accuracy_cells(ResultRow& row, const PipelineRun& run, const Combinatio
   row.set("ref.falloff", std::string(falloff_name(spec.falloff)));
   row.set("radius", radius ? static_cast<double>(*radius) : NAN);
   if (!radius) return;
-  const RunReference reference =
-      reference_for_run(run, {spec.rays, *radius, spec.falloff}, reference_cache_dir(), progress);
-  const Image geometry = geometry_mask(reference.visibility);
-  const std::vector<AoImage> images = ao_images(run);
-  for (const AoImage& image : images) {
-    const AoComparison comparison = compare_ao(reference.visibility, image.visibility, geometry, &reference.depth);
+  const ReferenceSettings settings{spec.rays, *radius, spec.falloff};
+  const RunReference reference = reference_for_run(run, settings, reference_cache_dir(), progress);
+  const RunAccuracy accuracy = measure_accuracy(run, reference, settings);
+  for (const AoAccuracy& image : accuracy.images) {
     const std::string prefix = "err." + image.pass;
-    add_stats(row, prefix, comparison.all);
-    for (const RegionStats& region : comparison.regions) add_stats(row, prefix + "." + region.region, region.stats);
+    add_stats(row, prefix, image.comparison.all);
+    for (const RegionStats& region : image.comparison.regions) add_stats(row, prefix + "." + region.region, region.stats);
   }
-  row.set("final_ao", images.empty() ? "" : images.back().pass);
+  row.set("final_ao", accuracy.images.empty() ? "" : accuracy.images.back().pass);
+  if (accuracy.final_vs_no_ao) add_different(row, "diff.final_vs_no_ao", *accuracy.final_vs_no_ao);
+  if (accuracy.final_vs_reference) add_different(row, "diff.final_vs_reference", *accuracy.final_vs_reference);
   if (!combination.saves_images) return;
-  const SavedImages saved = save_images(folder, combination, *radius, reference.visibility, images);
+  const SavedImages saved = save_images(folder, combination, *radius, reference.visibility, ao_images(run));
   row.set("images", saved.prefix);
   row.set("ref.image", saved.reference);
 }

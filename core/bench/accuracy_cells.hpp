@@ -16,7 +16,9 @@ namespace aolab {
 // ref.rays, ref.falloff, radius, final_ao (the last AO image's pass), and per AO image of pass P
 // err.P.{pixels,rmse,mae,bias,p99_abs,ssim,fit_gain,fit_offset,fitted_rmse}, the same per region
 // as err.P.<region>.<stat>. A combination that saves images writes them under folder/images/ and
-// names them in `images` and `ref.image`. A pipeline with no radius gets no error cells.
+// names them in `images` and `ref.image`. Where the final pass blends AO into a colour, the study's
+// percent of pixels different: diff.final_vs_no_ao.* and diff.final_vs_reference.*
+// {ignore_nothing_percent, ignore_less_percent}. A pipeline with no radius gets no error cells.
 void add_accuracy_cells(ResultRow& row, const PipelineRun& run, const Combination& combination,
                         const ReferenceSpec& spec, const std::filesystem::path& folder,
                         const ReferenceProgress& progress);

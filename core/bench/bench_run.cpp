@@ -22,10 +22,11 @@ constexpr int kQuickMinSide = 8;
 constexpr int kQuickRays = 16;
 
 // --quick: the same sweep at an eighth of each side, one frame and few rays, to try a sweep out.
+// One warm-up frame stays: the first frame compiles the programs.
 void make_quick(Sweep& sweep) {
   sweep.name += "-quick";
   sweep.frames = 1;
-  sweep.warmup = 0;
+  sweep.warmup = std::min(sweep.warmup, 1);
   sweep.reference.rays = std::min(sweep.reference.rays, kQuickRays);
   for (SweepSeries& series : sweep.series)
     for (SweepSize& size : series.sizes) {

@@ -52,11 +52,11 @@ BenchArgs parse_bench_args(std::span<const std::string> args) {
   return parsed;
 }
 
-// bench/<sweep name>, with the shard, so that shards run side by side on one machine keep apart.
+// out/bench/<sweep name>, with the shard, so that shards run side by side on one machine keep apart.
 std::filesystem::path default_folder(const BenchPlan& plan) {
   std::string name = plan.sweep.name;
   if (!plan.shard.whole()) name += "-shard" + std::to_string(plan.shard.index) + "of" + std::to_string(plan.shard.count);
-  return std::filesystem::path("bench") / name;
+  return std::filesystem::path("out") / "bench" / name;
 }
 
 // The sweep's bar, and a bar per reference being traced; one line on a terminal at a time.

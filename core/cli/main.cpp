@@ -31,8 +31,8 @@ commands:
       Renders every combination of the sweep (techniques x scenes and views x sizes x parameter
       grid), times every pass (median, p10, p90) and compares the AO with the ray-traced
       reference; appends each row to DIR/results.csv and DIR/results.jsonl (default DIR:
-      bench/<sweep name>) as it finishes, so a rerun skips finished rows. --shard I/N runs every
-      Nth combination from the Ith; --quick runs the sweep at 1/8 size, 1 frame, 16 rays. Then
+      out/bench/<sweep name>) as it finishes, so a rerun skips finished rows. --shard I/N runs
+      every Nth combination from the Ith; --quick runs it at 1/8 size, 1 frame, 16 rays. Then
       writes the charts and DIR/report.html (see report).
   bench merge DIR... --out DIR [--no-report]
       Joins shard folders of one sweep into one, checking they come from the same sweep and do
