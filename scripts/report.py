@@ -62,6 +62,13 @@ def slug(text):
     return re.sub(r"[^A-Za-z0-9]+", "-", text).strip("-")
 
 
+def finish(fig, out, title, dpi=90):
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=dpi)
+    plt.close(fig)
+
+
 def technique_colours(rows):
     techniques = list(dict.fromkeys(row["technique"] for row in rows))
     cycle = plt.rcParams["axes.prop_cycle"].by_key()["color"]
@@ -98,10 +105,7 @@ def speed_accuracy_chart(rows, colours, out):
         ax.set_ylabel(f"{name} of the final AO against the reference ({'higher' if better_high else 'lower'} is better)")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle(f"Speed against accuracy: {setting(rows[0])}")
-    fig.tight_layout()
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
+    finish(fig, out, f"Speed against accuracy: {setting(rows[0])}")
     return fronts
 
 
@@ -128,10 +132,7 @@ def parameter_chart(rows, colours, x_param, line_param, out):
         ax.set_ylabel("AO pass, median wall ms")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle(f"Time against {x_param}: {setting(rows[0])}")
-    fig.tight_layout()
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
+    finish(fig, out, f"Time against {x_param}: {setting(rows[0])}")
     return True
 
 
@@ -153,12 +154,9 @@ def resolution_chart(rows, colours, out):
             ax.annotate(size(r), (x, ao_ms(r)), textcoords="offset points", xytext=(3, -10), fontsize=6)
     ax.set_xlabel("megapixels")
     ax.set_ylabel("AO pass, median wall ms")
-    ax.set_title("Time against resolution")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
+    finish(fig, out, "Time against resolution")
     return True
 
 
@@ -182,16 +180,14 @@ def level_chart(rows, out):
     for i, row in enumerate(shown):
         times = level_times(row)
         ax.bar([level + i * width for level in range(len(times))], times, width, label=f"{label(row)}, {setting(row)}")
-    ax.set_xticks([level + 0.4 - width / 2 for level in range(max(len(level_times(r)) for r in shown))])
-    ax.set_xticklabels([f"level {level}" for level in range(max(len(level_times(r)) for r in shown))])
+    levels = range(max(len(level_times(r)) for r in shown))
+    ax.set_xticks([level + 0.4 - width / 2 for level in levels])
+    ax.set_xticklabels([f"level {level}" for level in levels])
     ax.set_yscale("log")
     ax.set_ylabel("median wall ms (log)")
-    ax.set_title("MSSAO time per level (level 0 is full resolution)")
     ax.grid(alpha=0.3, axis="y")
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
+    finish(fig, out, "MSSAO time per level (level 0 is full resolution)")
     return True
 
 
@@ -216,10 +212,7 @@ def image_grid(folder, rows, out):
             ax.set_title(f"{label(row)}\n{title}" if line == 0 else title, fontsize=8)
         if column == len(rows) - 1:
             fig.colorbar(shown, ax=axes[3][column], fraction=0.046, label="estimate - reference (> 0: too bright)")
-    fig.suptitle(f"{setting(rows[0])}")
-    fig.tight_layout()
-    fig.savefig(out, dpi=80)
-    plt.close(fig)
+    finish(fig, out, setting(rows[0]), dpi=80)
 
 
 def cell(value, digits=3):

@@ -18,6 +18,7 @@ void add_stats(ResultRow& row, const std::string& prefix, const ErrorStats& stat
   row.set(prefix + ".fit_gain", stats.fit_gain);
   row.set(prefix + ".fit_offset", stats.fit_offset);
   row.set(prefix + ".fitted_rmse", stats.fitted_rmse);
+  row.set(prefix + ".nonfinite", static_cast<double>(stats.nonfinite));
 }
 
 void add_different(ResultRow& row, const std::string& prefix, const DifferentPixels& different) {

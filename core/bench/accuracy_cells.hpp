@@ -14,7 +14,7 @@
 namespace aolab {
 
 // ref.rays, ref.falloff, radius, final_ao (the last AO image's pass), and per AO image of pass P
-// err.P.{pixels,rmse,mae,bias,p99_abs,ssim,fit_gain,fit_offset,fitted_rmse}, the same per region
+// err.P.{pixels,rmse,mae,bias,p99_abs,ssim,fit_gain,fit_offset,fitted_rmse,nonfinite}, the same per region
 // as err.P.<region>.<stat>. A combination that saves images writes them under folder/images/ and
 // names them in `images` and `ref.image`. Where the final pass blends AO into a colour, the study's
 // percent of pixels different: diff.final_vs_no_ao.* and diff.final_vs_reference.*
