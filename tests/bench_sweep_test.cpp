@@ -79,6 +79,16 @@ TEST(BenchSweep, ACombinationTwoSeriesAskForIsRenderedOnce) {
   EXPECT_EQ(p.combinations[0].series, (std::vector<std::string>{"a", "b"}));
 }
 
+TEST(BenchSweep, SceneFilesAreRelativeToTheSweepFile) {
+  const fs::path sweep = sweep_file(kTechniques + "series: [{name: a, techniques: [sao], scenes: {scenes/yard.yaml: []}, sizes: [64x36]}]\n");
+  fs::create_directories(sweep.parent_path() / "scenes");
+  fs::copy_file(AOLAB_SOURCE_DIR "/assets/scenes/courtyard.yaml", sweep.parent_path() / "scenes/yard.yaml");
+  const BenchPlan p = plan_bench(sweep, {}, false, plugins());
+  EXPECT_EQ(p.configs[0].scene, (sweep.parent_path() / "scenes/yard.yaml").string());
+  EXPECT_EQ(p.combinations[0].view, "");
+  EXPECT_EQ(image_set_name(p.combinations[0]), "yard-camera-64x36");
+}
+
 TEST(BenchSweep, TheHashFollowsValuesNotComments) {
   const std::string text = kTechniques + "series: [{name: a, scenes: {forge: [front]}, sizes: [64x36]}]\n";
   const std::string hash = plan(text).identity.hash;

@@ -5,6 +5,7 @@
 #include "pipeline/config_values.hpp"
 #include "pipeline/did_you_mean.hpp"
 #include "pipeline/yaml_file.hpp"
+#include "scene/scene_loader.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -73,8 +74,10 @@ SweepSize read_size(const ConfigNode& node) {
   return {width, height, node.location()};
 }
 
-SweepScene read_scene(const ConfigNode::Entry& entry) {
-  SweepScene scene{entry.name, entry.name_location, {}, {}};
+// A scene file is relative to the sweep file's folder, as a config's scene is to the config's.
+SweepScene read_scene(const ConfigNode::Entry& entry, const std::filesystem::path& folder) {
+  const bool file = scene_file_kind(entry.name).has_value();
+  SweepScene scene{file ? (folder / entry.name).lexically_normal().string() : entry.name, entry.name_location, {}, {}};
   if (entry.value.yaml().IsNull()) return scene;
   for (const ConfigNode& view : entry.value.elements()) {
     scene.views.push_back(read_name(view));
@@ -139,11 +142,12 @@ void read_series_techniques(const std::optional<ConfigNode>& node, const Sweep& 
 }
 
 SweepSeries read_series(const ConfigNode& node, const Sweep& sweep) {
+  const std::filesystem::path folder = sweep.file.parent_path();
   node.expect_keys({"name", "techniques", "scenes", "sizes", "set", "grid"});
   SweepSeries series;
   series.name = read_name(node.at("name"));
   read_series_techniques(node.find("techniques"), sweep, series);
-  for (const ConfigNode::Entry& entry : node.at("scenes").entries()) series.scenes.push_back(read_scene(entry));
+  for (const ConfigNode::Entry& entry : node.at("scenes").entries()) series.scenes.push_back(read_scene(entry, folder));
   for (const ConfigNode& size : node.at("sizes").elements()) series.sizes.push_back(read_size(size));
   if (std::optional<ConfigNode> set = node.find("set")) series.set = read_set(*set);
   if (std::optional<ConfigNode> grid = node.find("grid"))
