@@ -1,3 +1,4 @@
+#include "cli/argument_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
 #include "image/image.hpp"
@@ -27,14 +28,11 @@ struct CompareArgs {
 CompareArgs parse_compare_args(std::span<const std::string> args) {
   CompareArgs parsed;
   std::vector<fs::path> images;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    auto next = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(arg + " expects a file");
-      return args[++i];
-    };
-    if (arg == "--mask") parsed.mask = next();
-    else if (arg == "--depth") parsed.depth = next();
+  ArgumentReader reader(args);
+  while (!reader.done()) {
+    const std::string& arg = reader.next();
+    if (arg == "--mask") parsed.mask = reader.value_of(arg);
+    else if (arg == "--depth") parsed.depth = reader.value_of(arg);
     else if (arg == "--json") parsed.json = true;
     else if (arg.starts_with("-")) throw UsageError("unknown option '" + arg + "' for 'compare'");
     else images.push_back(arg);

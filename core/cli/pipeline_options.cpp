@@ -4,7 +4,6 @@
 #include "plugin/plugin_loader.hpp"
 #include "scene/builtin_scenes.hpp"
 
-#include <charconv>
 #include <iostream>
 
 namespace aolab {
@@ -20,27 +19,6 @@ void add_size_overrides(const std::string& text, std::vector<std::string>& overr
 }
 
 }  // namespace
-
-const std::string& ArgumentReader::value_of(const std::string& option) {
-  if (done()) throw UsageError(option + " expects a value");
-  return next();
-}
-
-int parse_count(const std::string& option, const std::string& text, int minimum) {
-  int value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || value < minimum)
-    throw UsageError(option + " expects an integer >= " + std::to_string(minimum) + ", got '" + text + "'");
-  return value;
-}
-
-float parse_positive(const std::string& option, const std::string& text) {
-  float value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || !(value > 0))
-    throw UsageError(option + " expects a number > 0, got '" + text + "'");
-  return value;
-}
 
 bool PipelineOptions::parse(const std::string& command, const std::string& arg, ArgumentReader& reader) {
   if (arg == "--size") add_size_overrides(reader.value_of(arg), overrides);

@@ -1,10 +1,10 @@
 // The options every command that renders a pipeline takes: the config file and what changes it.
 #pragma once
 
+#include "cli/argument_reader.hpp"
 #include "pipeline/pipeline_config.hpp"
 #include "plugin/plugin_registry.hpp"
 
-#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -12,22 +12,6 @@
 #include <vector>
 
 namespace aolab {
-
-// Reads the next option's value, or throws UsageError naming the option.
-class ArgumentReader {
- public:
-  ArgumentReader(std::span<const std::string> args) : args_(args) {}
-  bool done() const { return index_ >= args_.size(); }
-  const std::string& next() { return args_[index_++]; }
-  const std::string& value_of(const std::string& option);
-
- private:
-  std::span<const std::string> args_;
-  std::size_t index_ = 0;
-};
-
-int parse_count(const std::string& option, const std::string& text, int minimum);
-float parse_positive(const std::string& option, const std::string& text);
 
 struct PipelineOptions {
   std::optional<std::filesystem::path> config;

@@ -1,0 +1,30 @@
+#include "cli/argument_reader.hpp"
+
+#include "cli/usage_error.hpp"
+
+#include <charconv>
+
+namespace aolab {
+
+const std::string& ArgumentReader::value_of(const std::string& option) {
+  if (done()) throw UsageError(option + " expects a value");
+  return next();
+}
+
+int parse_count(const std::string& option, const std::string& text, int minimum) {
+  int value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || value < minimum)
+    throw UsageError(option + " expects an integer >= " + std::to_string(minimum) + ", got '" + text + "'");
+  return value;
+}
+
+float parse_positive(const std::string& option, const std::string& text) {
+  float value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || !(value > 0))
+    throw UsageError(option + " expects a number > 0, got '" + text + "'");
+  return value;
+}
+
+}  // namespace aolab

@@ -1,0 +1,26 @@
+// Command-line arguments read one at a time, and the option values every command parses alike.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+
+namespace aolab {
+
+// Reads the next option's value, or throws UsageError naming the option.
+class ArgumentReader {
+ public:
+  explicit ArgumentReader(std::span<const std::string> args) : args_(args) {}
+  bool done() const { return index_ >= args_.size(); }
+  const std::string& next() { return args_[index_++]; }
+  const std::string& value_of(const std::string& option);
+
+ private:
+  std::span<const std::string> args_;
+  std::size_t index_ = 0;
+};
+
+int parse_count(const std::string& option, const std::string& text, int minimum);
+float parse_positive(const std::string& option, const std::string& text);
+
+}  // namespace aolab
