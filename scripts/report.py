@@ -211,7 +211,7 @@ def image_grid(folder, rows, out):
                 shown = ax.imshow(image, cmap="gray", vmin=0, vmax=1)
             ax.set_title(f"{label(row)}\n{title}" if line == 0 else title, fontsize=8)
         if column == len(rows) - 1:
-            fig.colorbar(shown, ax=axes[3][column], fraction=0.046, label="estimate - reference (> 0: too bright)")
+            fig.colorbar(shown, ax=axes[3][column], fraction=0.046, label="estimate - reference")
     finish(fig, out, setting(rows[0]), dpi=80)
 
 
