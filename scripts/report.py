@@ -85,7 +85,7 @@ def pareto_front(points, better_high):
     return front
 
 
-def speed_accuracy_chart(rows, colours, out):
+def speed_accuracy_chart(rows, colours, out, title):
     fig, axes = plt.subplots(1, 2, figsize=(13, 5.5))
     fronts = {}
     for ax, stat, better_high, name in ((axes[0], "rmse", False, "RMSE"), (axes[1], "ssim", True, "SSIM")):
@@ -105,7 +105,7 @@ def speed_accuracy_chart(rows, colours, out):
         ax.set_ylabel(f"{name} of the final AO against the reference ({'higher' if better_high else 'lower'} is better)")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    finish(fig, out, f"Speed against accuracy: {setting(rows[0])}")
+    finish(fig, out, f"Speed against accuracy: {title}")
     return fronts
 
 
@@ -291,13 +291,17 @@ def main():
     for row in rows:
         by_setting[setting(row)].append(row)
     settings = sorted(by_setting, key=lambda s: -len(by_setting[s]))
+    # Errors are comparable only against one reference: a front per setting and reference radius.
+    by_reference = collections.defaultdict(list)
+    for row in rows:
+        by_reference[f"{setting(row)}, reference R {row['radius']} m"].append(row)
 
     sections = []
-    for name in settings:
-        if len(by_setting[name]) < 2:
+    for name in sorted(by_reference, key=lambda s: -len(by_reference[s])):
+        if len(by_reference[name]) < 2:
             continue
         chart = f"charts/speed-accuracy-{slug(name)}.png"
-        fronts = speed_accuracy_chart(by_setting[name], colours, folder / chart)
+        fronts = speed_accuracy_chart(by_reference[name], colours, folder / chart, name)
         sections.append(f"<h3>{html.escape(name)}</h3><img src='{chart}'>{front_list(fronts)}")
     speed = "<h2>Speed against accuracy</h2>" + "".join(sections)
 

@@ -26,8 +26,8 @@ TEST(BenchReport, TheQuickSweepWritesEveryRowChartAndTheReport) {
   ASSERT_EQ(result.exit_code, 0) << result.output;
 
   const std::vector<std::string> expected{
-      "alchemy|forge|front|160x90|ao.samples=4", "alchemy|forge|front|160x90|ao.samples=8",
-      "sao|forge|front|160x90|ao.samples=4",     "sao|forge|front|160x90|ao.samples=8",
+      "alchemy|forge|front|160x90|ao.radius=1,ao.samples=4", "alchemy|forge|front|160x90|ao.radius=1,ao.samples=8",
+      "sao|forge|front|160x90|ao.radius=1,ao.samples=4",     "sao|forge|front|160x90|ao.radius=1,ao.samples=8",
       "mssao|forge|front|160x90|ao.levels=3",    "mssao|forge|front|320x180|ao.levels=3"};
   const ResultsStore store(out);
   ASSERT_EQ(store.rows().size(), expected.size());
@@ -45,13 +45,13 @@ TEST(BenchReport, TheQuickSweepWritesEveryRowChartAndTheReport) {
     EXPECT_FALSE(row.text("git").empty());
   }
   EXPECT_EQ(store.rows()[0].text("radius"), "1");
-  EXPECT_EQ(store.rows()[2].text("radius"), "10");
+  EXPECT_EQ(store.rows()[2].text("radius"), "1");  // the series sets one radius for both
   EXPECT_EQ(store.rows()[4].text("radius"), "2");
   EXPECT_GT(number(store.rows()[4], "ao.level_2.wall_ms.median"), 0);
 
   const std::string csv = read_text(out / "results.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
-  for (const char* chart : {"speed-accuracy-forge-front-160x90.png", "time-vs-samples.png", "time-vs-resolution.png",
+  for (const char* chart : {"speed-accuracy-forge-front-160x90-reference-R-1-m.png", "time-vs-samples.png", "time-vs-resolution.png",
                             "mssao-levels.png", "images-forge-front-160x90.png", "images-forge-front-320x180.png"})
     EXPECT_GT(fs::file_size(out / "charts" / chart), 10000u) << chart;
   const std::string html = read_text(out / "report.html");

@@ -13,6 +13,7 @@ series:
     techniques: [alchemy, sao]
     scenes: {forge: [front]}
     sizes: [160x90]
+    set: {ao.radius: 1}  # one reference for both, so their errors compare
     grid: {ao.samples: [4, 8]}
   - name: sizes
     techniques: [mssao]

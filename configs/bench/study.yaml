@@ -1,4 +1,4 @@
-# The study's measurements (../../../shared/thesis-digest.md) on aolab's versions of its scenes, with
+# The study's measurements (its Tables 3-26, beside ours in docs/results.md) on aolab's scenes, with
 # the accuracy against ray-traced AO that the study did not have. MSSAO's per-level times
 # (Table 24) are in every MSSAO row. `aolab bench configs/bench/study.yaml`; see docs/benchmarks.md.
 name: study
@@ -42,3 +42,13 @@ series:
   - name: resolutions  # Table 26: AO at 720p, 1080p and 4K
     scenes: {forge: [front]}
     sizes: [1280x720, 1920x1080, 3840x2160]
+  - name: same-radius  # every technique against one reference: Table 3's radii differ 200x
+    techniques: [alchemy, sao, ue4]
+    scenes: {forge: [front]}
+    sizes: [1920x1080]
+    grid: {ao.radius: [0.5, 1, 2]}
+  - name: same-radius-mssao
+    techniques: [mssao]
+    scenes: {forge: [front]}
+    sizes: [1920x1080]
+    grid: {ao.base.radius: [0.5, 1, 2]}
