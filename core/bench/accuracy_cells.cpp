@@ -3,7 +3,10 @@
 #include "bench/bench_images.hpp"
 #include "reference/run_accuracy.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 namespace aolab {
 namespace {
@@ -21,6 +24,13 @@ void add_stats(ResultRow& row, const std::string& prefix, const ErrorStats& stat
   row.set(prefix + ".nonfinite", static_cast<double>(stats.nonfinite));
 }
 
+// A float parameter as the config wrote it (0.05, not 0.0500000007): its shortest decimal form.
+double as_written(float value) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+  return std::strtod(std::string(text, end).c_str(), nullptr);
+}
+
 void add_different(ResultRow& row, const std::string& prefix, const DifferentPixels& different) {
   row.set(prefix + ".ignore_nothing_percent", different.ignore_nothing_percent);
   row.set(prefix + ".ignore_less_percent", different.ignore_less_percent);
@@ -34,7 +44,7 @@ void add_accuracy_cells(ResultRow& row, const PipelineRun& run, const Combinatio
   const std::optional<float> radius = ao_radius(run.config());
   row.set("ref.rays", spec.rays);
   row.set("ref.falloff", std::string(falloff_name(spec.falloff)));
-  row.set("radius", radius ? static_cast<double>(*radius) : NAN);
+  row.set("radius", radius ? as_written(*radius) : NAN);
   if (!radius) return;
   const ReferenceSettings settings{spec.rays, *radius, spec.falloff};
   const RunReference reference = reference_for_run(run, settings, reference_cache_dir(), progress);
