@@ -1,11 +1,10 @@
 #include "bench/accuracy_cells.hpp"
 
 #include "bench/bench_images.hpp"
+#include "pipeline/config_values.hpp"
 #include "reference/run_accuracy.hpp"
 
-#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <string>
 
 namespace aolab {
@@ -24,13 +23,6 @@ void add_stats(ResultRow& row, const std::string& prefix, const ErrorStats& stat
   row.set(prefix + ".nonfinite", static_cast<double>(stats.nonfinite));
 }
 
-// A float parameter as the config wrote it (0.05, not 0.0500000007): its shortest decimal form.
-double as_written(float value) {
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
-  return std::strtod(std::string(text, end).c_str(), nullptr);
-}
-
 void add_different(ResultRow& row, const std::string& prefix, const DifferentPixels& different) {
   row.set(prefix + ".ignore_nothing_percent", different.ignore_nothing_percent);
   row.set(prefix + ".ignore_less_percent", different.ignore_less_percent);
@@ -44,11 +36,12 @@ void add_accuracy_cells(ResultRow& row, const PipelineRun& run, const Combinatio
   const std::optional<float> radius = ao_radius(run.config());
   row.set("ref.rays", spec.rays);
   row.set("ref.falloff", std::string(falloff_name(spec.falloff)));
-  row.set("radius", radius ? as_written(*radius) : NAN);
+  // The radius as the config wrote it (0.05, not the float's 0.0500000007).
+  row.set("radius", radius ? std::stod(format_number(*radius)) : NAN);
   if (!radius) return;
   const ReferenceSettings settings{spec.rays, *radius, spec.falloff};
   const RunReference reference = reference_for_run(run, settings, reference_cache_dir(), progress);
-  const RunAccuracy accuracy = measure_accuracy(run, reference, settings);
+  const RunAccuracy accuracy = measure_accuracy(run, reference);
   for (const AoAccuracy& image : accuracy.images) {
     const std::string prefix = "err." + image.pass;
     add_stats(row, prefix, image.comparison.all);

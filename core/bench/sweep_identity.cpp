@@ -4,35 +4,16 @@
 #include "pipeline/config_error.hpp"
 #include "pipeline/config_node.hpp"
 #include "pipeline/config_values.hpp"
+#include "pipeline/content_hash.hpp"
 #include "pipeline/json_writer.hpp"
 #include "pipeline/yaml_file.hpp"
 
-#include <cinttypes>
-#include <cstdint>
-#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 
 namespace aolab {
 namespace {
-
-class Fnv1a {
- public:
-  Fnv1a& add(std::string_view text) {
-    for (unsigned char c : text) hash_ = (hash_ ^ c) * 0x100000001b3ULL;
-    hash_ = (hash_ ^ 0xff) * 0x100000001b3ULL;  // a separator, so "ab"+"c" differs from "a"+"bc"
-    return *this;
-  }
-  std::string hex() const {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016" PRIx64, hash_);
-    return text;
-  }
-
- private:
-  std::uint64_t hash_ = 0xcbf29ce484222325ULL;
-};
 
 std::string file_text(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -42,7 +23,7 @@ std::string file_text(const std::filesystem::path& file) {
 }  // namespace
 
 std::string sweep_hash(const Sweep& sweep, std::span<const Combination> combinations) {
-  Fnv1a hash;
+  ContentHash hash;
   hash.add(sweep.name).add(std::to_string(sweep.frames)).add(std::to_string(sweep.warmup));
   hash.add(std::to_string(sweep.reference.rays)).add(falloff_name(sweep.reference.falloff));
   for (const SweepTechnique& technique : sweep.techniques) {

@@ -64,7 +64,7 @@ int run_command(std::span<const std::string> args) {
   std::optional<RunAccuracy> accuracy;
   if (parsed.with_reference) {
     const RunReference reference = trace_with_progress(run, parsed.reference);
-    accuracy = measure_accuracy(run, reference, parsed.reference.settings(run.config()));
+    accuracy = measure_accuracy(run, reference);
     if (parsed.dump) write_reference_files(parsed.out, reference);
   }
   write_final_png(parsed.out / "final.png", run);

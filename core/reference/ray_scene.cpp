@@ -1,7 +1,6 @@
 #include "reference/ray_scene.hpp"
 
 #include <cstring>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -41,7 +40,7 @@ RayScene::~RayScene() {
   rtcReleaseDevice(device_);
 }
 
-std::optional<RayScene::Hit> RayScene::intersect(glm::vec3 origin, glm::vec3 direction, float max_distance) const {
+std::optional<glm::vec3> RayScene::hit_normal(glm::vec3 origin, glm::vec3 direction, float max_distance) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit query{};
@@ -49,7 +48,7 @@ std::optional<RayScene::Hit> RayScene::intersect(glm::vec3 origin, glm::vec3 dir
   query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene_, &context, &query);
   if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-  return Hit{query.ray.tfar, glm::normalize(glm::vec3(query.hit.Ng_x, query.hit.Ng_y, query.hit.Ng_z))};
+  return glm::normalize(glm::vec3(query.hit.Ng_x, query.hit.Ng_y, query.hit.Ng_z));
 }
 
 }  // namespace aolab

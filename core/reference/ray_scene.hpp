@@ -21,12 +21,8 @@ class RayScene {
 
   RTCScene handle() const { return scene_; }
 
-  struct Hit {
-    float distance;
-    glm::vec3 geometric_normal;  // unit length, as wound (not yet facing anyone)
-  };
-  // The nearest triangle along a ray, if any within max_distance.
-  std::optional<Hit> intersect(glm::vec3 origin, glm::vec3 direction, float max_distance) const;
+  // The unit geometric normal, as wound, of the nearest triangle along a ray within max_distance.
+  std::optional<glm::vec3> hit_normal(glm::vec3 origin, glm::vec3 direction, float max_distance) const;
 
  private:
   RTCDevice device_ = nullptr;

@@ -43,8 +43,7 @@ class PixelGeometry {
     const glm::vec3 position = glm::vec3(inverse_view_ * glm::vec4(view_position, 1.0f));
     const glm::vec3 direction = glm::normalize(position - eye());
     glm::vec3 normal = -direction;  // when the ray misses the rasterized triangle by a rounding error
-    if (const auto hit = rays.intersect(eye(), direction, 2.0f * glm::length(position - eye())))
-      normal = hit->geometric_normal;
+    if (const auto hit = rays.hit_normal(eye(), direction, 2.0f * glm::length(position - eye()))) normal = *hit;
     return {position, glm::dot(normal, direction) > 0.0f ? -normal : normal, depth};
   }
 

@@ -27,8 +27,8 @@ Image darkened_by(Image color, const Image& visibility) {
 
 }  // namespace
 
-RunAccuracy measure_accuracy(const PipelineRun& run, const RunReference& reference, const ReferenceSettings& settings) {
-  RunAccuracy accuracy{settings, reference.from_cache, {}, {}, {}};
+RunAccuracy measure_accuracy(const PipelineRun& run, const RunReference& reference) {
+  RunAccuracy accuracy{reference.settings, reference.from_cache, {}, {}, {}};
   const Image geometry = geometry_mask(reference.visibility);
   for (const AoImage& image : ao_images(run))
     accuracy.images.push_back(

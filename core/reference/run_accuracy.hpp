@@ -31,7 +31,7 @@ struct RunAccuracy {
   std::optional<DifferentPixels> final_vs_reference;
 };
 
-RunAccuracy measure_accuracy(const PipelineRun& run, const RunReference& reference, const ReferenceSettings& settings);
+RunAccuracy measure_accuracy(const PipelineRun& run, const RunReference& reference);
 void write_accuracy(JsonWriter& json, const RunAccuracy& accuracy);
 void print_accuracy_table(std::ostream& out, const RunAccuracy& accuracy);
 

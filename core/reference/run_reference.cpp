@@ -2,9 +2,8 @@
 
 #include "gl/readback.hpp"
 #include "gl/texture_format.hpp"
+#include "pipeline/content_hash.hpp"
 
-#include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <span>
 #include <stdexcept>
@@ -16,29 +15,12 @@ namespace {
 // Bump when the tracer changes what it computes, so stale cache entries are never read.
 constexpr std::string_view kReferenceVersion = "aolab-reference-1";
 
-class Fnv1a {
- public:
-  template <class T>
-  void add(std::span<const T> values) {
-    const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
-    for (std::size_t i = 0; i < values.size_bytes(); ++i) hash_ = (hash_ ^ bytes[i]) * 0x100000001b3ull;
-  }
-  template <class T>
-  void add_value(const T& value) {
-    add(std::span<const T>(&value, 1));
-  }
-  std::uint64_t value() const { return hash_; }
-
- private:
-  std::uint64_t hash_ = 0xcbf29ce484222325ull;
-};
-
 std::string cache_key(const PipelineRun& run, const Image& depth, const ReferenceSettings& settings) {
-  Fnv1a hash;
-  hash.add(std::span(kReferenceVersion));
+  ContentHash hash;
+  hash.add_bytes(std::span(kReferenceVersion));
   for (const Mesh& mesh : run.scene().meshes) {
-    hash.add(std::span(mesh.positions));
-    hash.add(std::span(mesh.indices));
+    hash.add_bytes(std::span(mesh.positions));
+    hash.add_bytes(std::span(mesh.indices));
   }
   const Camera& camera = run.renderer().camera();
   hash.add_value(camera.view);
@@ -46,13 +28,11 @@ std::string cache_key(const PipelineRun& run, const Image& depth, const Referenc
   hash.add_value(camera.far);
   hash.add_value(depth.width);
   hash.add_value(depth.height);
-  hash.add(std::span(depth.pixels));
+  hash.add_bytes(std::span(depth.pixels));
   hash.add_value(settings.rays);
   hash.add_value(settings.radius);
   hash.add_value(settings.falloff);
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash.value()));
-  return text;
+  return hash.hex();
 }
 
 Image gbuffer_depth(const PipelineRun& run) {
@@ -97,6 +77,7 @@ std::filesystem::path reference_cache_dir() {
 RunReference reference_for_run(const PipelineRun& run, const ReferenceSettings& settings,
                                const std::filesystem::path& cache_dir, const ReferenceProgress& progress) {
   RunReference reference;
+  reference.settings = settings;
   reference.depth = gbuffer_depth(run);
   if (!cache_dir.empty()) {
     reference.cache_file = cache_dir / (cache_key(run, reference.depth, settings) + ".pfm");

@@ -21,6 +21,7 @@ std::optional<float> ao_radius(const PipelineConfig& config);
 std::filesystem::path reference_cache_dir();
 
 struct RunReference {
+  ReferenceSettings settings;
   Image visibility;  // kNoGeometry on sky
   Image depth;       // the G-buffer depth it was traced for
   bool from_cache = false;
