@@ -8,10 +8,20 @@
 namespace aolab {
 
 PipelineRun::PipelineRun(const PluginRegistry& plugins, PipelineConfig config)
-    : config_(std::move(config)),
-      scene_(load_scene(config_.scene)),
+    : config_(std::make_unique<const PipelineConfig>(std::move(config))),
+      scene_(load_scene(config_->scene)),
       programs_(ShaderSearchPath::standard()),
-      renderer_(std::make_unique<Renderer>(config_, plugins, scene_, programs_)) {}
+      renderer_(std::make_unique<Renderer>(*config_, plugins, scene_, programs_)) {}
+
+void PipelineRun::reconfigure(const PluginRegistry& plugins, PipelineConfig config) {
+  auto next_config = std::make_unique<const PipelineConfig>(std::move(config));
+  std::optional<Scene> next_scene;
+  if (next_config->scene != config_->scene) next_scene = load_scene(next_config->scene);
+  auto next_renderer = std::make_unique<Renderer>(*next_config, plugins, next_scene ? *next_scene : scene_, programs_);
+  renderer_ = std::move(next_renderer);  // first: the old renderer refers to the old config
+  config_ = std::move(next_config);
+  if (next_scene) scene_ = std::move(*next_scene);
+}
 
 void PipelineRun::render(int frames, int warmup_frames) {
   for (int i = 0; i < warmup_frames; ++i) renderer_->render_frame();

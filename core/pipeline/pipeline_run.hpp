@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -25,7 +26,11 @@ class PipelineRun {
   // Warm-up frames are rendered and their timings dropped; then `frames` measured frames.
   void render(int frames, int warmup_frames = 0);
 
-  const PipelineConfig& config() const { return config_; }
+  // Replaces the config and the renderer, keeping the program cache and, when `config` names the
+  // same scene, the loaded scene. Throws like the constructor, and then leaves the run as it was.
+  void reconfigure(const PluginRegistry& plugins, PipelineConfig config);
+
+  const PipelineConfig& config() const { return *config_; }
   const Scene& scene() const { return scene_; }
   Renderer& renderer() { return *renderer_; }
   const Renderer& renderer() const { return *renderer_; }
@@ -34,7 +39,7 @@ class PipelineRun {
   Image read(std::string_view pass, std::string_view slot) const;
 
  private:
-  PipelineConfig config_;
+  std::unique_ptr<const PipelineConfig> config_;  // the renderer refers to it
   Scene scene_;
   ProgramCache programs_;
   std::unique_ptr<Renderer> renderer_;

@@ -129,6 +129,14 @@ GLuint ProgramCache::gl_program(ProgramId id) const { return program(id).gl; }
 
 const std::vector<std::filesystem::path>& ProgramCache::files(ProgramId id) const { return program(id).files; }
 
+std::vector<std::filesystem::path> ProgramCache::all_files() const {
+  std::vector<std::filesystem::path> all;
+  for (const Program& program : programs_)
+    for (const ShaderFile& file : program.seen)
+      if (std::find(all.begin(), all.end(), file.path) == all.end()) all.push_back(file.path);
+  return all;
+}
+
 ProgramCache::ReloadResult ProgramCache::reload_changed() {
   ReloadResult result;
   CurrentHashes current;

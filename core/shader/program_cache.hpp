@@ -31,6 +31,8 @@ class ProgramCache {
   GLuint gl_program(ProgramId id) const;
   // Every file the program was last built from, includes too.
   const std::vector<std::filesystem::path>& files(ProgramId id) const;
+  // Every file any program read when it was last built or tried, each once: what to watch.
+  std::vector<std::filesystem::path> all_files() const;
 
   struct ReloadResult {
     std::vector<ProgramId> rebuilt;
