@@ -1,10 +1,12 @@
 #include "plugin/plugin_loader.hpp"
 
 #include <dlfcn.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 
 namespace aolab {
 
@@ -22,18 +24,27 @@ std::vector<fs::path> plugin_search_path() {
   return folders;
 }
 
-void load_plugin(const fs::path& file, PluginRegistry& registry, LoadReport& report) {
+namespace {
+
+struct OpenedPlugin {
+  void* library = nullptr;
+  const PluginDescriptor* descriptor = nullptr;  // null: a problem was reported, nothing is open
+};
+
+// Opens the library at `path` and checks its entry point and ABI version. Problems name `file`,
+// of which `path` may be a copy.
+OpenedPlugin open_plugin(const fs::path& path, const fs::path& file, LoadReport& report) {
   const std::string name = file.string();
-  void* library = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!library) {
     report.problems.push_back(name + ": cannot load plugin: " + dlerror());
-    return;
+    return {};
   }
   auto entry = reinterpret_cast<PluginEntryFn>(dlsym(library, kPluginEntrySymbol));
   if (!entry) {
     report.problems.push_back(name + ": not an aolab plugin (no " + kPluginEntrySymbol + " symbol)");
     dlclose(library);
-    return;
+    return {};
   }
   const PluginDescriptor* descriptor = entry();
   if (!descriptor || descriptor->abi_version != kAbiVersion) {
@@ -41,14 +52,57 @@ void load_plugin(const fs::path& file, PluginRegistry& registry, LoadReport& rep
     report.problems.push_back(name + ": plugin ABI version " + found + ", host ABI version " +
                               std::to_string(kAbiVersion) + "; plugin skipped (rebuild it against this SDK)");
     dlclose(library);
-    return;
+    return {};
   }
-  if (!registry.add(*descriptor, file)) {
-    report.problems.push_back(name + ": plugin '" + descriptor->id + "' already loaded from " +
-                              registry.entry(descriptor->id)->file.string() + "; this copy skipped");
-    dlclose(library);
+  return {library, descriptor};
+}
+
+// glibc's dlopen hands back the library already loaded from the same path (or file), so a rebuilt
+// one is opened from a copy under a name of its own.
+fs::path fresh_copy(const fs::path& file) {
+  static int counter = 0;
+  const fs::path copy = fs::temp_directory_path() / ("aolab_reload_" + std::to_string(getpid()) + "_" +
+                                                     std::to_string(counter++) + "_" + file.filename().string());
+  fs::copy_file(file, copy, fs::copy_options::overwrite_existing);
+  return copy;
+}
+
+}  // namespace
+
+void load_plugin(const fs::path& file, PluginRegistry& registry, LoadReport& report) {
+  const OpenedPlugin plugin = open_plugin(file, file, report);
+  if (!plugin.descriptor) return;
+  if (!registry.add(*plugin.descriptor, file)) {
+    report.problems.push_back(file.string() + ": plugin '" + plugin.descriptor->id + "' already loaded from " +
+                              registry.entry(plugin.descriptor->id)->file.string() + "; this copy skipped");
+    dlclose(plugin.library);
   }
   // A registered plugin's library stays loaded for the life of the process.
+}
+
+bool reload_plugin(const fs::path& file, PluginRegistry& registry, LoadReport& report) {
+  const PluginRegistry::Entry* loaded = registry.entry_from(file);
+  if (!loaded) throw std::logic_error(file.string() + ": no registered plugin was loaded from it");
+  fs::path copy;
+  try {
+    copy = fresh_copy(file);
+  } catch (const fs::filesystem_error& error) {
+    report.problems.push_back(file.string() + ": cannot load plugin: " + error.code().message());
+    return false;
+  }
+  const OpenedPlugin plugin = open_plugin(copy, file, report);
+  std::error_code ignored;
+  fs::remove(copy, ignored);  // the loaded library stays mapped
+  if (!plugin.descriptor) return false;
+  if (std::string_view(plugin.descriptor->id) != loaded->descriptor->id) {
+    report.problems.push_back(file.string() + ": now declares plugin '" + plugin.descriptor->id + "', not '" +
+                              loaded->descriptor->id + "'; reload skipped");
+    dlclose(plugin.library);
+    return false;
+  }
+  registry.replace(*plugin.descriptor);
+  // The previous library stays loaded: passes created from it may still be alive.
+  return true;
 }
 
 void load_plugins(const std::vector<fs::path>& folders, PluginRegistry& registry, LoadReport& report) {

@@ -1,4 +1,5 @@
-// Finds plugin shared libraries and registers the ones whose ABI version matches the host's.
+// Finds plugin shared libraries and registers the ones whose ABI version matches the host's; reloads
+// a rebuilt one.
 #pragma once
 
 #include "plugin/plugin_registry.hpp"
@@ -19,6 +20,10 @@ struct LoadReport {
 
 // Loads one library; on a problem, appends to report and registers nothing.
 void load_plugin(const std::filesystem::path& file, PluginRegistry& registry, LoadReport& report);
+// Loads a fresh copy of `file`, a library a plugin of `registry` came from (rebuilt since), and puts
+// its plugin in place of the old one, whose library stays loaded. On a problem (an ABI mismatch, a
+// different plugin id), appends to report, leaves the registry as it was and returns false.
+bool reload_plugin(const std::filesystem::path& file, PluginRegistry& registry, LoadReport& report);
 // Loads every aolab_*.so in the folders, in order; a later duplicate id is reported and skipped.
 void load_plugins(const std::vector<std::filesystem::path>& folders, PluginRegistry& registry, LoadReport& report);
 

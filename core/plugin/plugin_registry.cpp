@@ -12,6 +12,21 @@ bool PluginRegistry::add(const PluginDescriptor& descriptor, std::filesystem::pa
   return true;
 }
 
+bool PluginRegistry::replace(const PluginDescriptor& descriptor) {
+  for (Entry& e : entries_)
+    if (e.descriptor->id == std::string_view(descriptor.id)) {
+      e.descriptor = &descriptor;
+      return true;
+    }
+  return false;
+}
+
+const PluginRegistry::Entry* PluginRegistry::entry_from(const std::filesystem::path& file) const {
+  for (const Entry& e : entries_)
+    if (!file.empty() && e.file == file) return &e;
+  return nullptr;
+}
+
 const PluginRegistry::Entry* PluginRegistry::entry(std::string_view id) const {
   for (const Entry& e : entries_)
     if (e.descriptor->id == id) return &e;
