@@ -1,0 +1,85 @@
+#include "pipeline/live_pipeline.hpp"
+
+#include "pipeline/config_rebind.hpp"
+#include "plugin/plugin_loader.hpp"
+#include "shader/source_excerpt.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace aolab {
+
+namespace fs = std::filesystem;
+
+LivePipeline::LivePipeline(PluginRegistry plugins, ConfigLoader load_config)
+    : plugins_(std::move(plugins)),
+      load_config_(std::move(load_config)),
+      run_(std::make_unique<PipelineRun>(plugins_, load_config_(plugins_))) {
+  watch_sources();
+}
+
+void LivePipeline::set_config(PipelineConfig config) {
+  run_->reconfigure(plugins_, std::move(config));
+  watch_sources();
+}
+
+LivePipeline::Update LivePipeline::poll(std::chrono::milliseconds timeout) {
+  Update update;
+  update.changed = watcher_.changed(timeout);
+  if (update.changed.empty()) return update;
+  std::vector<fs::path> libraries;
+  std::copy_if(update.changed.begin(), update.changed.end(), std::back_inserter(libraries),
+               [this](const fs::path& file) { return plugins_.entry_from(file) != nullptr; });
+  if (!libraries.empty()) reload_plugins(libraries, update);
+  if (std::find(update.changed.begin(), update.changed.end(), run_->config().file) != update.changed.end())
+    reload_config(update);
+  reload_shaders(update);
+  watch_sources();
+  return update;
+}
+
+// The renderer refers to plugins_, so the reloaded registry takes its place, and the old one is put
+// back if the pipeline does not rebuild on the new plugins.
+void LivePipeline::reload_plugins(const std::vector<fs::path>& libraries, Update& update) {
+  PluginRegistry reloaded = plugins_;
+  LoadReport report;
+  bool any_reloaded = false;
+  for (const fs::path& file : libraries) any_reloaded = reload_plugin(file, reloaded, report) || any_reloaded;
+  update.errors.insert(update.errors.end(), report.problems.begin(), report.problems.end());
+  if (!any_reloaded) return;
+  PluginRegistry previous = std::exchange(plugins_, std::move(reloaded));
+  try {
+    run_->reconfigure(plugins_, rebind_plugins(run_->config(), plugins_));
+    update.rebuilt = true;
+  } catch (const std::exception& error) {
+    plugins_ = std::move(previous);
+    update.errors.push_back(with_source_lines(error.what()));
+  }
+}
+
+void LivePipeline::reload_config(Update& update) {
+  try {
+    run_->reconfigure(plugins_, load_config_(plugins_));
+    update.rebuilt = true;
+  } catch (const std::exception& error) {
+    update.errors.push_back(with_source_lines(error.what()));
+  }
+}
+
+void LivePipeline::reload_shaders(Update& update) {
+  const ProgramCache::ReloadResult reloaded = run_->programs().reload_changed();
+  if (!reloaded.rebuilt.empty()) update.rebuilt = true;
+  for (const std::string& error : reloaded.errors) update.errors.push_back(with_source_lines(error));
+}
+
+// Every plugin library is watched, not only those the config names: a pass may run others as
+// children (MSSAO runs blur).
+void LivePipeline::watch_sources() {
+  std::vector<fs::path> files = run_->programs().all_files();
+  files.push_back(run_->config().file);
+  for (const PluginRegistry::Entry& entry : plugins_.entries())
+    if (!entry.file.empty()) files.push_back(entry.file);
+  watcher_.set_files(files);
+}
+
+}  // namespace aolab

@@ -1,0 +1,58 @@
+// A pipeline that follows its sources: the config file, every shader file its programs read, the
+// plugin libraries it uses. What `aolab run --watch` and the viewer's hot reload drive. Needs a
+// current GL context.
+#pragma once
+
+#include "pipeline/pipeline_config.hpp"
+#include "pipeline/pipeline_run.hpp"
+#include "plugin/plugin_registry.hpp"
+#include "shader/file_watcher.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace aolab {
+
+class LivePipeline {
+ public:
+  // `load_config` re-reads and validates the config against the given registry (it throws
+  // ConfigError etc.); the first call happens in the constructor and must succeed.
+  using ConfigLoader = std::function<PipelineConfig(const PluginRegistry&)>;
+  LivePipeline(PluginRegistry plugins, ConfigLoader load_config);
+
+  PipelineRun& run() { return *run_; }
+  const PluginRegistry& plugins() const { return plugins_; }
+
+  // Replaces the pipeline with an edited one (the viewer's changes: technique, base, scene,
+  // parameters); rebuilds the renderer, keeping the program cache and, if the scene is the same,
+  // the loaded scene. Throws like PipelineRun's constructor.
+  void set_config(PipelineConfig config);
+
+  struct Update {
+    std::vector<std::filesystem::path> changed;  // the files that changed
+    std::vector<std::string> errors;             // one message each; the last good state is kept
+    bool rebuilt = false;                        // something changed what renders: render again
+  };
+  // Applies what changed on disk: shader files (rebuilds those programs), the config file
+  // (re-reads it; on error keeps the last good pipeline), plugin libraries (reloads them; on error
+  // keeps the old). Waits up to `timeout` for a change (0 = never blocks; the viewer calls it each
+  // frame). Errors that point at a file line are followed by that line, indented.
+  Update poll(std::chrono::milliseconds timeout);
+
+ private:
+  void reload_plugins(const std::vector<std::filesystem::path>& libraries, Update& update);
+  void reload_config(Update& update);
+  void reload_shaders(Update& update);
+  void watch_sources();
+
+  PluginRegistry plugins_;  // the renderer refers to it: replaced in place
+  ConfigLoader load_config_;
+  std::unique_ptr<PipelineRun> run_;
+  FileWatcher watcher_;
+};
+
+}  // namespace aolab
