@@ -13,13 +13,15 @@ constexpr const char* kUsage = R"(usage: aolab <command> [options]
 
 commands:
   run CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--frames N]
-             [--warmup N] [--dump] [--reference [--rays N] [--radius R] [--falloff F] [--no-cache]]
+             [--warmup N] [--dump] [--watch] [--reference [--rays N] [--radius R] [--falloff F] [--no-cache]]
       Renders the pipeline headless (OSMesa) and writes DIR/final.png and DIR/timings.json; --dump
       also writes every pass output as DIR/<pass>.<slot>.pfm and .png, and DIR/camera.json.
       SCENE is a built-in name or a scene, glTF or OBJ file; --view puts the camera at one of the
       scene's views (--set camera.* still changes it). --reference compares every AO image with
       the (cached) ray-traced reference, as `reference` makes it, and adds the errors to the table
-      and to timings.json.
+      and to timings.json. --watch keeps running: whenever the config, a shader it reads or a plugin
+      library changes, it re-renders and rewrites the outputs (an error keeps the last good
+      pipeline) until Ctrl-C; it cannot be combined with --reference.
   reference CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]...
                    [--rays N] [--radius R] [--falloff none|linear|quadratic|smooth] [--no-cache]
       Ray-traces the ground truth (Embree) for the pixels the pipeline's G-buffer produced: N

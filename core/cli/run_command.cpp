@@ -2,7 +2,9 @@
 #include "cli/pipeline_options.hpp"
 #include "cli/reference_options.hpp"
 #include "cli/usage_error.hpp"
+#include "cli/watch_loop.hpp"
 #include "gl/context.hpp"
+#include "pipeline/live_pipeline.hpp"
 #include "pipeline/run_report.hpp"
 #include "reference/run_accuracy.hpp"
 
@@ -22,6 +24,7 @@ struct RunArgs {
   int frames = 10;
   int warmup = 3;
   bool dump = false;
+  bool watch = false;
 };
 
 RunArgs parse_run_args(std::span<const std::string> args) {
@@ -34,50 +37,79 @@ RunArgs parse_run_args(std::span<const std::string> args) {
     else if (arg == "--frames") parsed.frames = parse_count(arg, reader.value_of(arg), 1);
     else if (arg == "--warmup") parsed.warmup = parse_count(arg, reader.value_of(arg), 0);
     else if (arg == "--dump") parsed.dump = true;
+    else if (arg == "--watch") parsed.watch = true;
     else if (arg == "--reference") parsed.with_reference = true;
     else if (parsed.reference.parse(arg, reader)) reference_option_given = true;
     else if (!parsed.pipeline.parse("run", arg, reader)) throw UsageError("unknown option '" + arg + "' for 'run'");
   }
   if (reference_option_given && !parsed.with_reference)
     throw UsageError("--rays, --radius, --falloff and --no-cache set up the reference: add --reference");
+  if (parsed.watch && parsed.with_reference)
+    throw UsageError("--reference cannot be combined with --watch (tracing takes far longer than an edit)");
   return parsed;
+}
+
+void render(PipelineRun& run, const RunArgs& args) {
+  std::cerr << "aolab: rendering " << args.warmup << " warm-up + " << args.frames << " frames at "
+            << run.config().width << "x" << run.config().height << "\n";
+  run.render(args.frames, args.warmup);
+}
+
+// final.png, timings.json and, with --dump, every pass output; then the table.
+void write_outputs(PipelineRun& run, const RunArgs& args, const RunSummary& summary, const RunAccuracy* accuracy) {
+  write_final_png(args.out / "final.png", run);
+  write_timings_json(args.out / "timings.json", run, summary, accuracy);
+  if (args.dump) {
+    dump_outputs(args.out, run);
+    write_camera_json(args.out / "camera.json", run);
+  }
+  print_timing_table(std::cout, run, summary);
+  if (accuracy) print_accuracy_table(std::cout, *accuracy);
+  std::cout << "wrote " << (args.out / "final.png").string() << ", " << (args.out / "timings.json").string()
+            << (args.dump ? " and every pass output" : "") << std::endl;
+}
+
+int run_once(const RunArgs& args) {
+  const PluginRegistry plugins = load_plugins_or_warn();
+  PipelineConfig config = args.pipeline.load("run", plugins);
+  if (args.with_reference) args.reference.settings(config);  // no radius: fail before rendering
+  // Passes render into their own targets; the context's default framebuffer is never read.
+  std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
+  PipelineRun run(plugins, std::move(config));
+  const RunSummary summary{context->renderer(), args.warmup};
+  render(run, args);
+
+  std::filesystem::create_directories(args.out);
+  std::optional<RunAccuracy> accuracy;
+  if (args.with_reference) {
+    const RunReference reference = trace_with_progress(run, args.reference);
+    accuracy = measure_accuracy(run, reference);
+    if (args.dump) write_reference_files(args.out, reference);
+  }
+  write_outputs(run, args, summary, accuracy ? &*accuracy : nullptr);
+  return 0;
+}
+
+int run_watching(const RunArgs& args) {
+  std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
+  LivePipeline live(load_plugins_or_warn(),
+                    [&](const PluginRegistry& plugins) { return args.pipeline.load("run", plugins); });
+  const RunSummary summary{context->renderer(), args.warmup};
+  const auto render_and_write = [&] {
+    render(live.run(), args);
+    write_outputs(live.run(), args, summary, nullptr);
+  };
+  std::filesystem::create_directories(args.out);
+  render_and_write();
+  watch_until_interrupted(live, render_and_write);
+  return 0;
 }
 
 }  // namespace
 
 int run_command(std::span<const std::string> args) {
   const RunArgs parsed = parse_run_args(args);
-
-  const PluginRegistry plugins = load_plugins_or_warn();
-  PipelineConfig config = parsed.pipeline.load("run", plugins);
-  if (parsed.with_reference) parsed.reference.settings(config);  // no radius: fail before rendering
-  // Passes render into their own targets; the context's default framebuffer is never read.
-  std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
-  PipelineRun run(plugins, std::move(config));
-  const RunSummary summary{context->renderer(), parsed.warmup};
-
-  std::cerr << "aolab: rendering " << parsed.warmup << " warm-up + " << parsed.frames << " frames at "
-            << run.config().width << "x" << run.config().height << "\n";
-  run.render(parsed.frames, parsed.warmup);
-
-  std::filesystem::create_directories(parsed.out);
-  std::optional<RunAccuracy> accuracy;
-  if (parsed.with_reference) {
-    const RunReference reference = trace_with_progress(run, parsed.reference);
-    accuracy = measure_accuracy(run, reference);
-    if (parsed.dump) write_reference_files(parsed.out, reference);
-  }
-  write_final_png(parsed.out / "final.png", run);
-  write_timings_json(parsed.out / "timings.json", run, summary, accuracy ? &*accuracy : nullptr);
-  if (parsed.dump) {
-    dump_outputs(parsed.out, run);
-    write_camera_json(parsed.out / "camera.json", run);
-  }
-  print_timing_table(std::cout, run, summary);
-  if (accuracy) print_accuracy_table(std::cout, *accuracy);
-  std::cout << "wrote " << (parsed.out / "final.png").string() << ", " << (parsed.out / "timings.json").string()
-            << (parsed.dump ? " and every pass output" : "") << "\n";
-  return 0;
+  return parsed.watch ? run_watching(parsed) : run_once(parsed);
 }
 
 }  // namespace aolab
