@@ -175,5 +175,41 @@ TEST_F(LivePipelineTest, ARebuiltPluginKeepsTheValuesThatStillExistAndAnotherAbi
   EXPECT_NEAR(rendered_mean(*live), 0.65, 1e-3);
 }
 
+TEST_F(LivePipelineTest, AConfigWhoseShaderDoesNotBuildIsReadAgainOnceTheShaderIsFixed) {
+  const std::string broken_line = "void main() { o_ao = undefined_name; }";
+  const fs::path shader = write_file(shaders_ / "depth_only/depth_only.frag", depth_only_shader(broken_line));
+  auto live = make_live(kHeader + tint_pass("strength: 0.3"));
+  EXPECT_NEAR(rendered_mean(*live), 0.3, 1e-3);
+
+  save_by_rename(config_, kHeader + "  - {name: ao, plugin: depth_only, inputs: {depth: gbuffer.depth}}\n");
+  const LivePipeline::Update broken = live->poll(kPatience);
+  EXPECT_FALSE(broken.rebuilt);
+  ASSERT_EQ(broken.errors.size(), 1u);
+  EXPECT_TRUE(broken.errors[0].starts_with(shader.string() + ":4: ")) << broken.errors[0];
+  EXPECT_NEAR(rendered_mean(*live), 0.3, 1e-3);
+
+  save_by_rename(shader, depth_only_shader(kDepthOverTen));
+  const LivePipeline::Update fixed = live->poll(kPatience);
+  EXPECT_EQ(fixed.changed, std::vector<fs::path>{shader});
+  EXPECT_EQ(fixed.errors, std::vector<std::string>{});
+  EXPECT_TRUE(fixed.rebuilt);
+  EXPECT_EQ(live->run().config().passes[1].plugin, "depth_only");
+  live->run().render(1);
+  const Image depth = live->run().read("gbuffer", "depth");
+  EXPECT_NEAR(live->run().read("ao", "ao").at(24, 8), std::exp(-depth.at(24, 8) / 10.0f), 1e-3f);
+}
+
+TEST_F(LivePipelineTest, ALibraryThatNowDeclaresAnotherPluginIsRefused) {
+  const fs::path library = plugin_folder_ / "aolab_tint.so";
+  auto live = make_live(kHeader + tint_pass("strength: 0.3"));
+  replace_by_rename(library, fs::path(AOLAB_TEST_PLUGIN_DIR) / "aolab_depth_only.so");
+  const LivePipeline::Update refused = live->poll(kPatience);
+  EXPECT_FALSE(refused.rebuilt);
+  EXPECT_EQ(refused.errors,
+            std::vector<std::string>{library.string() + ": now declares plugin 'depth_only', not 'tint'; reload skipped"});
+  EXPECT_STREQ(live->plugins().find("tint")->version, "1.0");
+  EXPECT_NEAR(rendered_mean(*live), 0.3, 1e-3);
+}
+
 }  // namespace
 }  // namespace aolab::test

@@ -2,6 +2,7 @@
 
 #include "pipeline/config_rebind.hpp"
 #include "plugin/plugin_loader.hpp"
+#include "shader/shader_source.hpp"
 #include "shader/source_excerpt.hpp"
 
 #include <algorithm>
@@ -31,7 +32,10 @@ LivePipeline::Update LivePipeline::poll(std::chrono::milliseconds timeout) {
   std::copy_if(update.changed.begin(), update.changed.end(), std::back_inserter(libraries),
                [this](const fs::path& file) { return plugins_.entry_from(file) != nullptr; });
   if (!libraries.empty()) reload_plugins(libraries, update);
-  if (std::find(update.changed.begin(), update.changed.end(), run_->config().file) != update.changed.end())
+  const auto changed = [&](const fs::path& file) {
+    return std::find(update.changed.begin(), update.changed.end(), file) != update.changed.end();
+  };
+  if (changed(run_->config().file) || std::any_of(config_shaders_.begin(), config_shaders_.end(), changed))
     reload_config(update);
   reload_shaders(update);
   watch_sources();
@@ -58,9 +62,13 @@ void LivePipeline::reload_plugins(const std::vector<fs::path>& libraries, Update
 }
 
 void LivePipeline::reload_config(Update& update) {
+  config_shaders_.clear();
   try {
     run_->reconfigure(plugins_, load_config_(plugins_));
     update.rebuilt = true;
+  } catch (const ShaderError& error) {
+    for (const ShaderFile& file : error.files()) config_shaders_.push_back(file.path);
+    update.errors.push_back(with_source_lines(error.what()));
   } catch (const std::exception& error) {
     update.errors.push_back(with_source_lines(error.what()));
   }
@@ -76,6 +84,7 @@ void LivePipeline::reload_shaders(Update& update) {
 // children (MSSAO runs blur).
 void LivePipeline::watch_sources() {
   std::vector<fs::path> files = run_->programs().all_files();
+  files.insert(files.end(), config_shaders_.begin(), config_shaders_.end());
   files.push_back(run_->config().file);
   for (const PluginRegistry::Entry& entry : plugins_.entries())
     if (!entry.file.empty()) files.push_back(entry.file);

@@ -52,6 +52,9 @@ class LivePipeline {
   PluginRegistry plugins_;  // the renderer refers to it: replaced in place
   ConfigLoader load_config_;
   std::unique_ptr<PipelineRun> run_;
+  // The shader files of a re-read config whose new program did not build: the program is not in
+  // the cache, so fixing them re-reads the config.
+  std::vector<std::filesystem::path> config_shaders_;
   FileWatcher watcher_;
 };
 
