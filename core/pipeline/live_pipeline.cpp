@@ -6,6 +6,7 @@
 #include "shader/source_excerpt.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <utility>
 
 namespace aolab {
