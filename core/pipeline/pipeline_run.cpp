@@ -8,13 +8,13 @@
 namespace aolab {
 
 PipelineRun::PipelineRun(const PluginRegistry& plugins, PipelineConfig config)
-    : config_(std::make_unique<const PipelineConfig>(std::move(config))),
+    : config_(std::make_unique<PipelineConfig>(std::move(config))),
       scene_(load_scene(config_->scene)),
       programs_(ShaderSearchPath::standard()),
       renderer_(std::make_unique<Renderer>(*config_, plugins, scene_, programs_)) {}
 
 void PipelineRun::reconfigure(const PluginRegistry& plugins, PipelineConfig config) {
-  auto next_config = std::make_unique<const PipelineConfig>(std::move(config));
+  auto next_config = std::make_unique<PipelineConfig>(std::move(config));
   std::optional<Scene> next_scene;
   if (next_config->scene != config_->scene) next_scene = load_scene(next_config->scene);
   auto next_renderer = std::make_unique<Renderer>(*next_config, plugins, next_scene ? *next_scene : scene_, programs_);
@@ -27,6 +27,25 @@ void PipelineRun::render(int frames, int warmup_frames) {
   for (int i = 0; i < warmup_frames; ++i) renderer_->render_frame();
   renderer_->timings().clear();
   for (int i = 0; i < frames; ++i) renderer_->render_frame();
+}
+
+void PipelineRun::set_camera(const CameraConfig& camera) {
+  config_->camera = camera;
+  renderer_->set_camera(camera);
+}
+
+void PipelineRun::set_params(std::string_view pass, ParamValues params, bool base) {
+  const int index = config_->pass_index(pass);
+  if (index < 0) throw std::out_of_range("no pass '" + std::string(pass) + "'");
+  PassConfig& edited = config_->passes[static_cast<std::size_t>(index)];
+  ParamValues& target = base ? edited.base.value().params : edited.params;
+  std::swap(target, params);
+  try {
+    renderer_->recreate_pass(pass);
+  } catch (...) {
+    std::swap(target, params);
+    throw;
+  }
 }
 
 Image PipelineRun::read(std::string_view pass, std::string_view slot) const {

@@ -31,6 +31,11 @@ class PipelineRun {
   void reconfigure(const PluginRegistry& plugins, PipelineConfig config);
 
   const PipelineConfig& config() const { return *config_; }
+  // Edits that keep the pass graph (the viewer's): the camera, from the next frame on; and the
+  // parameters of pass `pass` (its base's with `base`), which re-creates that pass alone. On a
+  // ShaderError the pass keeps its old parameters and program, and the error is rethrown.
+  void set_camera(const CameraConfig& camera);
+  void set_params(std::string_view pass, ParamValues params, bool base = false);
   const Scene& scene() const { return scene_; }
   Renderer& renderer() { return *renderer_; }
   const Renderer& renderer() const { return *renderer_; }
@@ -39,7 +44,7 @@ class PipelineRun {
   Image read(std::string_view pass, std::string_view slot) const;
 
  private:
-  std::unique_ptr<const PipelineConfig> config_;  // the renderer refers to it
+  std::unique_ptr<PipelineConfig> config_;  // the renderer refers to it
   Scene scene_;
   ProgramCache programs_;
   std::unique_ptr<Renderer> renderer_;

@@ -4,6 +4,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <stdexcept>
@@ -40,6 +41,17 @@ int slot_index(const PluginDescriptor& plugin, std::string_view slot) {
   return -1;
 }
 
+std::string gl_error_name(GLenum error) {
+  switch (error) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    default: return std::to_string(error);
+  }
+}
+
 int scaled(int size, float scale) { return std::max(1, static_cast<int>(std::lround(size * scale))); }
 
 }  // namespace
@@ -50,6 +62,7 @@ struct Renderer::LivePass {
   Frame frame;
   Pass* pass = nullptr;
   GLuint timer_query = 0;
+  bool gl_error_reported = false;  // once per pass, not once per frame
 
   ~LivePass() {
     if (pass) plugin->destroy(pass);
@@ -134,6 +147,21 @@ void Renderer::create_live_passes(const PassGraph& graph) {
   timing_pass_ = nullptr;
 }
 
+void Renderer::set_camera(const CameraConfig& pose) { camera_ = make_camera(pose, config_.width, config_.height); }
+
+void Renderer::recreate_pass(std::string_view name) {
+  const auto live = std::find_if(passes_.begin(), passes_.end(), [&](const auto& p) { return p->setup.name == name; });
+  if (live == passes_.end()) throw std::out_of_range("no live pass '" + std::string(name) + "'");
+  LivePass& pass = **live;
+  timing_pass_ = &timings_.passes[static_cast<std::size_t>(live - passes_.begin())];
+  // The new instance is made first, so a program that fails to build leaves the old one running.
+  Pass* created = pass.plugin->create(*this, pass.setup);
+  created->resize(config_.width, config_.height);
+  pass.plugin->destroy(pass.pass);
+  pass.pass = created;
+  timing_pass_ = nullptr;
+}
+
 void Renderer::render_frame() {
   glFinish();
   const Clock::time_point frame_start = Clock::now();
@@ -144,6 +172,7 @@ void Renderer::render_frame() {
     glBeginQuery(GL_TIME_ELAPSED, live.timer_query);
     live.pass->execute(live.frame);
     glEndQuery(GL_TIME_ELAPSED);
+    report_gl_error(live);
     glFinish();
     timing_pass_->wall_ms.push_back(milliseconds_since(pass_start));
   }
@@ -154,6 +183,15 @@ void Renderer::render_frame() {
     glGetQueryObjectui64v(passes_[i]->timer_query, GL_QUERY_RESULT, &nanoseconds);
     timings_.passes[i].gl_ms.push_back(static_cast<double>(nanoseconds) * 1e-6);
   }
+}
+
+void Renderer::report_gl_error(LivePass& live) {
+  const GLenum error = glGetError();
+  if (error == GL_NO_ERROR || live.gl_error_reported) return;
+  live.gl_error_reported = true;
+  log(LogLevel::Error, "GL error " + gl_error_name(error) + " in pass '" + live.setup.name + "' (plugin " +
+                           live.plugin->id + "); reported once");
+  while (glGetError() != GL_NO_ERROR) {}
 }
 
 std::vector<Renderer::Output> Renderer::outputs() const {

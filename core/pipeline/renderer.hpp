@@ -7,6 +7,7 @@
 #include "pipeline/pass_timings.hpp"
 #include "pipeline/pipeline_config.hpp"
 #include "pipeline/target_pool.hpp"
+#include "scene/camera.hpp"
 #include "plugin/plugin_registry.hpp"
 #include "scene/gpu_scene.hpp"
 #include "shader/program_cache.hpp"
@@ -34,6 +35,11 @@ class Renderer final : public Host {
   void render_frame();
   FrameTimings& timings() { return timings_; }
   const Camera& camera() const { return camera_; }
+  // Every pass sees the new camera from the next frame on.
+  void set_camera(const CameraConfig& pose);
+  // Creates pass `name` anew from its (edited) config: programs its parameters compile in are
+  // built, others come from the cache; its targets stay. Throws std::out_of_range for no such pass.
+  void recreate_pass(std::string_view name);
   std::vector<Output> outputs() const;  // every computed pass output, in execution order
   Texture final_output() const;         // first output of the final pass
   std::size_t target_bytes() const { return pool_.bytes_allocated() + framebuffers_.depth_bytes(); }
@@ -59,6 +65,7 @@ class Renderer final : public Host {
   class Child;
 
   void create_live_passes(const PassGraph& graph);
+  void report_gl_error(LivePass& live);
   GLuint bind_targets(const Frame& frame, const std::vector<Texture>& explicit_targets, bool depth_test);
   void set_standard_uniforms(ProgramId program, const Frame& frame, int target_width, int target_height);
 
