@@ -130,7 +130,8 @@ class PixelTracer {
 };
 
 // Rows go to the workers one at a time; the calling thread reports progress until every worker
-// has stopped (out of rows, or after the first error, which stops the others too).
+// has stopped (out of rows, or after the first error, which stops the others too; a progress
+// callback that throws is such an error).
 class RowScheduler {
  public:
   explicit RowScheduler(int rows) : rows_(rows) {}
@@ -151,7 +152,13 @@ class RowScheduler {
     std::unique_lock lock(mutex_);
     while (stopped_ < workers) {
       changed_.wait_for(lock, std::chrono::milliseconds(250));
-      if (progress) progress(done_, rows_);
+      if (!progress) continue;
+      try {
+        progress(done_, rows_);
+      } catch (...) {  // the caller cancels: the workers stop after their current row
+        if (!error_) error_ = std::current_exception();
+        next_ = rows_;
+      }
     }
   }
   void worker_stopped() {

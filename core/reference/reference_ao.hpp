@@ -31,7 +31,8 @@ struct ReferenceSettings {
   Falloff falloff = Falloff::None;
 };
 
-// Called now and then from the calling thread with the rows finished so far.
+// Called now and then from the calling thread with the rows finished so far. If it throws, the
+// trace stops and trace_reference rethrows that exception: the way to cancel a trace.
 using ReferenceProgress = std::function<void(int rows_done, int rows_total)>;
 
 // Visibility per pixel of `depth` (linear view depth, as the G-buffer writes it; >= camera.far

@@ -15,14 +15,13 @@ namespace {
 // Bump when the tracer changes what it computes, so stale cache entries are never read.
 constexpr std::string_view kReferenceVersion = "aolab-reference-1";
 
-std::string cache_key(const PipelineRun& run, const Image& depth, const ReferenceSettings& settings) {
+std::string cache_key(const Scene& scene, const Camera& camera, const Image& depth, const ReferenceSettings& settings) {
   ContentHash hash;
   hash.add_bytes(std::span(kReferenceVersion));
-  for (const Mesh& mesh : run.scene().meshes) {
+  for (const Mesh& mesh : scene.meshes) {
     hash.add_bytes(std::span(mesh.positions));
     hash.add_bytes(std::span(mesh.indices));
   }
-  const Camera& camera = run.renderer().camera();
   hash.add_value(camera.view);
   hash.add_value(camera.projection);
   hash.add_value(camera.far);
@@ -74,22 +73,32 @@ std::filesystem::path reference_cache_dir() {
   return std::filesystem::temp_directory_path() / "aolab" / "reference";
 }
 
+ReferenceRequest reference_request(const PipelineRun& run, const ReferenceSettings& settings,
+                                   const std::filesystem::path& cache_dir) {
+  ReferenceRequest request{run.scene(), run.renderer().camera(), gbuffer_depth(run), settings, {}};
+  if (!cache_dir.empty())
+    request.cache_file = cache_dir / (cache_key(request.scene, request.camera, request.depth, settings) + ".pfm");
+  return request;
+}
+
+RunReference resolve_reference(const ReferenceRequest& request, const ReferenceProgress& progress) {
+  RunReference reference;
+  reference.settings = request.settings;
+  reference.depth = request.depth;
+  reference.cache_file = request.cache_file;
+  if (!request.cache_file.empty() && std::filesystem::exists(request.cache_file)) {
+    reference.visibility = read_pfm(request.cache_file);
+    reference.from_cache = true;
+    return reference;
+  }
+  reference.visibility = trace_reference(request.scene, request.camera, request.depth, request.settings, progress);
+  if (!request.cache_file.empty()) store(request.cache_file, reference.visibility);
+  return reference;
+}
+
 RunReference reference_for_run(const PipelineRun& run, const ReferenceSettings& settings,
                                const std::filesystem::path& cache_dir, const ReferenceProgress& progress) {
-  RunReference reference;
-  reference.settings = settings;
-  reference.depth = gbuffer_depth(run);
-  if (!cache_dir.empty()) {
-    reference.cache_file = cache_dir / (cache_key(run, reference.depth, settings) + ".pfm");
-    if (std::filesystem::exists(reference.cache_file)) {
-      reference.visibility = read_pfm(reference.cache_file);
-      reference.from_cache = true;
-      return reference;
-    }
-  }
-  reference.visibility = trace_reference(run.scene(), run.renderer().camera(), reference.depth, settings, progress);
-  if (!cache_dir.empty()) store(reference.cache_file, reference.visibility);
-  return reference;
+  return resolve_reference(reference_request(run, settings, cache_dir), progress);
 }
 
 std::vector<AoImage> ao_images(const PipelineRun& run) {

@@ -28,9 +28,23 @@ struct RunReference {
   std::filesystem::path cache_file;
 };
 
-// `run` must have rendered a frame. Looks the reference up in `cache_dir` by a hash of scene
-// geometry, camera, size, depth, radius, rays and falloff; traces and stores it on a miss. An
-// empty `cache_dir` traces without caching.
+// All a reference needs of a rendered run, taken on the GL thread so that it can be traced on any.
+struct ReferenceRequest {
+  Scene scene;
+  Camera camera;
+  Image depth;  // the G-buffer depth to trace for
+  ReferenceSettings settings;
+  std::filesystem::path cache_file;  // empty: trace without caching
+};
+
+// `run` must have rendered a frame. The cache file is named by a hash of scene geometry, camera,
+// size, depth, radius, rays and falloff, in `cache_dir` (empty: no cache).
+ReferenceRequest reference_request(const PipelineRun& run, const ReferenceSettings& settings,
+                                   const std::filesystem::path& cache_dir);
+// Reads the request's cache file, or traces and stores it on a miss. Needs no GL context.
+RunReference resolve_reference(const ReferenceRequest& request, const ReferenceProgress& progress = {});
+
+// resolve_reference(reference_request(...)).
 RunReference reference_for_run(const PipelineRun& run, const ReferenceSettings& settings,
                                const std::filesystem::path& cache_dir, const ReferenceProgress& progress = {});
 
