@@ -25,5 +25,7 @@ Image read_pfm(const std::filesystem::path& file);
 
 // 8-bit PNG of `value_scale * value`, clamped to [0, 1]; 1, 3 or 4 channels written as such, 2 padded.
 void write_png(const std::filesystem::path& file, const Image& image, float value_scale = 1.0f);
+// Values in [0, 1], rows bottom to top, the file's channel count.
+Image read_png(const std::filesystem::path& file);
 
 }  // namespace aolab

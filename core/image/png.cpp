@@ -1,5 +1,6 @@
 #include "image/image.hpp"
 
+#include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
@@ -24,6 +25,19 @@ void write_png(const std::filesystem::path& file, const Image& image, float valu
   if (!stbi_write_png(file.string().c_str(), image.width, image.height, out_channels, bytes.data(),
                       image.width * out_channels))
     throw std::runtime_error(file.string() + ": cannot write PNG");
+}
+
+Image read_png(const std::filesystem::path& file) {
+  int width = 0, height = 0, channels = 0;
+  std::uint8_t* bytes = stbi_load(file.string().c_str(), &width, &height, &channels, 0);
+  if (!bytes) throw std::runtime_error(file.string() + ": cannot read PNG: " + stbi_failure_reason());
+  Image image{width, height, channels, std::vector<float>(static_cast<std::size_t>(width) * height * channels)};
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < channels; ++c)
+        image.at(x, height - 1 - y, c) = bytes[(static_cast<std::size_t>(y) * width + x) * channels + c] / 255.0f;
+  stbi_image_free(bytes);
+  return image;
 }
 
 }  // namespace aolab
