@@ -27,10 +27,19 @@ target_compile_definitions(aolab_core PRIVATE
 set_target_properties(aolab_core PROPERTIES OUTPUT_NAME aolab_core)
 aolab_warnings(aolab_core)
 
+# The viewer: the window, Dear ImGui and its panels. Only the aolab command (and the tests) link it,
+# so plugins and the SDK never depend on ImGui.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+file(GLOB viewer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*.cpp)
+add_library(aolab_viewer STATIC ${viewer_sources})
+target_include_directories(aolab_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(aolab_viewer PUBLIC aolab_core PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+aolab_warnings(aolab_viewer)
+
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(aolab ${cli_sources})
 target_include_directories(aolab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aolab PRIVATE aolab_core yaml-cpp)
+target_link_libraries(aolab PRIVATE aolab_core aolab_viewer yaml-cpp)
 set_target_properties(aolab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 aolab_warnings(aolab)
 

@@ -7,6 +7,7 @@ packages=(
   libtinygltf-dev libtinyobjloader-dev libembree-dev libimgui-dev
   glmark2-data  # the Stanford bunny of the scene "bunny"
   libgtest-dev libbenchmark-dev python3-matplotlib
+  xvfb xauth  # a display for the viewer's tests (xvfb-run)
 )
 missing=()
 for package in "${packages[@]}"; do

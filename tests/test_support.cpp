@@ -91,8 +91,11 @@ Stats channel_stats(const Image& image, int channel) {
 }
 
 CommandResult run_cli(const std::string& arguments) {
-  const std::string command = std::string(AOLAB_CLI) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
+  return run_command(std::string(AOLAB_CLI) + " " + arguments + " 2>&1");
+}
+
+CommandResult run_command(const std::string& shell_command) {
+  FILE* pipe = popen(shell_command.c_str(), "r");
   CommandResult result{-1, {}};
   if (!pipe) return result;
   std::array<char, 4096> buffer;

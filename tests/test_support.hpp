@@ -37,6 +37,7 @@ struct CommandResult {
   int exit_code;
   std::string output;  // stdout and stderr together
 };
-CommandResult run_cli(const std::string& arguments);
+CommandResult run_cli(const std::string& arguments);  // the aolab command, stderr into the output
+CommandResult run_command(const std::string& shell_command);
 
 }  // namespace aolab::test

@@ -7,6 +7,7 @@
 namespace aolab {
 
 int run_command(std::span<const std::string> args);
+int view_command(std::span<const std::string> args);
 int plugins_command(std::span<const std::string> args);
 int scenes_command(std::span<const std::string> args);
 int compare_command(std::span<const std::string> args);

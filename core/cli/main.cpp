@@ -22,6 +22,14 @@ commands:
       and to timings.json. --watch keeps running: whenever the config, a shader it reads or a plugin
       library changes, it re-renders and rewrites the outputs (an error keeps the last good
       pipeline) until Ctrl-C; it cannot be combined with --reference.
+  view CONFIG [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--out DIR]
+              [--show IMAGE] [--frames N --screenshot FILE]
+      Renders the pipeline live in a window (GLFW), with panels for every pass's timings, the
+      parameters, the image shown (final, any pass output, the ray-traced reference, the signed
+      error), the camera and saving; shaders, the config and plugins reload when their files
+      change. F1 hides the panels. --show starts on IMAGE (final, PASS.SLOT, reference or error).
+      --frames N renders N frames and exits; --screenshot writes the window's PNG after the last
+      one. "save config" and "screenshot" write to DIR (default out).
   reference CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]...
                    [--rays N] [--radius R] [--falloff none|linear|quadratic|smooth] [--no-cache]
       Ray-traces the ground truth (Embree) for the pixels the pipeline's G-buffer produced: N
@@ -67,13 +75,14 @@ int main(int argc, char** argv) {
   const std::span<const std::string> rest(args.begin() + 1, args.end());
   try {
     if (command == "run") return aolab::run_command(rest);
+    if (command == "view") return aolab::view_command(rest);
     if (command == "plugins") return aolab::plugins_command(rest);
     if (command == "scenes") return aolab::scenes_command(rest);
     if (command == "reference") return aolab::reference_command(rest);
     if (command == "compare") return aolab::compare_command(rest);
     if (command == "bench") return aolab::bench_command(rest);
     if (command == "report") return aolab::report_command(rest);
-    throw aolab::UsageError("unknown command '" + command + "' (commands: run, reference, compare, bench, report, plugins, scenes)");
+    throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, plugins, scenes)");
   } catch (const aolab::ConfigError& error) {
     std::cerr << error.what() << "\n";
     return 2;

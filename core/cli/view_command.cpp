@@ -1,0 +1,77 @@
+#include "cli/commands.hpp"
+#include "cli/pipeline_options.hpp"
+#include "cli/usage_error.hpp"
+#include "gl/glfw_context.hpp"
+#include "pipeline/live_pipeline.hpp"
+#include "scene/builtin_scenes.hpp"
+#include "scene/scene_loader.hpp"
+#include "viewer/viewer.hpp"
+
+#include <cstdlib>
+#include <iostream>
+
+namespace aolab {
+
+namespace {
+
+constexpr const char* kNoDisplay =
+    "aolab view: no display (set DISPLAY, or run under xvfb-run; `aolab run --watch` works headless)";
+constexpr int kScreenshotFrames = 3;  // ImGui lays its windows out over the first frames
+
+struct ViewArgs {
+  PipelineOptions pipeline;
+  ViewerOptions viewer;
+};
+
+ViewArgs parse_view_args(std::span<const std::string> args) {
+  ViewArgs parsed;
+  ArgumentReader reader(args);
+  while (!reader.done()) {
+    const std::string& arg = reader.next();
+    if (arg == "--frames") parsed.viewer.frames = parse_count(arg, reader.value_of(arg), 1);
+    else if (arg == "--screenshot") parsed.viewer.screenshot = reader.value_of(arg);
+    else if (arg == "--out") parsed.viewer.out = reader.value_of(arg);
+    else if (arg == "--show") parsed.viewer.show = reader.value_of(arg);
+    else if (!parsed.pipeline.parse("view", arg, reader)) throw UsageError("unknown option '" + arg + "' for 'view'");
+  }
+  if (parsed.viewer.screenshot && parsed.viewer.frames == 0) parsed.viewer.frames = kScreenshotFrames;
+  return parsed;
+}
+
+bool has_display() {
+  const char* x11 = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  return (x11 && *x11) || (wayland && *wayland);
+}
+
+std::vector<std::string> scene_choices(const std::string& current) {
+  std::vector<std::string> scenes = builtin_scene_names();
+  if (scene_file_kind(current)) scenes.push_back(current);
+  return scenes;
+}
+
+}  // namespace
+
+int view_command(std::span<const std::string> args) {
+  ViewArgs parsed = parse_view_args(args);
+  PluginRegistry plugins = load_plugins_or_warn();
+  const PipelineConfig config = parsed.pipeline.load("view", plugins);  // bad input fails before a window opens
+  if (!has_display()) {
+    std::cerr << kNoDisplay << "\n";
+    return 2;
+  }
+  std::unique_ptr<GlfwContext> window;
+  try {
+    window = std::make_unique<GlfwContext>(config.width, config.height);
+  } catch (const std::runtime_error& error) {
+    std::cerr << kNoDisplay << "\n" << error.what() << "\n";
+    return 2;
+  }
+  LivePipeline live(std::move(plugins),
+                    [options = parsed.pipeline](const PluginRegistry& registry) { return options.load("view", registry); });
+  parsed.viewer.scene_choices = scene_choices(config.scene);
+  Viewer viewer(*window, live, std::move(parsed.viewer));
+  return viewer.run();
+}
+
+}  // namespace aolab

@@ -1,0 +1,57 @@
+// Draws one image into the viewer's window: a pass output, the reference, or the signed error of
+// the AO against the reference, each in the colours that suit it.
+#pragma once
+
+#include "image/image.hpp"
+#include "pipeline/renderer.hpp"
+#include "shader/program_cache.hpp"
+
+#include <string>
+#include <vector>
+
+namespace aolab {
+
+enum class DisplayMode { Color, Visibility, Depth, Normal, TwoChannel, SignedError };
+
+// What the viewer can show: "final", every computed pass output, then the reference and the error.
+struct DisplayChoice {
+  std::string label;  // "final", "ao.ao", "reference", "error"
+  Texture texture;    // for the reference and the error: filled in by the viewer
+  DisplayMode mode;
+};
+std::vector<DisplayChoice> display_choices(const Renderer& renderer);
+inline constexpr const char* kReferenceChoice = "reference";
+inline constexpr const char* kErrorChoice = "error";
+
+// A float image as a GL texture (1 channel: R32F), for images computed on the CPU.
+class UploadedImage {
+ public:
+  UploadedImage() = default;
+  ~UploadedImage();
+  UploadedImage(const UploadedImage&) = delete;
+  UploadedImage& operator=(const UploadedImage&) = delete;
+  void upload(const Image& image);  // 1-channel images only
+  Texture texture() const { return texture_; }
+
+ private:
+  Texture texture_;
+};
+
+class OutputDisplay {
+ public:
+  explicit OutputDisplay(ProgramCache& programs);
+  ~OutputDisplay();
+  OutputDisplay(const OutputDisplay&) = delete;
+  OutputDisplay& operator=(const OutputDisplay&) = delete;
+
+  // Into the default framebuffer, filling a viewport of `width` x `height` pixels. `reference`
+  // is read by the SignedError mode only.
+  void draw(const DisplayChoice& choice, const Camera& camera, int width, int height, Texture reference = {});
+
+ private:
+  ProgramCache& programs_;
+  ProgramId program_;
+  GLuint vertex_array_ = 0;
+};
+
+}  // namespace aolab

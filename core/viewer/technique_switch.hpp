@@ -1,0 +1,33 @@
+// Swapping the technique of one pass of a pipeline, as the viewer's technique combos do: which
+// plugins can take the pass's place (their inputs can be wired from the passes before it), and the
+// edited pipeline, with the parameters whose ids match carried over.
+#pragma once
+
+#include "pipeline/pipeline_config.hpp"
+#include "plugin/plugin_registry.hpp"
+
+#include <vector>
+
+namespace aolab {
+
+// A pass that computes AO: a base technique or a wrapper of one.
+bool is_technique_pass(const PassConfig& pass);
+
+// The techniques that can run as pass `pass` (the current one included), sorted by id.
+std::vector<const PluginDescriptor*> compatible_techniques(const PipelineConfig& config, int pass,
+                                                           const PluginRegistry& plugins);
+// The base techniques the wrapper at `pass` can run.
+std::vector<const PluginDescriptor*> compatible_bases(const PipelineConfig& config, int pass,
+                                                      const PluginRegistry& plugins);
+
+// `config` with pass `pass` running `plugin`. A wrapper replacing a base technique runs the old
+// technique as its base; a base technique replacing a wrapper is the wrapper's base's values.
+PipelineConfig with_technique(const PipelineConfig& config, int pass, const PluginDescriptor& plugin,
+                              const PluginRegistry& plugins);
+PipelineConfig with_base(const PipelineConfig& config, int pass, const PluginDescriptor& base);
+
+// `plugin`'s defaults, with every value of `old` whose parameter id and type `plugin` shares,
+// clamped to `plugin`'s range.
+ParamValues carried_params(const ParamValues& old, const PluginDescriptor& plugin);
+
+}  // namespace aolab

@@ -1,0 +1,44 @@
+#version 450 core
+// Shows one image in the viewer's window, scaled to fill it, in a way that suits what it holds.
+uniform sampler2D u_image;
+uniform sampler2D u_reference;  // error mode: the reference the image is compared with
+uniform int u_mode;             // see DisplayMode in core/viewer/output_display.hpp
+uniform vec2 u_viewport_size;
+uniform float u_near;
+uniform float u_far;
+uniform float u_error_range;    // error mode: the |estimate - reference| shown at full colour
+layout(location = 0) out vec4 o_color;
+
+const int kColor = 0, kVisibility = 1, kDepth = 2, kNormal = 3, kTwoChannel = 4, kSignedError = 5;
+const vec3 kSky = vec3(0.18, 0.2, 0.26);
+
+ivec2 texel_of(sampler2D image) {
+  vec2 size = vec2(textureSize(image, 0));
+  return ivec2(min(gl_FragCoord.xy / u_viewport_size * size, size - 1.0));
+}
+
+// Blue where the estimate is too dark, red where it is too bright, white where it is right.
+vec3 diverging(float error) {
+  float t = clamp(error / u_error_range, -1.0, 1.0);
+  return t < 0.0 ? mix(vec3(1.0), vec3(0.15, 0.3, 0.9), -t) : mix(vec3(1.0), vec3(0.85, 0.15, 0.1), t);
+}
+
+void main() {
+  vec4 value = texelFetch(u_image, texel_of(u_image), 0);
+  vec3 color;
+  if (u_mode == kColor) {
+    color = value.rgb;
+  } else if (u_mode == kVisibility) {
+    color = value.r < 0.0 ? kSky : vec3(value.r);  // a reference marks sky below 0
+  } else if (u_mode == kDepth) {
+    color = value.r >= u_far * 0.9999 ? kSky : vec3(1.0 - log(value.r / u_near) / log(u_far / u_near));
+  } else if (u_mode == kNormal) {
+    color = value.rgb * 0.5 + 0.5;
+  } else if (u_mode == kTwoChannel) {
+    color = vec3(value.rg, 0.0);
+  } else {
+    float reference = texelFetch(u_reference, texel_of(u_reference), 0).r;
+    color = reference < 0.0 ? kSky : diverging(value.r - reference);
+  }
+  o_color = vec4(color, 1.0);
+}
