@@ -2,6 +2,7 @@
 // parameters the way the sliders do, the camera controller, and cancelling a reference.
 #include "test_support.hpp"
 
+#include "pipeline/config_rebind.hpp"
 #include "pipeline/config_writer.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "viewer/orbit_camera.hpp"

@@ -20,7 +20,9 @@ std::vector<double> clamped(std::vector<double> values, const ParamInfo& param) 
   return values;
 }
 
-ParamValues rebound(const ParamValues& old, const PluginDescriptor& plugin) {
+}  // namespace
+
+ParamValues carried_params(const ParamValues& old, const PluginDescriptor& plugin) {
   ParamValues values = ParamValues::defaults(plugin);
   for (std::uint32_t i = 0; i < plugin.param_count; ++i) {
     const ParamInfo& param = plugin.params[i];
@@ -31,13 +33,11 @@ ParamValues rebound(const ParamValues& old, const PluginDescriptor& plugin) {
   return values;
 }
 
-}  // namespace
-
 PipelineConfig rebind_plugins(PipelineConfig config, const PluginRegistry& plugins) {
   for (PassConfig& pass : config.passes) {
     pass.descriptor = &declaration(plugins, pass.plugin);
-    pass.params = rebound(pass.params, *pass.descriptor);
-    if (pass.base) pass.base->params = rebound(pass.base->params, declaration(plugins, pass.base->plugin));
+    pass.params = carried_params(pass.params, *pass.descriptor);
+    if (pass.base) pass.base->params = carried_params(pass.base->params, declaration(plugins, pass.base->plugin));
   }
   check_wiring(config);
   return config;

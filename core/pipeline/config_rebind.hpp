@@ -7,6 +7,11 @@
 
 namespace aolab {
 
+// `plugin`'s defaults, with each value of `old` whose parameter `plugin` declares with the same id
+// and type, clamped into the new range: how a pass keeps its values when its plugin is reloaded or
+// replaced by another.
+ParamValues carried_params(const ParamValues& old, const PluginDescriptor& plugin);
+
 // A parameter keeps its value where the new declaration has one of the same id and type (clamped
 // into the new range); the others take the new defaults. Throws ConfigError when the config's
 // inputs no longer fit the new declarations.

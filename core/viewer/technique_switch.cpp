@@ -1,6 +1,8 @@
 #include "viewer/technique_switch.hpp"
 
+#include "pipeline/config_rebind.hpp"
 #include "pipeline/descriptor_lookup.hpp"
+#include "pipeline/input_wiring.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -73,18 +75,6 @@ std::vector<const PluginDescriptor*> compatible_bases(const PipelineConfig& conf
   });
 }
 
-ParamValues carried_params(const ParamValues& old, const PluginDescriptor& plugin) {
-  ParamValues params = ParamValues::defaults(plugin);
-  for (std::uint32_t i = 0; i < plugin.param_count; ++i) {
-    const ParamInfo& info = plugin.params[i];
-    if (!old.has(info.id) || old.plugin->params[old.index_of(info.id)].type != info.type) continue;
-    params.values[i] = old.list(info.id);
-    if (info.type == ParamType::Enum && params.values[i].front() >= info.choice_count) params.values[i] = {info.default_value};
-    for (double& value : params.values[i]) value = std::clamp(value, info.min, info.max);
-  }
-  return params;
-}
-
 PipelineConfig with_technique(const PipelineConfig& config, int pass, const PluginDescriptor& plugin,
                               const PluginRegistry& plugins) {
   PipelineConfig edited = config;
@@ -102,7 +92,7 @@ PipelineConfig with_technique(const PipelineConfig& config, int pass, const Plug
   }
   target.plugin = plugin.id;
   target.descriptor = plugins.find(plugin.id);
-  target.params.plugin = target.descriptor;
+  check_wiring(edited);
   return edited;
 }
 
@@ -111,6 +101,7 @@ PipelineConfig with_base(const PipelineConfig& config, int pass, const PluginDes
   PassConfig& wrapper = edited.passes[pass];
   wrapper.inputs = wire_inputs(config, pass, *wrapper.descriptor, &base).value();
   wrapper.base = BaseConfig{base.id, carried_params(config.passes[pass].base->params, base), wrapper.location};
+  check_wiring(edited);
   return edited;
 }
 

@@ -20,14 +20,12 @@ std::vector<const PluginDescriptor*> compatible_techniques(const PipelineConfig&
 std::vector<const PluginDescriptor*> compatible_bases(const PipelineConfig& config, int pass,
                                                       const PluginRegistry& plugins);
 
-// `config` with pass `pass` running `plugin`. A wrapper replacing a base technique runs the old
-// technique as its base; a base technique replacing a wrapper is the wrapper's base's values.
+// `config` with pass `pass` running `plugin`, keeping the parameters whose ids match (see
+// carried_params). A wrapper replacing a base technique runs the old technique as its base; a
+// base technique replacing a wrapper takes the values of the wrapper's base. Throws ConfigError
+// if the result is not wired as the validator requires.
 PipelineConfig with_technique(const PipelineConfig& config, int pass, const PluginDescriptor& plugin,
                               const PluginRegistry& plugins);
 PipelineConfig with_base(const PipelineConfig& config, int pass, const PluginDescriptor& base);
-
-// `plugin`'s defaults, with every value of `old` whose parameter id and type `plugin` shares,
-// clamped to `plugin`'s range.
-ParamValues carried_params(const ParamValues& old, const PluginDescriptor& plugin);
 
 }  // namespace aolab
