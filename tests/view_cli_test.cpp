@@ -1,11 +1,11 @@
 // `aolab view` in a real window: run under Xvfb (scripts/test.sh runs the suite in xvfb-run), it
 // renders a few frames with its panels drawn, writes the window's PNG and exits.
-#include "test_support.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
+
+#include "test_support.hpp"
 
 namespace aolab::test {
 namespace {
@@ -21,9 +21,9 @@ void require_display() {
 }
 
 std::string view(const std::string& options, const std::filesystem::path& screenshot) {
-  const CommandResult result = run_cli("view " + kConfig + " --size " + std::to_string(kWidth) + "x" +
-                                       std::to_string(kHeight) + " --frames 3 --screenshot " + screenshot.string() +
-                                       " " + options);
+  const CommandResult result =
+      run_cli("view " + kConfig + " --size " + std::to_string(kWidth) + "x" + std::to_string(kHeight) +
+              " --frames 3 --screenshot " + screenshot.string() + " " + options);
   EXPECT_EQ(result.exit_code, 0) << result.output;
   return result.output;
 }
@@ -42,7 +42,8 @@ TEST(ViewCli, ShowsTheRenderedImageBesideItsPanels) {
   const std::filesystem::path dir = temp_dir();
   const std::string output = view("", dir / "window.png");
   EXPECT_NE(output.find("% of the frame"), std::string::npos) << output;
-  const CommandResult headless = run_cli("run " + kConfig + " --size 640x360 --frames 1 --warmup 0 --out " + dir.string());
+  const CommandResult headless =
+      run_cli("run " + kConfig + " --size 640x360 --frames 1 --warmup 0 --out " + dir.string());
   ASSERT_EQ(headless.exit_code, 0) << headless.output;
 
   const Image window = read_png(dir / "window.png");
@@ -69,6 +70,23 @@ TEST(ViewCli, EachOutputChoiceShowsADifferentImage) {
   for (std::size_t i = 0; i < images.size(); ++i)
     for (std::size_t j = i + 1; j < images.size(); ++j)
       EXPECT_GT(difference(images[i], images[j], kPanelRight + 10, kWidth), 0.01) << shown[i] << " vs " << shown[j];
+}
+
+TEST(ViewCli, ShowsTheLevelsMssaoInspects) {
+  require_display();
+  const std::filesystem::path dir = temp_dir();
+  const std::string mssao = std::string(AOLAB_SOURCE_DIR) + "/configs/mssao.yaml";
+  std::vector<Image> images;
+  for (const std::string& label : {"ao/level0", "ao/level2"}) {
+    const CommandResult result =
+        run_cli("view " + mssao + " --scene forge --view front --size 640x360 --frames 3 --show " + label +
+                " --screenshot " + (dir / "level.png").string());
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    images.push_back(read_png(dir / "level.png"));
+  }
+  EXPECT_GT(difference(images[0], images[1], kPanelRight + 10, kWidth), 0.01);
+  const Stats level2 = channel_stats(images[1], 0);
+  EXPECT_GT(level2.variance, 1e-4) << "a coarse level is an image of its own, not the fallback";
 }
 
 TEST(ViewCli, RefusesAnImageThePipelineDoesNotMake) {

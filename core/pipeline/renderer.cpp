@@ -177,6 +177,7 @@ void Renderer::render_frame() {
     timing_pass_->wall_ms.push_back(milliseconds_since(pass_start));
   }
   timings_.frame_ms.push_back(milliseconds_since(frame_start));
+  inspectable_ = std::exchange(offered_, {});
   timing_pass_ = nullptr;
   for (std::size_t i = 0; i < passes_.size(); ++i) {
     GLuint64 nanoseconds = 0;
@@ -327,6 +328,21 @@ void Renderer::log(LogLevel level, std::string_view message) {
   if (timing_pass_) std::cerr << "[" << timing_pass_->name << "] ";
   std::cerr << message << "\n";
 }
+
+void Renderer::inspect(std::string_view name, const Texture& texture) {
+  const std::string label = (timing_pass_ ? timing_pass_->name : std::string("?")) + "/" + std::string(name);
+  offered_.push_back(label);
+  const auto watched = inspected_.find(label);
+  if (watched == inspected_.end()) return;
+  Texture& copy = watched->second;
+  if (copy.width != texture.level_width() || copy.height != texture.level_height() || copy.format != texture.format) {
+    if (copy) pool_.release(copy);
+    copy = pool_.acquire(texture.format, texture.level_width(), texture.level_height());
+  }
+  this->copy(texture, copy);
+}
+
+Texture Renderer::inspected(const std::string& label) { return inspected_[label]; }
 
 std::unique_ptr<ChildPass> Renderer::create_child(std::string_view plugin_id, const ParamValues& params) {
   const PluginDescriptor* plugin = plugins_.find(plugin_id);

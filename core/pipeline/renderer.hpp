@@ -15,6 +15,7 @@
 #include <aolab/host.hpp>
 
 #include <chrono>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,6 +43,10 @@ class Renderer final : public Host {
   void recreate_pass(std::string_view name);
   std::vector<Output> outputs() const;  // every computed pass output, in execution order
   Texture final_output() const;         // first output of the final pass
+  // The images passes offered to inspect() in the last frame, as "<pass>/<name>"; and a copy of
+  // one, made from the next frame on once asked for (empty until then).
+  const std::vector<std::string>& inspectable() const { return inspectable_; }
+  Texture inspected(const std::string& label);
   std::size_t target_bytes() const { return pool_.bytes_allocated() + framebuffers_.depth_bytes(); }
 
   // Host services
@@ -57,6 +62,7 @@ class Renderer final : public Host {
   void begin_section(std::string_view name) override;
   void end_section() override;
   void log(LogLevel level, std::string_view message) override;
+  void inspect(std::string_view name, const Texture& texture) override;
   const PluginDescriptor* find_plugin(std::string_view plugin_id) const override { return plugins_.find(plugin_id); }
   std::unique_ptr<ChildPass> create_child(std::string_view plugin_id, const ParamValues& params) override;
 
@@ -81,6 +87,8 @@ class Renderer final : public Host {
   FrameTimings timings_;
   PassTimings* timing_pass_ = nullptr;  // the pass running now, for sections
   std::vector<std::pair<std::string, std::chrono::steady_clock::time_point>> open_sections_;
+  std::vector<std::string> inspectable_, offered_;  // the last frame's, and this frame's so far
+  std::map<std::string, Texture> inspected_;         // copies of the images someone looks at
 };
 
 }  // namespace aolab

@@ -12,9 +12,12 @@ DisplayMode mode_of(const Renderer::Output& output) {
   if (output.slot == "depth") return DisplayMode::Depth;
   if (output.slot == "normal") return DisplayMode::Normal;
   switch (gl_format(output.texture.format).channels) {
-    case 1: return DisplayMode::Visibility;
-    case 2: return DisplayMode::TwoChannel;
-    default: return DisplayMode::Color;
+    case 1:
+      return DisplayMode::Visibility;
+    case 2:
+      return DisplayMode::TwoChannel;
+    default:
+      return DisplayMode::Color;
   }
 }
 
@@ -28,6 +31,7 @@ std::vector<DisplayChoice> display_choices(const Renderer& renderer) {
     if (output.texture.id == final_output.id) choices.front().mode = choice.mode;
     choices.push_back(std::move(choice));
   }
+  for (const std::string& label : renderer.inspectable()) choices.push_back({label, {}, DisplayMode::Visibility, true});
   choices.push_back({kReferenceChoice, {}, DisplayMode::Visibility});
   choices.push_back({kErrorChoice, {}, DisplayMode::SignedError});
   return choices;

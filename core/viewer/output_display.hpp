@@ -2,22 +2,24 @@
 // the AO against the reference, each in the colours that suit it.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "image/image.hpp"
 #include "pipeline/renderer.hpp"
 #include "shader/program_cache.hpp"
-
-#include <string>
-#include <vector>
 
 namespace aolab {
 
 enum class DisplayMode { Color, Visibility, Depth, Normal, TwoChannel, SignedError };
 
-// What the viewer can show: "final", every computed pass output, then the reference and the error.
+// What the viewer can show: "final", every computed pass output, the images passes inspect, then
+// the reference and the error.
 struct DisplayChoice {
-  std::string label;  // "final", "ao.ao", "reference", "error"
-  Texture texture;    // for the reference and the error: filled in by the viewer
+  std::string label;  // "final", "ao.ao", "ao/level2", "reference", "error"
+  Texture texture;    // for inspected images, the reference and the error: filled in when shown
   DisplayMode mode;
+  bool inspected = false;  // one of Renderer::inspectable()
 };
 std::vector<DisplayChoice> display_choices(const Renderer& renderer);
 inline constexpr const char* kReferenceChoice = "reference";

@@ -37,10 +37,18 @@ ReferenceSettings Viewer::reference_settings(const PipelineConfig& config) {
 }
 
 Viewer::Viewer(GlfwContext& window, LivePipeline& live, ViewerOptions options)
-    : window_(window), live_(live), options_(std::move(options)), imgui_(window.window()),
-      display_programs_(ShaderSearchPath::standard()), display_(display_programs_),
-      camera_(live.run().config().camera), choices_(display_choices(live.run().renderer())) {
-  if (std::none_of(choices_.begin(), choices_.end(), [&](const DisplayChoice& c) { return c.label == options_.show; })) {
+    : window_(window),
+      live_(live),
+      options_(std::move(options)),
+      imgui_(window.window()),
+      display_programs_(ShaderSearchPath::standard()),
+      display_(display_programs_),
+      camera_(live.run().config().camera) {
+  render_pipeline();  // a first frame, so that the images passes inspect are known
+  pipeline_ms_.clear();
+  choices_ = display_choices(live_.run().renderer());
+  if (std::none_of(choices_.begin(), choices_.end(),
+                   [&](const DisplayChoice& c) { return c.label == options_.show; })) {
     std::string labels;
     for (const DisplayChoice& choice : choices_) labels += (labels.empty() ? "" : ", ") + choice.label;
     throw UsageError("--show " + options_.show + ": this pipeline shows " + labels);
@@ -62,8 +70,8 @@ int Viewer::run() {
               << "), medians: pipeline " << pipeline << " ms, display " << display << " ms, UI " << ui << " ms ("
               << 100.0 * ui / (pipeline + display + ui) << " % of the frame)\n";
     if (error_)
-      std::cout << std::setprecision(4) << "aolab view: final AO against the reference: RMSE " << error_->rmse << ", SSIM "
-                << error_->ssim << ", bias " << error_->bias << "\n";
+      std::cout << std::setprecision(4) << "aolab view: final AO against the reference: RMSE " << error_->rmse
+                << ", SSIM " << error_->ssim << ", bias " << error_->bias << "\n";
   }
   return 0;
 }
@@ -80,6 +88,7 @@ void Viewer::frame() {
   handle_input(seconds);
   follow_camera_path();
   render_pipeline();
+  choices_ = display_choices(live_.run().renderer());
   update_reference();
   if (frames_rendered_ + 1 == options_.frames) wait_for_reference();
   measure_error();
@@ -105,13 +114,14 @@ void Viewer::apply_file_changes() {
   const LivePipeline::Update update = live_.poll(std::chrono::milliseconds(0));
   for (const std::filesystem::path& file : update.changed) report("changed " + file.string());
   for (const std::string& error : update.errors) std::cerr << error << "\n";
-  if (!update.errors.empty()) errors_ = update.errors;
-  else if (update.rebuilt) errors_.clear();
+  if (!update.errors.empty())
+    errors_ = update.errors;
+  else if (update.rebuilt)
+    errors_.clear();
   if (update.rebuilt) pipeline_changed();
 }
 
 void Viewer::pipeline_changed() {
-  choices_ = display_choices(live_.run().renderer());
   camera_.set_pose(live_.run().config().camera);
   results_changed();
 }
@@ -199,7 +209,8 @@ void Viewer::update_reference() {
   const bool settling = options_.frames == 0 && Clock::now() - camera_moved_ < kCameraSettle;
   if (!wanted || reference_checked_ || settling) return;
   reference_checked_ = true;
-  ReferenceRequest request = reference_request(live_.run(), reference_settings(live_.run().config()), reference_cache_dir());
+  ReferenceRequest request =
+      reference_request(live_.run(), reference_settings(live_.run().config()), reference_cache_dir());
   if (reference_ && request.cache_file == reference_->cache_file) return;
   if (request.cache_file == requested_file_ && reference_job_.running()) return;
   requested_file_ = request.cache_file;
@@ -223,7 +234,7 @@ void Viewer::measure_error() {
   error_ = compare_ao(reference, images.back().visibility, geometry_mask(reference), &reference_->depth).all;
 }
 
-const DisplayChoice& Viewer::shown_choice() const {
+DisplayChoice Viewer::shown_choice() const {
   for (const DisplayChoice& choice : choices_)
     if (choice.label == shown_) return choice;
   return choices_.front();
@@ -232,10 +243,16 @@ const DisplayChoice& Viewer::shown_choice() const {
 void Viewer::draw_image() {
   DisplayChoice choice = shown_choice();
   const Camera& camera = live_.run().renderer().camera();
-  if (choice.label == kReferenceChoice || choice.label == kErrorChoice) {
-    if (!reference_) choice = choices_.front();  // until the first reference arrives
-    else if (choice.label == kReferenceChoice) choice.texture = reference_image_.texture();
-    else choice.texture = final_ao_texture();
+  if (choice.inspected) {
+    choice.texture = live_.run().renderer().inspected(choice.label);
+    if (!choice.texture) choice = choices_.front();  // copied from the next frame on
+  } else if (choice.label == kReferenceChoice || choice.label == kErrorChoice) {
+    if (!reference_)
+      choice = choices_.front();  // until the first reference arrives
+    else if (choice.label == kReferenceChoice)
+      choice.texture = reference_image_.texture();
+    else
+      choice.texture = final_ao_texture();
   }
   display_.draw(choice, camera, window_width(), window_height(), reference_image_.texture());
 }

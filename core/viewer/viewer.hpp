@@ -2,6 +2,12 @@
 // parameters, the image shown, the camera, and saving; hot reload of shaders, config and plugins.
 #pragma once
 
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "gl/glfw_context.hpp"
 #include "pipeline/live_pipeline.hpp"
 #include "viewer/imgui_layer.hpp"
@@ -10,20 +16,14 @@
 #include "viewer/reference_job.hpp"
 #include "viewer/timing_history.hpp"
 
-#include <chrono>
-#include <filesystem>
-#include <optional>
-#include <string>
-#include <vector>
-
 namespace aolab {
 
 struct ViewerOptions {
-  int frames = 0;                                  // > 0: render this many frames, then exit
+  int frames = 0;                                   // > 0: render this many frames, then exit
   std::optional<std::filesystem::path> screenshot;  // the window's PNG after the last frame
-  std::filesystem::path out = "out";               // where "save config" and "screenshot" write
-  std::string show = "final";                      // a DisplayChoice label
-  std::vector<std::string> scene_choices;          // for the scene combo
+  std::filesystem::path out = "out";                // where "save config" and "screenshot" write
+  std::string show = "final";                       // a DisplayChoice label
+  std::vector<std::string> scene_choices;           // for the scene combo
 };
 
 class Viewer {
@@ -47,7 +47,7 @@ class Viewer {
   void wait_for_reference();  // a scripted run shows the reference it asked for, not an older one
   bool reference_is_current() const;
   void measure_error();
-  const DisplayChoice& shown_choice() const;
+  DisplayChoice shown_choice() const;
   Texture final_ao_texture() const;
   void draw_image();
 

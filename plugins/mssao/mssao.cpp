@@ -69,6 +69,7 @@ class Mssao final : public Pass {
       host_.begin_section("level " + std::to_string(l));
       Level& level = levels[l];
       compute_ao(frame, level, l);
+      host_.inspect("level" + std::to_string(l), level.ao);
       carry = combine(frame, levels, l, carry);
       host_.end_section();
     }

@@ -167,6 +167,10 @@ class Host {
 
   virtual void log(LogLevel level, std::string_view message) = 0;
 
+  // An intermediate image a viewer may show as "<pass>/<name>" (MSSAO's levels), as it is now:
+  // the host copies it only while someone looks at it, so call it freely.
+  virtual void inspect(std::string_view name, const Texture& texture) = 0;
+
   // Another plugin, by id (nullptr if none is loaded), and an instance of it with `params`
   // (whose `plugin` must be that plugin: start from ParamValues::defaults).
   virtual const PluginDescriptor* find_plugin(std::string_view plugin_id) const = 0;
