@@ -1,18 +1,17 @@
 // The viewer's logic that needs no window: saving a config, swapping techniques, editing
 // parameters the way the sliders do, the camera controller, and cancelling a reference.
-#include "test_support.hpp"
-
-#include "pipeline/config_rebind.hpp"
-#include "pipeline/config_writer.hpp"
-#include "scene/builtin_scenes.hpp"
-#include "viewer/orbit_camera.hpp"
-#include "viewer/reference_job.hpp"
-#include "viewer/technique_switch.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <thread>
+
+#include "pipeline/config_rebind.hpp"
+#include "pipeline/config_writer.hpp"
+#include "scene/builtin_scenes.hpp"
+#include "test_support.hpp"
+#include "viewer/orbit_camera.hpp"
+#include "viewer/reference_job.hpp"
+#include "viewer/technique_switch.hpp"
 
 namespace aolab::test {
 namespace {
@@ -97,8 +96,8 @@ passes:
   - {name: gbuffer, plugin: gbuffer}
   - {name: ao, plugin: sao, inputs: {depth: gbuffer.depth}}
 )");
-  const std::vector<std::string> bases = ids(compatible_bases(
-      with_technique(depth_only->config(), 1, *plugins().find("mssao"), plugins()), 1, plugins()));
+  const std::vector<std::string> bases =
+      ids(compatible_bases(with_technique(depth_only->config(), 1, *plugins().find("mssao"), plugins()), 1, plugins()));
   EXPECT_NE(std::find(bases.begin(), bases.end(), "alchemy"), bases.end()) << "normals can be wired from the G-buffer";
 }
 

@@ -1,3 +1,6 @@
+#include <cstdlib>
+#include <iostream>
+
 #include "cli/commands.hpp"
 #include "cli/pipeline_options.hpp"
 #include "cli/usage_error.hpp"
@@ -6,9 +9,6 @@
 #include "scene/builtin_scenes.hpp"
 #include "scene/scene_loader.hpp"
 #include "viewer/viewer.hpp"
-
-#include <cstdlib>
-#include <iostream>
 
 namespace aolab {
 
@@ -28,11 +28,16 @@ ViewArgs parse_view_args(std::span<const std::string> args) {
   ArgumentReader reader(args);
   while (!reader.done()) {
     const std::string& arg = reader.next();
-    if (arg == "--frames") parsed.viewer.frames = parse_count(arg, reader.value_of(arg), 1);
-    else if (arg == "--screenshot") parsed.viewer.screenshot = reader.value_of(arg);
-    else if (arg == "--out") parsed.viewer.out = reader.value_of(arg);
-    else if (arg == "--show") parsed.viewer.show = reader.value_of(arg);
-    else if (!parsed.pipeline.parse("view", arg, reader)) throw UsageError("unknown option '" + arg + "' for 'view'");
+    if (arg == "--frames")
+      parsed.viewer.frames = parse_count(arg, reader.value_of(arg), 1);
+    else if (arg == "--screenshot")
+      parsed.viewer.screenshot = reader.value_of(arg);
+    else if (arg == "--out")
+      parsed.viewer.out = reader.value_of(arg);
+    else if (arg == "--show")
+      parsed.viewer.show = reader.value_of(arg);
+    else if (!parsed.pipeline.parse("view", arg, reader))
+      throw UsageError("unknown option '" + arg + "' for 'view'");
   }
   if (parsed.viewer.screenshot && parsed.viewer.frames == 0) parsed.viewer.frames = kScreenshotFrames;
   return parsed;
@@ -67,8 +72,9 @@ int view_command(std::span<const std::string> args) {
     std::cerr << kNoDisplay << "\n" << error.what() << "\n";
     return 2;
   }
-  LivePipeline live(std::move(plugins),
-                    [options = parsed.pipeline](const PluginRegistry& registry) { return options.load("view", registry); });
+  LivePipeline live(std::move(plugins), [options = parsed.pipeline](const PluginRegistry& registry) {
+    return options.load("view", registry);
+  });
   parsed.viewer.scene_choices = scene_choices(config.scene);
   Viewer viewer(*window, live, std::move(parsed.viewer));
   return viewer.run();

@@ -1,12 +1,12 @@
 #include "pipeline/config_writer.hpp"
 
-#include "pipeline/config_values.hpp"
-#include "scene/scene_loader.hpp"
-
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
 #include <stdexcept>
+
+#include "pipeline/config_values.hpp"
+#include "scene/scene_loader.hpp"
 
 namespace aolab {
 
@@ -19,21 +19,27 @@ YAML::Emitter& operator<<(YAML::Emitter& out, glm::vec3 v) {
 
 void write_value(YAML::Emitter& out, const ParamInfo& info, const std::vector<double>& value) {
   switch (info.type) {
-    case ParamType::Bool: out << (value.front() != 0.0); break;
-    case ParamType::Enum: out << info.choices[static_cast<std::size_t>(value.front())]; break;
+    case ParamType::Bool:
+      out << (value.front() != 0.0);
+      break;
+    case ParamType::Enum:
+      out << info.choices[static_cast<std::size_t>(value.front())];
+      break;
     case ParamType::FloatList:
       out << YAML::Flow << YAML::BeginSeq;
       for (double element : value) out << format_number(element);
       out << YAML::EndSeq;
       break;
-    default: out << format_number(value.front());
+    default:
+      out << format_number(value.front());
   }
 }
 
 void write_params(YAML::Emitter& out, const ParamValues& params) {
   out << YAML::Key << "params" << YAML::Value << YAML::BeginMap;
   for (std::uint32_t i = 0; i < params.plugin->param_count; ++i)
-    write_value(out << YAML::Key << params.plugin->params[i].id << YAML::Value, params.plugin->params[i], params.values[i]);
+    write_value(out << YAML::Key << params.plugin->params[i].id << YAML::Value, params.plugin->params[i],
+                params.values[i]);
   out << YAML::EndMap;
 }
 
@@ -49,7 +55,8 @@ void write_pass(YAML::Emitter& out, const PassConfig& pass) {
   }
   if (!pass.inputs.empty()) {
     out << YAML::Key << "inputs" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    for (const InputBinding& input : pass.inputs) out << YAML::Key << input.slot << YAML::Value << input.pass + "." + input.output;
+    for (const InputBinding& input : pass.inputs)
+      out << YAML::Key << input.slot << YAML::Value << input.pass + "." + input.output;
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
@@ -70,9 +77,9 @@ std::string pipeline_yaml(const PipelineConfig& config) {
   const CameraConfig& camera = config.camera;
   out << YAML::Key << "camera" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "eye" << YAML::Value
       << camera.eye << YAML::Key << "target" << YAML::Value << camera.target << YAML::Key << "up" << YAML::Value
-      << camera.up << YAML::Key << "fov_y_deg" << YAML::Value << format_number(camera.fov_y_deg) << YAML::Key
-      << "near" << YAML::Value << format_number(camera.near) << YAML::Key << "far" << YAML::Value
-      << format_number(camera.far) << YAML::EndMap;
+      << camera.up << YAML::Key << "fov_y_deg" << YAML::Value << format_number(camera.fov_y_deg) << YAML::Key << "near"
+      << YAML::Value << format_number(camera.near) << YAML::Key << "far" << YAML::Value << format_number(camera.far)
+      << YAML::EndMap;
   out << YAML::Key << "passes" << YAML::Value << YAML::BeginSeq;
   for (const PassConfig& pass : config.passes) write_pass(out, pass);
   out << YAML::EndSeq << YAML::EndMap;

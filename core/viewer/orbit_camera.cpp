@@ -1,9 +1,8 @@
 #include "viewer/orbit_camera.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace aolab {
 

@@ -2,9 +2,9 @@
 // pipeline config's camera is written in (eye, target, up, fov, depth range).
 #pragma once
 
-#include "scene/camera.hpp"
-
 #include <glm/glm.hpp>
+
+#include "scene/camera.hpp"
 
 namespace aolab {
 

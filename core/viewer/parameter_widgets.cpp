@@ -50,7 +50,8 @@ bool scalar_widget(const ParamInfo& info, std::vector<double>& value) {
       value.front() = choice;
       return true;
     }
-    case ParamType::FloatList: break;
+    case ParamType::FloatList:
+      break;
   }
   return false;
 }

@@ -2,13 +2,13 @@
 // that the render stays live. One trace at a time; starting another cancels the one running.
 #pragma once
 
-#include "reference/run_reference.hpp"
-
 #include <atomic>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
+
+#include "reference/run_reference.hpp"
 
 namespace aolab {
 

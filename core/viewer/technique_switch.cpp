@@ -1,11 +1,11 @@
 #include "viewer/technique_switch.hpp"
 
+#include <algorithm>
+#include <optional>
+
 #include "pipeline/config_rebind.hpp"
 #include "pipeline/descriptor_lookup.hpp"
 #include "pipeline/input_wiring.hpp"
-
-#include <algorithm>
-#include <optional>
 
 namespace aolab {
 
@@ -33,9 +33,12 @@ std::optional<std::vector<InputBinding>> wire_inputs(const PipelineConfig& confi
                                              !find_slot(inputs_of(*base), slot.name)->optional);
     const auto own = std::find_if(current.inputs.begin(), current.inputs.end(),
                                   [&](const InputBinding& input) { return input.slot == slot.name; });
-    if (own != current.inputs.end()) wired.push_back(*own);
-    else if (std::optional<InputBinding> found = producer_of(config, pass, slot)) wired.push_back(*found);
-    else if (required) return std::nullopt;
+    if (own != current.inputs.end())
+      wired.push_back(*own);
+    else if (std::optional<InputBinding> found = producer_of(config, pass, slot))
+      wired.push_back(*found);
+    else if (required)
+      return std::nullopt;
   }
   return wired;
 }
@@ -54,7 +57,9 @@ std::vector<const PluginDescriptor*> matching(const PluginRegistry& plugins, aut
 
 }  // namespace
 
-bool is_technique_pass(const PassConfig& pass) { return pass.descriptor->base_technique || pass.descriptor->wraps_base; }
+bool is_technique_pass(const PassConfig& pass) {
+  return pass.descriptor->base_technique || pass.descriptor->wraps_base;
+}
 
 std::vector<const PluginDescriptor*> compatible_techniques(const PipelineConfig& config, int pass,
                                                            const PluginRegistry& plugins) {

@@ -3,10 +3,10 @@
 // edited pipeline, with the parameters whose ids match carried over.
 #pragma once
 
+#include <vector>
+
 #include "pipeline/pipeline_config.hpp"
 #include "plugin/plugin_registry.hpp"
-
-#include <vector>
 
 namespace aolab {
 

@@ -17,8 +17,10 @@ void push(std::deque<float>& series, const std::vector<double>& samples) {
 void TimingHistory::add(FrameTimings& timings) {
   std::vector<Series> current;
   for (const PassTimings& pass : timings.passes) {
-    const auto known = std::find_if(passes_.begin(), passes_.end(), [&](const Series& s) { return s.name == pass.name; });
-    Series series = known != passes_.end() && known->plugin == pass.plugin ? std::move(*known) : Series{pass.name, pass.plugin, {}, {}};
+    const auto known =
+        std::find_if(passes_.begin(), passes_.end(), [&](const Series& s) { return s.name == pass.name; });
+    Series series = known != passes_.end() && known->plugin == pass.plugin ? std::move(*known)
+                                                                           : Series{pass.name, pass.plugin, {}, {}};
     push(series.wall_ms, pass.wall_ms);
     push(series.gl_ms, pass.gl_ms);
     current.push_back(std::move(series));

@@ -2,11 +2,11 @@
 // passes by name, so a rebuilt pipeline keeps the history of the passes it still has.
 #pragma once
 
-#include "pipeline/pass_timings.hpp"
-
 #include <deque>
 #include <string>
 #include <vector>
+
+#include "pipeline/pass_timings.hpp"
 
 namespace aolab {
 

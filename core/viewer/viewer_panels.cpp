@@ -1,12 +1,12 @@
 // The viewer's panels: what each shows and which edit each control makes.
+#include <imgui.h>
+
+#include <algorithm>
+
 #include "scene/scene_loader.hpp"
 #include "viewer/parameter_widgets.hpp"
 #include "viewer/technique_switch.hpp"
 #include "viewer/viewer.hpp"
-
-#include <imgui.h>
-
-#include <algorithm>
 
 namespace aolab {
 
@@ -108,7 +108,8 @@ bool Viewer::technique_combos(int pass) {
   const PassConfig& current = config.passes[static_cast<std::size_t>(pass)];
   const std::vector<const PluginDescriptor*> techniques = compatible_techniques(config, pass, live_.plugins());
   const std::vector<std::string> names = ids_of(techniques);
-  if (const int picked = combo("technique", names, index_of(names, current.plugin)); picked >= 0 && names[picked] != current.plugin) {
+  if (const int picked = combo("technique", names, index_of(names, current.plugin));
+      picked >= 0 && names[picked] != current.plugin) {
     rebuild(with_technique(config, pass, *techniques[static_cast<std::size_t>(picked)], live_.plugins()));
     return true;
   }
@@ -133,9 +134,12 @@ void Viewer::output_panel() {
   if (shown_ != kReferenceChoice && shown_ != kErrorChoice) return;
   const ReferenceSettings settings = reference_settings(live_.run().config());
   ImGui::Text("reference: %d rays of %.3g m, occlusion", settings.rays, settings.radius);
-  if (reference_job_.running()) ImGui::ProgressBar(reference_job_.progress(), ImVec2(-1, 0), "tracing");
-  else if (!reference_) ImGui::TextUnformatted("waiting for the camera to rest");
-  else if (!reference_is_current()) ImGui::TextUnformatted("(for an earlier frame)");
+  if (reference_job_.running())
+    ImGui::ProgressBar(reference_job_.progress(), ImVec2(-1, 0), "tracing");
+  else if (!reference_)
+    ImGui::TextUnformatted("waiting for the camera to rest");
+  else if (!reference_is_current())
+    ImGui::TextUnformatted("(for an earlier frame)");
   if (shown_ == kErrorChoice && error_)
     ImGui::Text("final AO: RMSE %.4f  SSIM %.3f  bias %+.4f\nblue: too dark, red: too bright (full at 0.5)",
                 error_->rmse, error_->ssim, error_->bias);
@@ -193,9 +197,11 @@ void Viewer::save_panel() {
 void Viewer::error_overlay() {
   if (errors_.empty()) return;
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(viewport->Size.x * 0.5f, viewport->Size.y - 8.0f), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+  ImGui::SetNextWindowPos(ImVec2(viewport->Size.x * 0.5f, viewport->Size.y - 8.0f), ImGuiCond_Always,
+                          ImVec2(0.5f, 1.0f));
   ImGui::SetNextWindowBgAlpha(0.85f);
-  ImGui::Begin("errors", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::Begin("errors", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing);
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
   for (const std::string& error : errors_) ImGui::TextUnformatted(error.c_str());
   ImGui::PopStyleColor();
