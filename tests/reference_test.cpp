@@ -1,6 +1,8 @@
 // The ray-traced reference proven against closed forms, and its bookkeeping: sky, determinism, cache.
 #include "test_support.hpp"
 
+#include "closed_forms.hpp"
+
 #include "metrics/error_metrics.hpp"
 #include "reference/run_reference.hpp"
 
@@ -34,20 +36,12 @@ struct TracedPixel {
 // Every geometry pixel of a fresh (uncached) reference, with the world point it stands for.
 std::vector<TracedPixel> trace(const PipelineRun& run, const ReferenceSettings& settings) {
   const RunReference reference = reference_for_run(run, settings, {});
-  const Camera& camera = run.renderer().camera();
-  const glm::mat4 inverse = glm::inverse(camera.projection * camera.view);
   std::vector<TracedPixel> pixels;
   for (int y = 0; y < reference.depth.height; ++y)
     for (int x = 0; x < reference.depth.width; ++x) {
       const float visibility = reference.visibility.at(x, y);
       if (visibility == kNoGeometry) continue;
-      const glm::vec2 ndc{(x + 0.5f) / reference.depth.width * 2 - 1, (y + 0.5f) / reference.depth.height * 2 - 1};
-      const glm::vec4 far = inverse * glm::vec4(ndc, 1, 1);
-      const glm::vec3 eye = glm::vec3(glm::inverse(camera.view)[3]);
-      const glm::vec3 direction = glm::vec3(far) / far.w - eye;
-      const glm::vec3 forward = -glm::vec3(glm::inverse(camera.view)[2]);
-      const float depth = reference.depth.at(x, y);
-      pixels.push_back({eye + direction * (depth / glm::dot(direction, forward)), visibility});
+      pixels.push_back({unproject(run, {x, y}, reference.depth.at(x, y)), visibility});
     }
   return pixels;
 }
@@ -83,13 +77,6 @@ void expect_profile(const std::vector<TracedPixel>& pixels, int rays, double bin
     EXPECT_NEAR(bin.measured / bin.pixels, expected, 4 * standard_error(expected, rays * bin.pixels) + model_tolerance)
         << "bin at " << index * bin_width << " with " << bin.pixels << " pixels";
   }
-}
-
-// A floor point at distance d from an infinite wall: the cosine-weighted directions that reach
-// the wall within R are the disk's segment beyond a = d / R.
-double corner_visibility(double d, double radius) {
-  const double a = std::min(d / radius, 1.0);
-  return 1 - (std::acos(a) - a * std::sqrt(1 - a * a)) / kPi;
 }
 
 TEST(Reference, MatchesTheCornerClosedFormAcrossTheFloor) {
@@ -141,7 +128,7 @@ TEST(Reference, MatchesTheSphereOnPlaneClosedForm) {
   // The 48 x 96 tessellation is inscribed in the sphere: it subtends up to ~0.3 % less.
   expect_profile(trace(*run, {rays, 50.0f, Falloff::None}), rays, 0.1, 3e-3,
                  [](glm::vec3 p) { return std::hypot(static_cast<double>(p.x), static_cast<double>(p.z)); },
-                 [](double x) { return 1 - 1 / std::pow(x * x + 1, 1.5); });
+                 sphere_on_plane_visibility);
 }
 
 TEST(Reference, SeesAnOpenPlaneExactlyUnoccluded) {

@@ -70,6 +70,18 @@ glm::ivec2 project(const PipelineRun& run, glm::vec3 world) {
   return glm::ivec2((ndc * 0.5f + 0.5f) * size);
 }
 
+glm::vec3 unproject(const PipelineRun& run, glm::ivec2 pixel, float depth) {
+  const Camera& camera = run.renderer().camera();
+  const glm::mat4 eye_from_view = glm::inverse(camera.view);
+  const glm::vec2 size(run.config().width, run.config().height);
+  const glm::vec2 ndc = (glm::vec2(pixel) + 0.5f) / size * 2.0f - 1.0f;
+  const glm::vec4 far = glm::inverse(camera.projection * camera.view) * glm::vec4(ndc, 1, 1);
+  const glm::vec3 eye = glm::vec3(eye_from_view[3]);
+  const glm::vec3 direction = glm::vec3(far) / far.w - eye;
+  const glm::vec3 forward = -glm::vec3(eye_from_view[2]);
+  return eye + direction * (depth / glm::dot(direction, forward));
+}
+
 Stats channel_stats(const Image& image, int channel) {
   Stats stats{std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest(), 0, 0};
   const std::size_t count = static_cast<std::size_t>(image.width) * image.height;

@@ -26,6 +26,8 @@ std::unique_ptr<PipelineRun> make_run(const std::string& yaml, const std::vector
 
 // Pixel coordinates of a world-space point in a run's output (x right, y up from the bottom).
 glm::ivec2 project(const PipelineRun& run, glm::vec3 world);
+// The world point that pixel centre shows at linear view depth `depth`.
+glm::vec3 unproject(const PipelineRun& run, glm::ivec2 pixel, float depth);
 
 struct Stats {
   float min, max;
