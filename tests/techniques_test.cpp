@@ -36,6 +36,10 @@ const Technique kTechniques[] = {
      {0.25, 0.5, 1.0}},
     {"mssao_ue4", "{name: ao, plugin: mssao, base: {plugin: ue4, params: {radius: {R}}}, " + kGeometry + "}",
      "ao.base.radius", "ao.base.intensity", 0.5, true, {0.25, 0.5, 1.0}},
+    {"gtao", "{name: ao, plugin: gtao, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", "ao.intensity", 0.5, true,
+     {0.25, 0.5, 1.0}},
+    {"mssao_gtao", "{name: ao, plugin: mssao, base: {plugin: gtao, params: {radius: {R}}}, " + kGeometry + "}",
+     "ao.base.radius", "ao.base.intensity", 0.5, true, {0.25, 0.5, 1.0}},
 };
 
 std::string pipeline(const Technique& technique, const std::string& scene, const std::string& camera) {

@@ -14,3 +14,21 @@ vec2 vogel_disk(int i, int n, float rotation) {
   float angle = float(i) * kGoldenAngle + rotation;
   return radius * vec2(cos(angle), sin(angle));
 }
+
+// Interleaved 4x4 noise: each pixel of a 4x4 block gets its own index in [0, 16), ordered as a
+// Bayer matrix so that neighbours differ by much; a 4x4 average sees every index once.
+int interleaved_4x4(ivec2 pixel) {
+  ivec2 low = pixel & 1;
+  ivec2 high = (pixel >> 1) & 1;
+  int fine = ((low.x ^ low.y) << 1) | low.y;
+  int coarse = ((high.x ^ high.y) << 1) | high.y;
+  return (fine << 2) | coarse;
+}
+
+// Two values in (0, 1) for a 4x4 index: index i's (i + 0.5) / 16 and its 4-bit radical inverse
+// (plus half a stratum). Over the 16 indices the pairs are a Hammersley set: every cell of a 4x4
+// grid over the unit square holds one pair, so a rotation and a jitter are never both repeated.
+vec2 interleaved_4x4_pair(int index) {
+  int reversed = bitfieldReverse(index) >> 28 & 15;
+  return (vec2(index, reversed) + 0.5) / 16.0;
+}

@@ -1,0 +1,74 @@
+// Ground-truth AO (Jimenez et al. 2016): per slice, horizons on both sides within the radius and
+// the cosine-weighted visible arc between them in closed form; optionally the bent normal.
+#include <aolab/host.hpp>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace aolab;
+
+constexpr ParamInfo kParams[] = {
+    {"radius", "Radius", ParamType::Float, 0.5, 0.005, 20.0, "m",
+     "World-space reach of the horizon search: occluders farther from the point do not count."},
+    {"slices", "Slices", ParamType::Int, 3, 1, 16, "",
+     "Planes through the view vector per pixel, rotated per pixel: more lowers noise at a linear cost."},
+    {"steps", "Steps", ParamType::Int, 3, 1, 16, "",
+     "Depth taps on each side of a slice: more finds thinner and nearer occluders; taps = 2 slices steps."},
+    {"falloff", "Falloff", ParamType::Float, 0.0, 0.0, 1.0, "",
+     "Fraction of the radius over which occluders fade out linearly; 0 cuts them off at the radius."},
+    {"thickness", "Thickness heuristic", ParamType::Float, 0.0, 0.0, 1.0, "",
+     "How far a lower tap pulls the horizon down: 0 takes the depth buffer as a height field (every "
+     "occluder infinitely thick), higher treats occluders as thin."},
+    {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "",
+     "Scales the occlusion, 1 - (1 - AO) * intensity: 0 turns AO off, higher darkens."},
+};
+
+constexpr SlotInfo kInputs[] = {
+    {"depth", Format::R32F, 1.0f, false, "Linear view depth."},
+    {"normal", Format::RGBA16F, 1.0f, false, "View-space normals."},
+};
+constexpr SlotInfo kOutputs[] = {
+    {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."},
+    {"bent_normal", Format::RGBA16F, 1.0f, false,
+     "View-space unit bent normal, the mean open direction (zero on sky); computed only when read."},
+};
+
+// Slices and steps are compiled in so the loops unroll (llvmpipe stops unrolling past about 24
+// taps with uniform bounds); the program cache builds each variant once.
+class Gtao final : public Pass {
+ public:
+  Gtao(Host& host, const PassSetup& setup) : host_(host) {
+    program_for(*setup.params, setup.uses_output("bent_normal"));
+  }
+
+  // A child run by a wrapper is handed only the outputs it is to write: absent means unread.
+  void execute(Frame& frame) override {
+    host_.fullscreen(frame, program_for(*frame.params, static_cast<bool>(frame.output("bent_normal"))));
+  }
+
+ private:
+  ProgramId program_for(const ParamValues& params, bool bent_normal) {
+    std::vector<std::string> defines{param_define(params, "slices"), param_define(params, "steps")};
+    if (bent_normal) defines.emplace_back("WRITE_BENT_NORMAL");
+    return host_.program("gtao/gtao.frag", defines);
+  }
+
+  Host& host_;
+};
+
+constexpr PluginDescriptor kDescriptor{
+    .abi_version = kAbiVersion,
+    .id = "gtao",
+    .version = "1.0",
+    .summary = "Ground-truth AO (Jimenez et al. 2016): cosine-weighted visible arcs between slice horizons.",
+    .params = kParams, .param_count = std::size(kParams),
+    .inputs = kInputs, .input_count = std::size(kInputs),
+    .outputs = kOutputs, .output_count = std::size(kOutputs),
+    .base_technique = true,
+    .create = create_pass<Gtao>, .destroy = destroy_pass};
+
+}  // namespace
+
+AOLAB_PLUGIN(kDescriptor)
