@@ -44,6 +44,10 @@ const Technique kTechniques[] = {
      {0.25, 1.0, 2.0}},
     {"mssao_hbao", "{name: ao, plugin: mssao, base: {plugin: hbao, params: {radius: {R}}}, " + kGeometry + "}",
      "ao.base.radius", "ao.base.intensity", 0.5, true, {0.25, 1.0, 2.0}},
+    {"ssao", "{name: ao, plugin: ssao, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", "ao.intensity", 1.0, true,
+     {0.25, 1.0, 2.0}},
+    {"mssao_ssao", "{name: ao, plugin: mssao, base: {plugin: ssao, params: {radius: {R}}}, " + kGeometry + "}",
+     "ao.base.radius", "ao.base.intensity", 1.0, true, {0.25, 1.0, 2.0}},
 };
 
 std::string pipeline(const Technique& technique, const std::string& scene, const std::string& camera) {

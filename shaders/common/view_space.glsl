@@ -9,3 +9,9 @@ vec3 view_position(vec2 pixel, float depth, vec2 size) {
   vec2 focal = vec2(u_projection[0][0], u_projection[1][1]);
   return vec3(depth * (ndc + offset) / focal, -depth);
 }
+
+// The inverse of view_position: where a view-space point lands, in pixels of a `size` target.
+vec2 screen_position(vec3 point, vec2 size) {
+  vec4 clip = u_projection * vec4(point, 1.0);
+  return (clip.xy / clip.w * 0.5 + 0.5) * size;
+}
