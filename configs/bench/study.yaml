@@ -10,8 +10,12 @@ techniques:
   sao: ../sao.yaml          # r 10 m, 8 samples
   ue4: ../ue4.yaml          # r 0.05 m, 8 samples
   mssao: ../mssao.yaml      # over Alchemy, r 2 m, 16 samples, 5 levels
+  gtao: ../gtao.yaml        # not in the study: ground-truth AO, 2 slices x 4 steps
+  hbao: ../hbao.yaml        # not in the study: 4 directions x 4 steps
+  ssao: ../ssao.yaml        # not in the study: the classic hemisphere kernel, 16 samples
 series:
   - name: defaults  # Tables 4-11: the Table 3 defaults, three scenes x two views
+    techniques: [alchemy, sao, ue4, mssao]
     scenes: {forge: [front, anvil], creature: [three_quarter, back], village: [street, aerial]}
     sizes: [1920x1080]
   - name: alchemy-grid  # Table 15
@@ -40,10 +44,11 @@ series:
     sizes: [1920x1080]
     grid: {ao.samples: [16, 64], ao.radius: [0.5, 1, 10]}
   - name: resolutions  # Table 26: AO at 720p, 1080p and 4K
+    techniques: [alchemy, sao, ue4, mssao]
     scenes: {forge: [front]}
     sizes: [1280x720, 1920x1080, 3840x2160]
   - name: same-radius  # every technique against one reference: Table 3's radii differ 200x
-    techniques: [alchemy, sao, ue4]
+    techniques: [alchemy, sao, ue4, gtao, hbao, ssao]
     scenes: {forge: [front]}
     sizes: [1920x1080]
     grid: {ao.radius: [0.5, 1, 2]}

@@ -12,9 +12,9 @@ using namespace aolab;
 constexpr ParamInfo kParams[] = {
     {"radius", "Radius", ParamType::Float, 0.5, 0.005, 20.0, "m",
      "World-space reach of the horizon search: occluders farther from the point do not count."},
-    {"slices", "Slices", ParamType::Int, 3, 1, 16, "",
+    {"slices", "Slices", ParamType::Int, 2, 1, 16, "",
      "Planes through the view vector per pixel, rotated per pixel: more lowers noise at a linear cost."},
-    {"steps", "Steps", ParamType::Int, 3, 1, 16, "",
+    {"steps", "Steps", ParamType::Int, 4, 1, 16, "",
      "Depth taps on each side of a slice: more finds thinner and nearer occluders; taps = 2 slices steps."},
     {"falloff", "Falloff", ParamType::Float, 0.0, 0.0, 1.0, "",
      "Fraction of the radius over which occluders fade out linearly; 0 cuts them off at the radius."},

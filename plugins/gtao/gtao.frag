@@ -14,10 +14,10 @@
 //   output = saturate(1 - (1 - AO) * intensity).
 // (The paper divides by the slice count, which the denominator tends to; see the page.)
 #ifndef SLICES
-#define SLICES 3
+#define SLICES 2
 #endif
 #ifndef STEPS
-#define STEPS 3
+#define STEPS 4
 #endif
 
 #include "common/view_space.glsl"
