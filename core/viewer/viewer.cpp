@@ -44,6 +44,7 @@ Viewer::Viewer(GlfwContext& window, LivePipeline& live, ViewerOptions options)
       display_programs_(ShaderSearchPath::standard()),
       display_(display_programs_),
       camera_(live.run().config().camera) {
+  glfwSetInputMode(window.window(), GLFW_STICKY_KEYS, GLFW_TRUE);  // a tap between two slow frames still counts
   render_pipeline();  // a first frame, so that the images passes inspect are known
   pipeline_ms_.clear();
   choices_ = display_choices(live_.run().renderer());
