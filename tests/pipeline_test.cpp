@@ -163,5 +163,25 @@ TEST(Pipeline, TimingsHaveOneSamplePerMeasuredFrame) {
   EXPECT_LE(passes, timings.frame_ms.front());
 }
 
+// A uniform declared with another type than the host sets (int u_near, a float) fails in the draw.
+TEST(Pipeline, AGlErrorInAPassIsReportedOnceNamingIt) {
+  plugins();  // sets the test process's AOLAB_SHADER_PATH
+  const std::string saved = std::getenv("AOLAB_SHADER_PATH");
+  const std::filesystem::path shaders = temp_dir();
+  write_file(shaders / "depth_only/depth_only.frag",
+             "#version 450 core\nuniform sampler2D u_depth;\nuniform int u_near;\nlayout(location = 0) out float o_ao;\n"
+             "void main() { o_ao = u_near > 100 ? 0.5 : 1.0; }\n");
+  setenv("AOLAB_SHADER_PATH", (shaders.string() + ":" + saved).c_str(), 1);
+  auto run = make_run(kHeader + "  - {name: ao, plugin: depth_only, inputs: {depth: gbuffer.depth}}\n");
+  setenv("AOLAB_SHADER_PATH", saved.c_str(), 1);
+  testing::internal::CaptureStderr();
+  run->render(3);
+  const std::string log = testing::internal::GetCapturedStderr();
+  const std::string expected = "GL error GL_INVALID_OPERATION in pass 'ao' (plugin depth_only); reported once";
+  EXPECT_NE(log.find(expected), std::string::npos) << log;
+  EXPECT_EQ(log.find(expected), log.rfind(expected)) << "once, not once per frame: " << log;
+  EXPECT_EQ(log.find("pass 'gbuffer'"), std::string::npos) << log;
+}
+
 }  // namespace
 }  // namespace aolab::test
