@@ -23,6 +23,11 @@ void add_stats(ResultRow& row, const std::string& prefix, const ErrorStats& stat
   row.set(prefix + ".nonfinite", static_cast<double>(stats.nonfinite));
 }
 
+void add_comparison(ResultRow& row, const std::string& prefix, const AoComparison& comparison) {
+  add_stats(row, prefix, comparison.all);
+  for (const RegionStats& region : comparison.regions) add_stats(row, prefix + "." + region.region, region.stats);
+}
+
 void add_different(ResultRow& row, const std::string& prefix, const DifferentPixels& different) {
   row.set(prefix + ".ignore_nothing_percent", different.ignore_nothing_percent);
   row.set(prefix + ".ignore_less_percent", different.ignore_less_percent);
@@ -40,13 +45,16 @@ void add_accuracy_cells(ResultRow& row, const PipelineRun& run, const Combinatio
   row.set("radius", radius ? std::stod(format_number(*radius)) : NAN);
   if (!radius) return;
   const ReferenceSettings settings{spec.rays, *radius, spec.falloff};
+  ReferenceSettings limit_settings = settings;
+  limit_settings.occluders = Occluders::ScreenSpace;
   const RunReference reference = reference_for_run(run, settings, reference_cache_dir(), progress);
-  const RunAccuracy accuracy = measure_accuracy(run, reference);
+  const RunReference limit = reference_for_run(run, limit_settings, reference_cache_dir(), progress);
+  const RunAccuracy accuracy = measure_accuracy(run, reference, &limit);
   for (const AoAccuracy& image : accuracy.images) {
-    const std::string prefix = "err." + image.pass;
-    add_stats(row, prefix, image.comparison.all);
-    for (const RegionStats& region : image.comparison.regions) add_stats(row, prefix + "." + region.region, region.stats);
+    add_comparison(row, "err." + image.pass, image.comparison);
+    add_comparison(row, "err_vs_limit." + image.pass, *image.against_limit);
   }
+  add_comparison(row, "limit", accuracy.limit->comparison);
   row.set("final_ao", accuracy.images.empty() ? "" : accuracy.images.back().pass);
   if (accuracy.final_vs_no_ao) add_different(row, "diff.final_vs_no_ao", *accuracy.final_vs_no_ao);
   if (accuracy.final_vs_reference) add_different(row, "diff.final_vs_reference", *accuracy.final_vs_reference);

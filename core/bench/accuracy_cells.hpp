@@ -1,6 +1,6 @@
-// The cells of a result row that say how close the run came to ray-traced AO: the reference at the
-// AO pass's radius (cached, so once per scene, view, size and radius), compared with every AO image
-// the pipeline computed: the technique's raw output and the blurred one.
+// The cells of a result row that say how close the run came to ray-traced AO: the reference and the
+// screen-space limit at the AO pass's radius (cached, so once per scene, view, size and radius),
+// compared with every AO image the pipeline computed: the technique's raw output and the blurred one.
 #pragma once
 
 #include "bench/combination.hpp"
@@ -15,7 +15,9 @@ namespace aolab {
 
 // ref.rays, ref.falloff, radius, final_ao (the last AO image's pass), and per AO image of pass P
 // err.P.{pixels,rmse,mae,bias,p99_abs,ssim,fit_gain,fit_offset,fitted_rmse,nonfinite}, the same per region
-// as err.P.<region>.<stat>. A combination that saves images writes them under folder/images/ and
+// as err.P.<region>.<stat>; the same against the screen-space limit (infinite thickness) as
+// err_vs_limit.P.*, and the limit against the reference as limit.* (what no screen-space method
+// can know). A combination that saves images writes them under folder/images/ and
 // names them in `images` and `ref.image`. Where the final pass blends AO into a colour, the study's
 // percent of pixels different: diff.final_vs_no_ao.* and diff.final_vs_reference.*
 // {ignore_nothing_percent, ignore_less_percent}. A pipeline with no radius gets no error cells.

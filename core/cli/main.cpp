@@ -13,13 +13,15 @@ constexpr const char* kUsage = R"(usage: aolab <command> [options]
 
 commands:
   run CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--frames N]
-             [--warmup N] [--dump] [--watch] [--reference [--rays N] [--radius R] [--falloff F] [--no-cache]]
+             [--warmup N] [--dump] [--watch]
+             [--reference [--rays N] [--radius R] [--falloff F] [--thickness T] [--no-cache]]
       Renders the pipeline headless (OSMesa) and writes DIR/final.png and DIR/timings.json; --dump
       also writes every pass output as DIR/<pass>.<slot>.pfm and .png, and DIR/camera.json.
       SCENE is a built-in name or a scene, glTF or OBJ file; --view puts the camera at one of the
       scene's views (--set camera.* still changes it). --reference compares every AO image with
-      the (cached) ray-traced reference, as `reference` makes it, and adds the errors to the table
-      and to timings.json. --watch keeps running: whenever the config, a shader it reads or a plugin
+      the (cached) ray-traced reference and screen-space limit, as `reference` makes them, and adds
+      the errors against both to the table and to timings.json. --frames N renders N measured
+      frames after the warm-up ones; the outputs are the last frame's. --watch keeps running: whenever the config, a shader it reads or a plugin
       library changes, it re-renders and rewrites the outputs (an error keeps the last good
       pipeline) until Ctrl-C; it cannot be combined with --reference.
   view CONFIG [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--out DIR]
@@ -32,8 +34,13 @@ commands:
       one. "save config" and "screenshot" write to DIR (default out).
   reference CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]...
                    [--rays N] [--radius R] [--falloff none|linear|quadratic|smooth] [--no-cache]
+                   [--screen-space [--thickness T|infinite] [--march-step PX]]
       Ray-traces the ground truth (Embree) for the pixels the pipeline's G-buffer produced: N
       cosine-weighted rays (default 256) of length R (default: the AO pass's radius) per pixel.
+      --screen-space traces the same rays against the depth buffer as a height field instead: the
+      screen-space limit, what a perfect screen-space method would output (a ray is blocked where
+      it passes less than T metres behind the depth surface, default infinite; rays leaving the
+      screen are open); it is marched every PX pixels (default 0.5).
       Writes DIR/reference.pfm (visibility, sky = -1) and .png, DIR/depth.pfm and DIR/camera.json.
       Falloffs other than none give obscurance instead of occlusion. Results are cached in
       $AOLAB_CACHE_DIR (default ~/.cache/aolab); --no-cache traces anew.

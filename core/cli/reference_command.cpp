@@ -13,6 +13,7 @@ namespace {
 struct ReferenceArgs {
   PipelineOptions pipeline;
   ReferenceOptions reference;
+  Occluders occluders = Occluders::Scene;
   std::filesystem::path out = "out";
 };
 
@@ -22,6 +23,7 @@ ReferenceArgs parse_reference_args(std::span<const std::string> args) {
   while (!reader.done()) {
     const std::string& arg = reader.next();
     if (arg == "--out") parsed.out = reader.value_of(arg);
+    else if (arg == "--screen-space") parsed.occluders = Occluders::ScreenSpace;
     else if (!parsed.pipeline.parse("reference", arg, reader) && !parsed.reference.parse(arg, reader))
       throw UsageError("unknown option '" + arg + "' for 'reference'");
   }
@@ -34,12 +36,12 @@ int reference_command(std::span<const std::string> args) {
   const ReferenceArgs parsed = parse_reference_args(args);
   const PluginRegistry plugins = load_plugins_or_warn();
   PipelineConfig config = parsed.pipeline.load("reference", plugins);
-  parsed.reference.settings(config);  // fails now, before any rendering, when there is no radius
+  parsed.reference.settings(config, parsed.occluders);  // fails now, before any rendering, when there is no radius
 
   std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
   PipelineRun run(plugins, std::move(config));
   run.render(1);
-  const RunReference reference = trace_with_progress(run, parsed.reference);
+  const RunReference reference = trace_with_progress(run, parsed.reference, parsed.occluders);
 
   std::filesystem::create_directories(parsed.out);
   write_reference_files(parsed.out, reference);

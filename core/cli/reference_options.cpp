@@ -34,22 +34,27 @@ bool ReferenceOptions::parse(const std::string& arg, ArgumentReader& reader) {
     } catch (const std::invalid_argument& error) {
       throw UsageError(std::string("--falloff: ") + error.what());
     }
-  } else if (arg == "--no-cache") cache = false;
+  } else if (arg == "--thickness") {
+    const std::string& value = reader.value_of(arg);
+    thickness = value == "infinite" ? std::numeric_limits<float>::infinity() : parse_positive(arg, value);
+  } else if (arg == "--march-step") march_step_px = parse_positive(arg, reader.value_of(arg));
+  else if (arg == "--no-cache") cache = false;
   else return false;
   return true;
 }
 
-ReferenceSettings ReferenceOptions::settings(const PipelineConfig& config) const {
+ReferenceSettings ReferenceOptions::settings(const PipelineConfig& config, Occluders occluders) const {
   const std::optional<float> chosen = radius ? radius : ao_radius(config);
   if (!chosen)
     throw UsageError(config.file.string() + ": no pass has a 'radius' parameter; give the reference's with --radius R");
-  return {rays, *chosen, falloff};
+  return {rays, *chosen, falloff, occluders, thickness, march_step_px};
 }
 
-RunReference trace_with_progress(const PipelineRun& run, const ReferenceOptions& options) {
-  const ReferenceSettings settings = options.settings(run.config());
+RunReference trace_with_progress(const PipelineRun& run, const ReferenceOptions& options, Occluders occluders) {
+  const ReferenceSettings settings = options.settings(run.config(), occluders);
+  const char* const name = occluders == Occluders::ScreenSpace ? "screen-space limit" : "reference";
   const auto start = std::chrono::steady_clock::now();
-  ProgressBar bar("reference");
+  ProgressBar bar(name);
   RunReference reference =
       reference_for_run(run, settings, options.cache_dir(), [&](int done, int total) { bar.update(done, total); });
   bar.finish();
@@ -57,13 +62,13 @@ RunReference trace_with_progress(const PipelineRun& run, const ReferenceOptions&
   const int width = reference.depth.width, height = reference.depth.height;
   char summary[256];
   if (reference.from_cache) {
-    std::snprintf(summary, sizeof summary, "reference: cache hit, %s", reference.cache_file.string().c_str());
+    std::snprintf(summary, sizeof summary, "%s: cache hit, %s", name, reference.cache_file.string().c_str());
   } else {
     std::size_t geometry_pixels = 0;
     for (float value : reference.visibility.pixels) geometry_pixels += value != kNoGeometry;
     const double rays = static_cast<double>(geometry_pixels) * settings.rays;
     std::snprintf(summary, sizeof summary,
-                  "reference: %dx%d, %d rays of %g m per pixel, falloff %s: %.1f s, %.2f M rays/s",
+                  "%s: %dx%d, %d rays of %g m per pixel, falloff %s: %.1f s, %.2f M rays/s", name,
                   width, height, settings.rays, settings.radius, std::string(falloff_name(settings.falloff)).c_str(),
                   seconds, rays / seconds * 1e-6);
   }

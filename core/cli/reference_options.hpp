@@ -4,6 +4,7 @@
 #include "cli/pipeline_options.hpp"
 #include "reference/run_reference.hpp"
 
+#include <limits>
 #include <optional>
 
 namespace aolab {
@@ -12,16 +13,21 @@ struct ReferenceOptions {
   int rays = 256;
   std::optional<float> radius;  // default: the pipeline's AO radius
   Falloff falloff = Falloff::None;
+  float thickness = std::numeric_limits<float>::infinity();  // the screen-space limit's
+  float march_step_px = kDefaultMarchStepPx;
   bool cache = true;
 
-  // Takes --rays, --radius, --falloff and --no-cache; false for any other argument.
+  // Takes --rays, --radius, --falloff, --thickness T|infinite, --march-step PX and --no-cache;
+  // false for any other argument.
   bool parse(const std::string& arg, ArgumentReader& reader);
-  ReferenceSettings settings(const PipelineConfig& config) const;  // throws UsageError without a radius
+  // Throws UsageError without a radius.
+  ReferenceSettings settings(const PipelineConfig& config, Occluders occluders = Occluders::Scene) const;
   std::filesystem::path cache_dir() const { return cache ? reference_cache_dir() : std::filesystem::path(); }
 };
 
 // Traces (or finds in the cache) the reference of a rendered run, with a progress bar on stderr.
-RunReference trace_with_progress(const PipelineRun& run, const ReferenceOptions& options);
+RunReference trace_with_progress(const PipelineRun& run, const ReferenceOptions& options,
+                                 Occluders occluders = Occluders::Scene);
 
 // DIR/reference.pfm (sky = kNoGeometry), DIR/reference.png (sky in blue) and DIR/depth.pfm.
 void write_reference_files(const std::filesystem::path& folder, const RunReference& reference);

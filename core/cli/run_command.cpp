@@ -43,7 +43,7 @@ RunArgs parse_run_args(std::span<const std::string> args) {
     else if (!parsed.pipeline.parse("run", arg, reader)) throw UsageError("unknown option '" + arg + "' for 'run'");
   }
   if (reference_option_given && !parsed.with_reference)
-    throw UsageError("--rays, --radius, --falloff and --no-cache set up the reference: add --reference");
+    throw UsageError("--rays, --radius, --falloff, --thickness, --march-step and --no-cache set up the reference: add --reference");
   if (parsed.watch && parsed.with_reference)
     throw UsageError("--reference cannot be combined with --watch (tracing takes far longer than an edit)");
   return parsed;
@@ -83,7 +83,8 @@ int run_once(const RunArgs& args) {
   std::optional<RunAccuracy> accuracy;
   if (args.with_reference) {
     const RunReference reference = trace_with_progress(run, args.reference);
-    accuracy = measure_accuracy(run, reference);
+    const RunReference limit = trace_with_progress(run, args.reference, Occluders::ScreenSpace);
+    accuracy = measure_accuracy(run, reference, &limit);
     if (args.dump) write_reference_files(args.out, reference);
   }
   write_outputs(run, args, summary, accuracy ? &*accuracy : nullptr);

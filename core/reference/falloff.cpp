@@ -28,4 +28,14 @@ Falloff parse_falloff(std::string_view name) {
   throw std::invalid_argument("unknown falloff '" + std::string(name) + "' (expected none, linear, quadratic or smooth)");
 }
 
+float falloff_weight(Falloff falloff, float x) {
+  switch (falloff) {
+    case Falloff::None: return 1.0f;
+    case Falloff::Linear: return 1.0f - x;
+    case Falloff::Quadratic: return 1.0f - x * x;
+    case Falloff::Smooth: return (1.0f - x * x) * (1.0f - x * x) * (1.0f - x * x);
+  }
+  return 1.0f;
+}
+
 }  // namespace aolab

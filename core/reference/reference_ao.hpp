@@ -1,14 +1,17 @@
 // Ray-traced ground truth for exactly the pixels a G-buffer produced: each pixel's point is its
 // rasterized depth unprojected at the pixel centre, its normal the hit triangle's geometric normal;
-// N cosine-weighted rays of length R go out from just above the surface against the same triangles.
+// N cosine-weighted rays of length R go out from just above the surface, against the scene's
+// triangles (the full reference) or against the depth buffer taken as a height field (the
+// screen-space limit: what a perfect screen-space method would output).
 #pragma once
 
 #include "image/image.hpp"
+#include "reference/row_scheduler.hpp"
 #include "scene/scene.hpp"
 
 #include <aolab/host.hpp>
 
-#include <functional>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -24,19 +27,31 @@ enum class Falloff {
 };
 std::string_view falloff_name(Falloff falloff);
 Falloff parse_falloff(std::string_view name);  // throws std::invalid_argument listing the names
+float falloff_weight(Falloff falloff, float x);  // rho(x), x = t / R in [0, 1]
+
+// What the rays are traced against.
+enum class Occluders {
+  Scene,        // every triangle, on screen or not: the full reference
+  ScreenSpace,  // the depth buffer as a height field: the screen-space limit
+};
+
+// The screen-space limit's march: one depth-buffer lookup per this many pixels along the ray's
+// projection. Its discretisation error is measured in docs/ground-truth.md (not yet converged).
+inline constexpr float kDefaultMarchStepPx = 0.5f;
 
 struct ReferenceSettings {
   int rays = 256;
   float radius = 1.0f;  // metres
   Falloff falloff = Falloff::None;
+  Occluders occluders = Occluders::Scene;
+  // ScreenSpace only: a ray is blocked where it passes behind the depth surface by less than
+  // this (metres of view depth); infinity: anything behind the surface blocks.
+  float thickness = std::numeric_limits<float>::infinity();
+  float march_step_px = kDefaultMarchStepPx;  // ScreenSpace only
 };
 
-// Called now and then from the calling thread with the rows finished so far. If it throws, the
-// trace stops and trace_reference rethrows that exception: the way to cancel a trace.
-using ReferenceProgress = std::function<void(int rows_done, int rows_total)>;
-
 // Visibility per pixel of `depth` (linear view depth, as the G-buffer writes it; >= camera.far
-// is sky), kNoGeometry on sky. Deterministic: the same inputs give the same bytes, whatever the
+// is sky), kNoGeometry on sky. `progress` may cancel by throwing (see trace_rows). Deterministic: the same inputs give the same bytes, whatever the
 // thread count. Uses every core.
 Image trace_reference(const Scene& scene, const Camera& camera, const Image& depth, const ReferenceSettings& settings,
                       const ReferenceProgress& progress = {});

@@ -1,12 +1,18 @@
 #include "reference/run_accuracy.hpp"
 
 #include "metrics/metrics_json.hpp"
+#include "pipeline/config_values.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 namespace aolab {
 
 namespace {
+
+std::string thickness_name(float thickness) {
+  return std::isinf(thickness) ? "infinite" : format_number(thickness) + " m";
+}
 
 const InputBinding* color_input(const PassConfig& pass) {
   for (const InputBinding& input : pass.inputs)
@@ -27,12 +33,17 @@ Image darkened_by(Image color, const Image& visibility) {
 
 }  // namespace
 
-RunAccuracy measure_accuracy(const PipelineRun& run, const RunReference& reference) {
-  RunAccuracy accuracy{reference.settings, reference.from_cache, {}, {}, {}};
+RunAccuracy measure_accuracy(const PipelineRun& run, const RunReference& reference, const RunReference* limit) {
+  RunAccuracy accuracy{reference.settings, reference.from_cache, {}, {}, {}, {}};
   const Image geometry = geometry_mask(reference.visibility);
-  for (const AoImage& image : ao_images(run))
-    accuracy.images.push_back(
-        {image.pass, image.slot, compare_ao(reference.visibility, image.visibility, geometry, &reference.depth)});
+  for (const AoImage& image : ao_images(run)) {
+    AoAccuracy& measured = accuracy.images.emplace_back(
+        AoAccuracy{image.pass, image.slot, compare_ao(reference.visibility, image.visibility, geometry, &reference.depth), {}});
+    if (limit) measured.against_limit = compare_ao(limit->visibility, image.visibility, geometry, &reference.depth);
+  }
+  if (limit)
+    accuracy.limit = LimitAccuracy{limit->settings, limit->from_cache,
+                                   compare_ao(reference.visibility, limit->visibility, geometry, &reference.depth)};
 
   const PassConfig& final_pass = run.config().passes.back();
   if (const InputBinding* color = color_input(final_pass)) {
@@ -54,9 +65,20 @@ void write_accuracy(JsonWriter& json, const RunAccuracy& accuracy) {
   for (const AoAccuracy& image : accuracy.images) {
     json.begin_object().field("pass", image.pass).field("slot", image.slot).key("error");
     write_comparison(json, image.comparison);
+    if (image.against_limit) write_comparison(json.key("error_vs_limit"), *image.against_limit);
     json.end_object();
   }
   json.end_array();
+  if (accuracy.limit) {
+    json.key("screen_space_limit")
+        .begin_object()
+        .field("thickness", thickness_name(accuracy.limit->settings.thickness))
+        .field("march_step_px", static_cast<double>(accuracy.limit->settings.march_step_px))
+        .field("from_cache", accuracy.limit->from_cache)
+        .key("error_vs_reference");
+    write_comparison(json, accuracy.limit->comparison);
+    json.end_object();
+  }
   if (accuracy.final_vs_no_ao) write_different_pixels(json.key("final_vs_no_ao"), *accuracy.final_vs_no_ao);
   if (accuracy.final_vs_reference)
     write_different_pixels(json.key("final_vs_reference"), *accuracy.final_vs_reference);
@@ -70,16 +92,29 @@ void print_accuracy_table(std::ostream& out, const RunAccuracy& accuracy) {
                 std::string(falloff_name(accuracy.settings.falloff)).c_str(),
                 accuracy.reference_from_cache ? ", cached" : "");
   out << line;
-  std::snprintf(line, sizeof line, "%-16s %8s %8s %8s %8s %8s %11s\n", "image", "rmse", "mae", "bias", "p99", "ssim",
-                "fitted rmse");
-  out << line;
-  for (const AoAccuracy& image : accuracy.images) {
-    const ErrorStats& all = image.comparison.all;
-    std::snprintf(line, sizeof line, "%-16s %8.4f %8.4f %+8.4f %8.4f %8.4f %11.4f\n",
-                  (image.pass + "." + image.slot).c_str(), all.rmse, all.mae, all.bias, all.p99_abs, all.ssim,
-                  all.fitted_rmse);
+  if (accuracy.limit) {
+    std::snprintf(line, sizeof line,
+                  "  the screen-space limit (thickness %s%s) is what a perfect screen-space method would output\n",
+                  thickness_name(accuracy.limit->settings.thickness).c_str(), accuracy.limit->from_cache ? ", cached" : "");
     out << line;
   }
+  std::snprintf(line, sizeof line, "%-20s %8s %8s %8s %8s %8s %11s%s\n", "image", "rmse", "mae", "bias", "p99", "ssim",
+                "fitted rmse", accuracy.limit ? "  rmse vs limit" : "");
+  out << line;
+  const auto print_row = [&](const std::string& name, const ErrorStats& all, const std::optional<AoComparison>& limit) {
+    std::snprintf(line, sizeof line, "%-20s %8.4f %8.4f %+8.4f %8.4f %8.4f %11.4f", name.c_str(), all.rmse, all.mae,
+                  all.bias, all.p99_abs, all.ssim, all.fitted_rmse);
+    out << line;
+    if (limit) {
+      std::snprintf(line, sizeof line, "  %13.4f", limit->all.rmse);
+      out << line;
+    }
+    out << "\n";
+  };
+  for (const AoAccuracy& image : accuracy.images)
+    print_row(image.pass + "." + image.slot, image.comparison.all, image.against_limit);
+  if (accuracy.limit)
+    print_row("screen-space limit", accuracy.limit->comparison.all, std::nullopt);
   if (accuracy.final_vs_no_ao && accuracy.final_vs_reference) {
     std::snprintf(line, sizeof line,
                   "pixels different, ignore nothing / ignore less: final vs no AO %.2f %% / %.2f %%, "

@@ -14,6 +14,7 @@ namespace {
 
 // Bump when the tracer changes what it computes, so stale cache entries are never read.
 constexpr std::string_view kReferenceVersion = "aolab-reference-1";
+constexpr std::string_view kScreenSpaceVersion = "aolab-screen-space-1";
 
 std::string cache_key(const Scene& scene, const Camera& camera, const Image& depth, const ReferenceSettings& settings) {
   ContentHash hash;
@@ -31,6 +32,11 @@ std::string cache_key(const Scene& scene, const Camera& camera, const Image& dep
   hash.add_value(settings.rays);
   hash.add_value(settings.radius);
   hash.add_value(settings.falloff);
+  if (settings.occluders == Occluders::ScreenSpace) {  // full references keep the keys they had
+    hash.add_bytes(std::span(kScreenSpaceVersion));
+    hash.add_value(settings.thickness);
+    hash.add_value(settings.march_step_px);
+  }
   return hash.hex();
 }
 

@@ -38,7 +38,8 @@ struct ReferenceRequest {
 };
 
 // `run` must have rendered a frame. The cache file is named by a hash of scene geometry, camera,
-// size, depth, radius, rays and falloff, in `cache_dir` (empty: no cache).
+// size, depth, radius, rays and falloff (and, for the screen-space limit, that it is one, its
+// thickness and its march step), in `cache_dir` (empty: no cache).
 ReferenceRequest reference_request(const PipelineRun& run, const ReferenceSettings& settings,
                                    const std::filesystem::path& cache_dir);
 // Reads the request's cache file, or traces and stores it on a miss. Needs no GL context.

@@ -1,0 +1,60 @@
+#include "reference/height_field.hpp"
+
+#include <cmath>
+
+namespace aolab {
+
+HeightField::HeightField(const std::vector<std::optional<SurfacePoint>>& points, const Camera& camera, int width,
+                         int height)
+    : view_(camera.view), projection_(camera.projection), near_(camera.near), width_(width), height_(height),
+      planes_(points.size(), glm::vec4(0.0f)) {
+  const glm::mat3 rotation(camera.view);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i]) continue;
+    const glm::vec3 position = glm::vec3(camera.view * glm::vec4(points[i]->position, 1.0f));
+    const glm::vec3 normal = rotation * points[i]->normal;
+    planes_[i] = glm::vec4(normal, glm::dot(normal, position));
+  }
+}
+
+glm::vec2 HeightField::to_pixels(glm::vec3 view_point) const {
+  const glm::vec4 clip = projection_ * glm::vec4(view_point, 1.0f);
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  return (ndc * 0.5f + 0.5f) * glm::vec2(width_, height_);
+}
+
+float HeightField::depth_behind(glm::vec3 point, int x, int y) const {
+  const glm::vec4 plane = planes_[static_cast<std::size_t>(y) * width_ + x];
+  const float depth = -point.z;
+  const float side = glm::dot(glm::vec3(plane), point);  // < plane.w: beyond the plane, seen from the eye
+  if (!(side < plane.w - 1e-5f * depth)) return 0.0f;  // in front, within float rounding; or sky
+  // The eye ray through `point` meets the plane at `point` scaled by this.
+  const float surface_scale = std::max(0.0f, plane.w / side);
+  return (1.0f - surface_scale) * depth;
+}
+
+std::optional<float> HeightField::first_hit(glm::vec3 origin, glm::vec3 direction, float length, float thickness,
+                                            float step_px) const {
+  float end = length;
+  if (direction.z > 0.0f) end = std::min(end, (-near_ - origin.z) / direction.z);  // toward the eye
+  if (!(end > 0.0f)) return std::nullopt;
+  const glm::vec3 last = origin + direction * end;
+  const glm::vec2 first_pixel = to_pixels(origin), last_pixel = to_pixels(last);
+  const int steps = std::max(1, static_cast<int>(std::ceil(glm::length(last_pixel - first_pixel) / step_px)));
+  // Uniform steps on screen; the view-space point of each follows from interpolating 1/w and
+  // point/w linearly there (w = view depth), as perspective-correct interpolation does.
+  const float first_w = -origin.z, last_w = -last.z;
+  for (int step = 1; step <= steps; ++step) {
+    const float u = static_cast<float>(step) / static_cast<float>(steps);
+    const glm::vec2 pixel = glm::mix(first_pixel, last_pixel, u);
+    const int x = static_cast<int>(std::floor(pixel.x)), y = static_cast<int>(std::floor(pixel.y));
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) return std::nullopt;
+    const float inverse_w = glm::mix(1.0f / first_w, 1.0f / last_w, u);
+    const glm::vec3 point = glm::mix(origin / first_w, last / last_w, u) / inverse_w;
+    const float behind = depth_behind(point, x, y);
+    if (behind > 0.0f && behind < thickness) return glm::distance(point, origin);
+  }
+  return std::nullopt;
+}
+
+}  // namespace aolab

@@ -1,0 +1,40 @@
+// The depth buffer taken as a height field, as a perfect screen-space method sees the scene: each
+// pixel is the plane through its surface point with its geometric normal, covering the pixel's
+// square on screen (so a flat surface stays exactly flat, with no staircase of pixel depths to
+// occlude itself), sky is empty, and nothing exists off screen or behind the near plane.
+#pragma once
+
+#include "reference/pixel_geometry.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace aolab {
+
+class HeightField {
+ public:
+  // `points` as surface_points returns them for `camera` at width x height.
+  HeightField(const std::vector<std::optional<SurfacePoint>>& points, const Camera& camera, int width, int height);
+
+  const glm::mat4& view() const { return view_; }
+
+  // The distance along a view-space ray (unit direction) at which it first passes behind the
+  // surface by less than `thickness`, sampled every `step_px` pixels of its projection; empty
+  // when it stays in front within `length`, or leaves the screen or the near plane first.
+  std::optional<float> first_hit(glm::vec3 origin, glm::vec3 direction, float length, float thickness,
+                                 float step_px) const;
+
+ private:
+  glm::vec2 to_pixels(glm::vec3 view_point) const;
+  // How far (metres of view depth) `point` lies behind the surface of pixel (x, y); <= 0 in front.
+  float depth_behind(glm::vec3 point, int x, int y) const;
+
+  glm::mat4 view_;
+  glm::mat4 projection_;
+  float near_;
+  int width_;
+  int height_;
+  std::vector<glm::vec4> planes_;  // view space: xyz the normal n, w = n . p; all zero on sky
+};
+
+}  // namespace aolab

@@ -1,0 +1,52 @@
+// The surface a G-buffer pixel stands for, and the rays every reference casts from it: the point is
+// the pixel's rasterized depth unprojected at its centre, the normal the geometric normal of the
+// triangle an eye ray through that centre hits first (the one the rasterizer drew there).
+#pragma once
+
+#include "image/image.hpp"
+#include "reference/ray_scene.hpp"
+
+#include <aolab/host.hpp>
+
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace aolab {
+
+struct SurfacePoint {
+  glm::vec3 position;  // world space
+  glm::vec3 normal;    // geometric, unit, facing the camera
+  float depth;         // linear view depth, metres
+};
+
+class PixelGeometry {
+ public:
+  PixelGeometry(const Camera& camera, int width, int height);
+
+  glm::vec3 eye() const { return glm::vec3(inverse_view_[3]); }
+  SurfacePoint point(const RayScene& rays, int x, int y, float depth) const;
+
+ private:
+  glm::mat4 inverse_projection_;
+  glm::mat4 inverse_view_;
+  float width_;
+  float height_;
+};
+
+// Far enough above the surface that the depth buffer's rounding cannot put the origin below it.
+float surface_offset(float depth);
+
+// Where every ray of a surface point starts: just above it, along its normal.
+inline glm::vec3 ray_origin(const SurfacePoint& surface) {
+  return surface.position + surface.normal * surface_offset(surface.depth);
+}
+
+bool is_sky(float depth, const Camera& camera);
+
+// The surface point of every pixel of `depth`, rows bottom to top as the image; empty on sky.
+// Computed on every core.
+std::vector<std::optional<SurfacePoint>> surface_points(const RayScene& rays, const Camera& camera, const Image& depth);
+
+}  // namespace aolab
