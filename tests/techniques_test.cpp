@@ -48,6 +48,10 @@ const Technique kTechniques[] = {
      {0.25, 1.0, 2.0}},
     {"mssao_ssao", "{name: ao, plugin: mssao, base: {plugin: ssao, params: {radius: {R}}}, " + kGeometry + "}",
      "ao.base.radius", "ao.base.intensity", 1.0, true, {0.25, 1.0, 2.0}},
+    {"temporal_gtao",
+     "{name: raw, plugin: gtao, params: {radius: {R}}, " + kGeometry +
+         "}\n  - {name: ao, plugin: temporal, inputs: {ao: raw.ao, depth: gbuffer.depth}}",
+     "raw.radius", "raw.intensity", 0.5, true, {0.25, 0.5, 1.0}},
 };
 
 std::string pipeline(const Technique& technique, const std::string& scene, const std::string& camera) {

@@ -13,6 +13,7 @@ techniques:
   gtao: ../gtao.yaml        # not in the study: ground-truth AO, 2 slices x 4 steps
   hbao: ../hbao.yaml        # not in the study: 4 directions x 4 steps
   ssao: ../ssao.yaml        # not in the study: the classic hemisphere kernel, 16 samples
+  temporal: ../temporal.yaml  # not in the study: GTAO 1 slice x 4 steps per frame, accumulated over 13 frames
 series:
   - name: defaults  # Tables 4-11: the Table 3 defaults, three scenes x two views
     techniques: [alchemy, sao, ue4, mssao]
@@ -48,7 +49,7 @@ series:
     scenes: {forge: [front]}
     sizes: [1280x720, 1920x1080, 3840x2160]
   - name: same-radius  # every technique against one reference: Table 3's radii differ 200x
-    techniques: [alchemy, sao, ue4, gtao, hbao, ssao]
+    techniques: [alchemy, sao, ue4, gtao, hbao, ssao, temporal]
     scenes: {forge: [front]}
     sizes: [1920x1080]
     grid: {ao.radius: [0.5, 1, 2]}

@@ -52,6 +52,11 @@ std::string gl_error_name(GLenum error) {
   }
 }
 
+bool any_accumulates_frames(const PipelineConfig& config) {
+  return std::any_of(config.passes.begin(), config.passes.end(),
+                     [](const PassConfig& pass) { return pass.descriptor->accumulates_frames; });
+}
+
 int scaled(int size, float scale) { return std::max(1, static_cast<int>(std::lround(size * scale))); }
 
 }  // namespace
@@ -108,7 +113,8 @@ class Renderer::Child final : public ChildPass {
 
 Renderer::Renderer(const PipelineConfig& config, const PluginRegistry& plugins, const Scene& scene, ProgramCache& programs)
     : config_(config), plugins_(plugins), programs_(programs), scene_(scene),
-      camera_(make_camera(config.camera, config.width, config.height)) {
+      camera_(make_camera(config.camera, config.width, config.height)), previous_camera_(camera_),
+      accumulates_frames_(any_accumulates_frames(config)) {
   glCreateVertexArrays(1, &empty_vertex_array_);
   create_live_passes(build_pass_graph(config));
 }
@@ -177,6 +183,8 @@ void Renderer::render_frame() {
     timing_pass_->wall_ms.push_back(milliseconds_since(pass_start));
   }
   timings_.frame_ms.push_back(milliseconds_since(frame_start));
+  previous_camera_ = camera_;
+  ++frame_index_;
   inspectable_ = std::exchange(offered_, {});
   timing_pass_ = nullptr;
   for (std::size_t i = 0; i < passes_.size(); ++i) {
@@ -234,10 +242,14 @@ void Renderer::set_standard_uniforms(ProgramId program, const Frame& frame, int 
       {"u_projection", camera.projection},
       {"u_inv_projection", glm::inverse(camera.projection)},
       {"u_view", camera.view},
+      {"u_inv_view", glm::inverse(camera.view)},
       {"u_near", camera.near},
       {"u_far", camera.far},
       {"u_target_size", glm::vec2(target_width, target_height)},
       {"u_proj_scale", proj_scale},
+      {"u_prev_view", previous_camera_.view},
+      {"u_prev_view_projection", previous_camera_.projection * previous_camera_.view},
+      {"u_frame", accumulates_frames_ ? frame_index_ : 0},
   };
   for (const Uniform& uniform : standard) set_uniform(programs_.uniform_location(program, uniform.name), uniform.value);
 
@@ -298,6 +310,16 @@ void Renderer::draw_scene(const Frame& frame, ProgramId program, std::span<const
   set_standard_uniforms(program, frame, viewport[2], viewport[3]);
   scene_.draw(programs_.uniform_location(program, "u_albedo"));
   glDisable(GL_DEPTH_TEST);
+}
+
+Texture Renderer::history(std::string_view name, Format format, int width, int height) {
+  const std::string label = (timing_pass_ ? timing_pass_->name : std::string("?")) + "/" + std::string(name);
+  Texture& texture = histories_[label];
+  if (texture && texture.format == format && texture.width == width && texture.height == height) return texture;
+  if (texture) pool_.release(texture);
+  texture = pool_.acquire(format, width, height);
+  glClearTexImage(texture.id, 0, GL_RGBA, GL_FLOAT, nullptr);
+  return texture;
 }
 
 void Renderer::copy(const Texture& source, const Texture& target) {

@@ -58,6 +58,7 @@ class Renderer final : public Host {
     return pool_.acquire(format, width, height, levels);
   }
   void release(Texture texture) override { pool_.release(texture); }
+  Texture history(std::string_view name, Format format, int width, int height) override;
   void copy(const Texture& source, const Texture& target) override;
   void begin_section(std::string_view name) override;
   void end_section() override;
@@ -80,6 +81,9 @@ class Renderer final : public Host {
   ProgramCache& programs_;
   GpuScene scene_;
   Camera camera_;
+  Camera previous_camera_;   // the last frame's; this one's until a frame is rendered
+  int frame_index_ = 0;      // frames rendered so far
+  bool accumulates_frames_;  // some pass reuses earlier frames: u_frame counts them
   TargetPool pool_;
   FramebufferCache framebuffers_;
   GLuint empty_vertex_array_ = 0;
@@ -89,6 +93,7 @@ class Renderer final : public Host {
   std::vector<std::pair<std::string, std::chrono::steady_clock::time_point>> open_sections_;
   std::vector<std::string> inspectable_, offered_;  // the last frame's, and this frame's so far
   std::map<std::string, Texture> inspected_;         // copies of the images someone looks at
+  std::map<std::string, Texture> histories_;         // "<pass>/<name>", kept from frame to frame
 };
 
 }  // namespace aolab

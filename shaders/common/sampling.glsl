@@ -15,14 +15,19 @@ vec2 vogel_disk(int i, int n, float rotation) {
   return radius * vec2(cos(angle), sin(angle));
 }
 
+// The frame index where a temporal pass accumulates frames, else 0 (set by the host).
+uniform int u_frame;
+
 // Interleaved 4x4 noise: each pixel of a 4x4 block gets its own index in [0, 16), ordered as a
-// Bayer matrix so that neighbours differ by much; a 4x4 average sees every index once.
+// Bayer matrix so that neighbours differ by much; a 4x4 average sees every index once. Frame f
+// XORs the index with f's 4-bit radical inverse, so at each pixel the first 2^k frames' indices
+// are evenly spaced (2 frames half a cycle apart, 4 a quarter...), and frame 0 changes nothing.
 int interleaved_4x4(ivec2 pixel) {
   ivec2 low = pixel & 1;
   ivec2 high = (pixel >> 1) & 1;
   int fine = ((low.x ^ low.y) << 1) | low.y;
   int coarse = ((high.x ^ high.y) << 1) | high.y;
-  return (fine << 2) | coarse;
+  return ((fine << 2) | coarse) ^ (bitfieldReverse(u_frame & 15) >> 28 & 15);
 }
 
 // Two values in (0, 1) for a 4x4 index: index i's (i + 0.5) / 16 and its 4-bit radical inverse

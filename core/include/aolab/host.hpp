@@ -108,8 +108,10 @@ struct Uniform {
 // One full-screen draw. Empty `targets` means the frame's outputs, where output slot i writes
 // fragment location i (absent outputs are dropped). The frame's inputs are always bound as
 // u_<slot>; `textures` adds more (or rebinds a name). Besides parameters, every draw sets
-// u_projection, u_inv_projection, u_view, u_near, u_far, u_target_size (pixels) and u_proj_scale
-// (pixels per metre at 1 m from the camera, at the target's resolution).
+// u_projection, u_inv_projection, u_view, u_inv_view, u_near, u_far, u_target_size (pixels),
+// u_proj_scale (pixels per metre at 1 m from the camera, at the target's resolution), the
+// previous frame's camera as u_prev_view and u_prev_view_projection (this frame's on the first),
+// and u_frame: the frame index where a pass of the pipeline accumulates frames, else 0.
 struct DrawArgs {
   std::vector<NamedTexture> textures = {};
   std::vector<Texture> targets = {};
@@ -158,6 +160,9 @@ class Host {
   // Render targets from a pool keyed on format, size and mip levels; release when done.
   virtual Texture acquire(Format format, int width, int height, int levels = 1) = 0;
   virtual void release(Texture texture) = 0;
+  // A texture of the calling pass that keeps its contents from frame to frame (temporal history),
+  // one per `name`; zero when first made, and made anew (zero) when the format or size changes.
+  virtual Texture history(std::string_view name, Format format, int width, int height) = 0;
   // Copies `source.level` into `target.level`; their sizes and formats must match.
   virtual void copy(const Texture& source, const Texture& target) = 0;
 

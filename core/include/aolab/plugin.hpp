@@ -12,7 +12,7 @@
 namespace aolab {
 
 // Bump on any change to this header or to host.hpp that alters layout or behaviour.
-inline constexpr std::uint32_t kAbiVersion = 2;
+inline constexpr std::uint32_t kAbiVersion = 3;
 
 enum class ParamType : std::uint32_t { Float, Int, Bool, Enum, FloatList };
 
@@ -66,6 +66,9 @@ struct PluginDescriptor {
   // Runs a base technique given by the config's `base:`; the base's required inputs must be
   // inputs of this plugin too, so the wrapper can hand them down.
   bool wraps_base = false;
+  // Reuses earlier frames (temporal accumulation): in a pipeline with such a pass the host sets
+  // u_frame to the frame index, so the techniques before it vary their noise from frame to frame.
+  bool accumulates_frames = false;
 };
 
 using PluginEntryFn = const PluginDescriptor* (*)();

@@ -1,0 +1,22 @@
+# Temporal accumulation over GTAO at 1 slice per frame on the default contact scene: render with
+# --warmup 0 --frames N to see N frames accumulated; the rest as in gtao.yaml.
+output: {width: 1280, height: 720}
+scene: default
+camera: {eye: [5.5, 3.2, 6.5], target: [0, 0.6, 0], fov_y_deg: 50, near: 0.1, far: 100}
+passes:
+  - {name: gbuffer, plugin: gbuffer}
+  - name: ao
+    plugin: gtao
+    params: {radius: 0.5, slices: 1, steps: 4}
+    inputs: {depth: gbuffer.depth, normal: gbuffer.normal}
+  - name: temporal
+    plugin: temporal
+    params: {alpha: 0.1}
+    inputs: {ao: ao.ao, depth: gbuffer.depth}
+  - name: blur
+    plugin: blur
+    params: {mode: bilateral, radius: 4}
+    inputs: {ao: temporal.ao, depth: gbuffer.depth}
+  - name: blend
+    plugin: blend
+    inputs: {ao: blur.ao, color: gbuffer.color}
