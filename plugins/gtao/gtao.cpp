@@ -1,5 +1,6 @@
 // Ground-truth AO (Jimenez et al. 2016): per slice, horizons on both sides within the radius and
 // the cosine-weighted visible arc between them in closed form; optionally the bent normal.
+#include <aolab/depth_pyramid.hpp>
 #include <aolab/host.hpp>
 
 #include <string>
@@ -16,6 +17,9 @@ constexpr ParamInfo kParams[] = {
      "Planes through the view vector per pixel, rotated per pixel: more lowers noise at a linear cost."},
     {"steps", "Steps", ParamType::Int, 4, 1, 16, "",
      "Depth taps on each side of a slice: more finds thinner and nearer occluders; taps = 2 slices steps."},
+    {"levels", "Pyramid levels", ParamType::Int, 5, 1, 8, "",
+     "Depth pyramid levels including full resolution: taps 16 px or farther read coarser levels, "
+     "touching fewer cache lines; 1 reads full resolution only."},
     {"falloff", "Falloff", ParamType::Float, 0.0, 0.0, 1.0, "",
      "Fraction of the radius over which occluders fade out linearly; 0 cuts them off at the radius."},
     {"thickness", "Thickness heuristic", ParamType::Float, 0.0, 0.0, 1.0, "",
@@ -39,13 +43,20 @@ constexpr SlotInfo kOutputs[] = {
 // taps with uniform bounds); the program cache builds each variant once.
 class Gtao final : public Pass {
  public:
-  Gtao(Host& host, const PassSetup& setup) : host_(host) {
+  Gtao(Host& host, const PassSetup& setup) : host_(host), pyramid_(host) {
     program_for(*setup.params, setup.uses_output("bent_normal"));
   }
 
   // A child run by a wrapper is handed only the outputs it is to write: absent means unread.
   void execute(Frame& frame) override {
-    host_.fullscreen(frame, program_for(*frame.params, static_cast<bool>(frame.output("bent_normal"))));
+    host_.begin_section("pyramid");
+    const Texture pyramid = pyramid_.build(frame, frame.input("depth"), frame.params->integer("levels"));
+    host_.end_section();
+    host_.begin_section("taps");
+    host_.fullscreen(frame, program_for(*frame.params, static_cast<bool>(frame.output("bent_normal"))),
+                     {.textures = {{"depth_pyramid", pyramid}}});
+    host_.end_section();
+    host_.release(pyramid);
   }
 
  private:
@@ -56,6 +67,7 @@ class Gtao final : public Pass {
   }
 
   Host& host_;
+  DepthPyramid pyramid_;
 };
 
 constexpr PluginDescriptor kDescriptor{

@@ -23,6 +23,7 @@
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
 #include "common/input_texel.glsl"
+#include "common/depth_pyramid.glsl"
 
 uniform sampler2D u_depth;
 uniform sampler2D u_normal;
@@ -51,7 +52,8 @@ void write(float visibility, vec3 bent_normal) {
 // (D . n / (|D| |n_p|), the ue4 plugin's form: exactly 0 for taps on the tangent plane, even those
 // that rounding to texel centres moved out of the slice). A tap counts while it is nearer than the
 // radius, fading to the tangent over the last `falloff` fraction of it; a counted tap lower than
-// the horizon so far pulls it down by `thickness` (what was seen so far may be thin).
+// the horizon so far pulls it down by `thickness` (what was seen so far may be thin). Far taps
+// read coarse pyramid levels (common/depth_pyramid.glsl).
 float horizon_sine(vec3 center, vec3 normal, float normal_length, vec2 center_pixel, vec2 direction,
                    float radius_pixels, float offset) {
   vec2 depth_size = vec2(textureSize(u_depth, 0));
@@ -62,8 +64,9 @@ float horizon_sine(vec3 center, vec3 normal, float normal_length, vec2 center_pi
     float reach = max(1.0, radius_pixels * (float(j) + offset) / float(STEPS));
     // Clamped as floats: a huge radius near the camera must not overflow the integer conversion.
     ivec2 tap = ivec2(clamp(floor(center_pixel + reach * direction), vec2(0.0), last));
-    float tap_depth = texelFetch(u_depth, tap, 0).r;
-    vec3 delta = view_position(vec2(tap) + 0.5, tap_depth, depth_size) - center;
+    ivec2 source;
+    float tap_depth = pyramid_depth(tap, reach, source);
+    vec3 delta = view_position(vec2(source) + 0.5, tap_depth, depth_size) - center;
     float distance = length(delta);
     // Sky, and a tap clamped back onto the centre texel at the border, tell nothing.
     if (!(tap_depth < u_far && distance > 1e-6 * u_radius)) continue;

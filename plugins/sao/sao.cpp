@@ -1,8 +1,6 @@
 // Scalable Ambient Obscurance: depth only, a depth pyramid built each frame, taps on a spiral.
+#include <aolab/depth_pyramid.hpp>
 #include <aolab/host.hpp>
-
-#include <algorithm>
-#include <bit>
 
 namespace {
 
@@ -29,21 +27,12 @@ class Sao final : public Pass {
  public:
   // Samples and turns are compiled in: the tap loop unrolls and the spiral's rotation folds.
   Sao(Host& host, const PassSetup& setup)
-      : host_(host), downsample_(host.program("sao/depth_downsample.frag")),
+      : host_(host), pyramid_(host),
         ao_(host.program("sao/sao.frag", {param_define(*setup.params, "samples"), param_define(*setup.params, "turns")})) {}
 
   void execute(Frame& frame) override {
-    const Texture depth = frame.input("depth");
-    const int fitting = static_cast<int>(std::bit_width(static_cast<unsigned>(std::max(depth.width, depth.height))));
-    const int levels = std::min(frame.params->integer("levels"), fitting);
-    const Texture pyramid = host_.acquire(Format::R32F, depth.width, depth.height, levels);
     host_.begin_section("pyramid");
-    host_.copy(depth, pyramid);
-    for (int level = 1; level < pyramid.levels; ++level)
-      host_.fullscreen(frame, downsample_,
-                       {.textures = {{"depth_pyramid", pyramid}},
-                        .targets = {pyramid.mip(level)},
-                        .uniforms = {{"u_source_level", level - 1}}});
+    const Texture pyramid = pyramid_.build(frame, frame.input("depth"), frame.params->integer("levels"));
     host_.end_section();
     host_.begin_section("taps");
     host_.fullscreen(frame, ao_, {.textures = {{"depth_pyramid", pyramid}}});
@@ -53,7 +42,7 @@ class Sao final : public Pass {
 
  private:
   Host& host_;
-  ProgramId downsample_;
+  DepthPyramid pyramid_;
   ProgramId ao_;
 };
 

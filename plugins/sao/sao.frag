@@ -8,10 +8,9 @@
 // and A = max(0, 1 - (2 sigma / s) * sum f)^k, Alchemy's normalisation.
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
+#include "common/depth_pyramid.glsl"
 
-uniform sampler2D u_depth_pyramid;
 uniform float u_radius;
-uniform int u_levels;
 uniform float u_sigma;
 uniform float u_beta;
 uniform float u_k;
@@ -20,14 +19,7 @@ uniform float u_far;
 
 layout(location = 0) out float o_ao;
 
-const int kLogMaxOffset = 3;  // taps closer than 2^3 px read full resolution
 const float kEpsilon = 0.001;
-
-// `tap` is clamped to the full-resolution image, so tap >> level stays inside every level.
-float tap_depth(ivec2 tap, float offset_pixels) {
-  int level = clamp(findMSB(int(offset_pixels)) - kLogMaxOffset, 0, u_levels - 1);
-  return texelFetch(u_depth_pyramid, tap >> level, level).r;
-}
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -55,7 +47,7 @@ void main() {
     float offset_pixels = max(alpha * disk_pixels, 0.75);
     ivec2 tap = clamp(ivec2(gl_FragCoord.xy + offset_pixels * direction), ivec2(0), last);
     direction = step_rotation * direction;
-    vec3 v = view_position(vec2(tap) + 0.5, tap_depth(tap, offset_pixels), size) - center;
+    vec3 v = view_position(vec2(tap) + 0.5, pyramid_depth(tap, offset_pixels), size) - center;
     float vv = dot(v, v);
     sum += max(0.0, 1.0 - vv * inverse_radius_squared) * max(0.0, (dot(v, normal) - u_beta) * inversesqrt(vv + kEpsilon));
   }

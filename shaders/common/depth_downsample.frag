@@ -1,6 +1,7 @@
 #version 450 core
-// One level of SAO's depth pyramid: each texel takes one of the four texels below it, in a
-// rotated-grid pattern, so that coarse levels keep real depths (no averaging across edges).
+// One level of a depth pyramid (SAO's, shared by the techniques that read far taps from coarse
+// levels; aolab/depth_pyramid.hpp builds it): each texel takes one of the four texels below it, in
+// a rotated-grid pattern, so that coarse levels keep real depths (no averaging across edges).
 uniform sampler2D u_depth_pyramid;
 uniform int u_source_level;
 

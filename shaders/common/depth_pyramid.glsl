@@ -1,0 +1,27 @@
+// Reading a depth pyramid (aolab/depth_pyramid.hpp): a tap h pixels from the centre reads level
+// clamp(floor(log2 h) - 3, 0, levels - 1), so taps nearer than 16 px read full resolution and
+// farther ones a level whose texels are at most an eighth of their distance.
+uniform sampler2D u_depth_pyramid;
+uniform int u_levels;
+
+const int kLogMaxOffset = 3;
+
+int pyramid_level(float offset_pixels) { return clamp(findMSB(int(offset_pixels)) - kLogMaxOffset, 0, u_levels - 1); }
+
+// `tap` is clamped to the full-resolution image, so tap >> level stays inside every level.
+float pyramid_depth(ivec2 tap, float offset_pixels) {
+  int level = pyramid_level(offset_pixels);
+  return texelFetch(u_depth_pyramid, tap >> level, level).r;
+}
+
+// As pyramid_depth, and the full-resolution texel that depth was taken from (the downsample's
+// choice, followed back down), for a technique that needs the tap's exact position.
+float pyramid_depth(ivec2 tap, float offset_pixels, out ivec2 source) {
+  int level = pyramid_level(offset_pixels);
+  ivec2 texel = tap >> level;
+  float depth = texelFetch(u_depth_pyramid, texel, level).r;
+  for (int below = level - 1; below >= 0; --below)
+    texel = min(texel * 2 + ivec2(texel.y & 1, texel.x & 1), textureSize(u_depth_pyramid, below) - 1);
+  source = texel;
+  return depth;
+}
