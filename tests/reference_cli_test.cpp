@@ -88,6 +88,25 @@ TEST_F(ReferenceCli, BadOptionsAreOneLineWithExitCode2) {
   EXPECT_NE(without.output.find("add --reference"), std::string::npos) << without.output;
 }
 
+TEST_F(ReferenceCli, TheScreenSpaceLimitIsAskedFor) {
+  const std::filesystem::path out = temp_dir();
+  const std::string run = "run " + kConfig + kSmall + " --reference --frames 1 --warmup 0 --out " + out.string();
+  const CommandResult plain = run_cli(run);
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_EQ(plain.output.find("screen-space limit"), std::string::npos) << plain.output;
+  EXPECT_FALSE(YAML::LoadFile((out / "timings.json").string())["accuracy"]["screen_space_limit"]);
+
+  const CommandResult with_limit = run_cli(run + " --limit");
+  ASSERT_EQ(with_limit.exit_code, 0) << with_limit.output;
+  EXPECT_NE(with_limit.output.find("rmse vs limit"), std::string::npos) << with_limit.output;
+  EXPECT_TRUE(YAML::LoadFile((out / "timings.json").string())["accuracy"]["screen_space_limit"].IsMap());
+
+  const CommandResult alone = run_cli("run " + kConfig + " --limit");
+  EXPECT_EQ(alone.exit_code, 2);
+  EXPECT_NE(alone.output.find("--limit and --no-cache set up the reference: add --reference"), std::string::npos)
+      << alone.output;
+}
+
 // The test plugin depth_only computes AO with no radius at all.
 TEST_F(ReferenceCli, APipelineWithoutARadiusNeedsOne) {
   setenv("AOLAB_PLUGIN_PATH", AOLAB_TEST_PLUGIN_DIR, 1);

@@ -45,16 +45,19 @@ void add_accuracy_cells(ResultRow& row, const PipelineRun& run, const Combinatio
   row.set("radius", radius ? std::stod(format_number(*radius)) : NAN);
   if (!radius) return;
   const ReferenceSettings settings{spec.rays, *radius, spec.falloff};
-  ReferenceSettings limit_settings = settings;
-  limit_settings.occluders = Occluders::ScreenSpace;
   const RunReference reference = reference_for_run(run, settings, reference_cache_dir(), progress);
-  const RunReference limit = reference_for_run(run, limit_settings, reference_cache_dir(), progress);
-  const RunAccuracy accuracy = measure_accuracy(run, reference, &limit);
+  std::optional<RunReference> limit;
+  if (spec.screen_space_limit) {
+    ReferenceSettings limit_settings = settings;
+    limit_settings.occluders = Occluders::ScreenSpace;
+    limit = reference_for_run(run, limit_settings, reference_cache_dir(), progress);
+  }
+  const RunAccuracy accuracy = measure_accuracy(run, reference, limit ? &*limit : nullptr);
   for (const AoAccuracy& image : accuracy.images) {
     add_comparison(row, "err." + image.pass, image.comparison);
-    add_comparison(row, "err_vs_limit." + image.pass, *image.against_limit);
+    if (image.against_limit) add_comparison(row, "err_vs_limit." + image.pass, *image.against_limit);
   }
-  add_comparison(row, "limit", accuracy.limit->comparison);
+  if (accuracy.limit) add_comparison(row, "limit", accuracy.limit->comparison);
   row.set("final_ao", accuracy.images.empty() ? "" : accuracy.images.back().pass);
   if (accuracy.final_vs_no_ao) add_different(row, "diff.final_vs_no_ao", *accuracy.final_vs_no_ao);
   if (accuracy.final_vs_reference) add_different(row, "diff.final_vs_reference", *accuracy.final_vs_reference);

@@ -60,6 +60,7 @@ struct SweepSeries {
 struct ReferenceSpec {
   int rays = 256;
   Falloff falloff = Falloff::None;
+  bool screen_space_limit = false;  // also the error against the limit: minutes per view at 720p
 };
 
 struct Sweep {

@@ -158,7 +158,8 @@ SweepSeries read_series(const ConfigNode& node, const Sweep& sweep) {
 }
 
 void read_reference(const ConfigNode& node, ReferenceSpec& reference) {
-  node.expect_keys({"rays", "falloff"});
+  node.expect_keys({"rays", "falloff", "limit"});
+  if (std::optional<ConfigNode> limit = node.find("limit")) reference.screen_space_limit = read_bool(*limit);
   if (std::optional<ConfigNode> rays = node.find("rays")) reference.rays = static_cast<int>(read_integer(*rays, kRays));
   if (std::optional<ConfigNode> falloff = node.find("falloff")) try {
       reference.falloff = parse_falloff(read_name(*falloff));

@@ -14,13 +14,14 @@ constexpr const char* kUsage = R"(usage: aolab <command> [options]
 commands:
   run CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--frames N]
              [--warmup N] [--dump] [--watch]
-             [--reference [--rays N] [--radius R] [--falloff F] [--thickness T] [--no-cache]]
+             [--reference [--rays N] [--radius R] [--falloff F] [--no-cache] [--limit [--thickness T]]]
       Renders the pipeline headless (OSMesa) and writes DIR/final.png and DIR/timings.json; --dump
       also writes every pass output as DIR/<pass>.<slot>.pfm and .png, and DIR/camera.json.
       SCENE is a built-in name or a scene, glTF or OBJ file; --view puts the camera at one of the
       scene's views (--set camera.* still changes it). --reference compares every AO image with
-      the (cached) ray-traced reference and screen-space limit, as `reference` makes them, and adds
-      the errors against both to the table and to timings.json. --frames N renders N measured
+      the (cached) ray-traced reference, as `reference` makes it, and adds the errors to the table
+      and to timings.json; --limit adds the screen-space limit (`reference --screen-space`; minutes
+      at 1280x720) and every image's error against it. --frames N renders N measured
       frames after the warm-up ones; the outputs are the last frame's. --watch keeps running: whenever the config, a shader it reads or a plugin
       library changes, it re-renders and rewrites the outputs (an error keeps the last good
       pipeline) until Ctrl-C; it cannot be combined with --reference.

@@ -20,6 +20,7 @@ struct RunArgs {
   PipelineOptions pipeline;
   ReferenceOptions reference;
   bool with_reference = false;
+  bool with_limit = false;  // the screen-space limit too: minutes at 720p, so asked for
   std::filesystem::path out = "out";
   int frames = 10;
   int warmup = 3;
@@ -39,11 +40,14 @@ RunArgs parse_run_args(std::span<const std::string> args) {
     else if (arg == "--dump") parsed.dump = true;
     else if (arg == "--watch") parsed.watch = true;
     else if (arg == "--reference") parsed.with_reference = true;
+    else if (arg == "--limit") parsed.with_limit = true;
     else if (parsed.reference.parse(arg, reader)) reference_option_given = true;
     else if (!parsed.pipeline.parse("run", arg, reader)) throw UsageError("unknown option '" + arg + "' for 'run'");
   }
-  if (reference_option_given && !parsed.with_reference)
-    throw UsageError("--rays, --radius, --falloff, --thickness, --march-step and --no-cache set up the reference: add --reference");
+  if ((reference_option_given || parsed.with_limit) && !parsed.with_reference)
+    throw UsageError(
+        "--rays, --radius, --falloff, --thickness, --march-step, --limit and --no-cache set up the reference: add "
+        "--reference");
   if (parsed.watch && parsed.with_reference)
     throw UsageError("--reference cannot be combined with --watch (tracing takes far longer than an edit)");
   return parsed;
@@ -83,8 +87,9 @@ int run_once(const RunArgs& args) {
   std::optional<RunAccuracy> accuracy;
   if (args.with_reference) {
     const RunReference reference = trace_with_progress(run, args.reference);
-    const RunReference limit = trace_with_progress(run, args.reference, Occluders::ScreenSpace);
-    accuracy = measure_accuracy(run, reference, &limit);
+    std::optional<RunReference> limit;
+    if (args.with_limit) limit = trace_with_progress(run, args.reference, Occluders::ScreenSpace);
+    accuracy = measure_accuracy(run, reference, limit ? &*limit : nullptr);
     if (args.dump) write_reference_files(args.out, reference);
   }
   write_outputs(run, args, summary, accuracy ? &*accuracy : nullptr);
