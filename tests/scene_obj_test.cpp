@@ -53,7 +53,30 @@ TEST(Obj, MissingFile) {
 
 TEST(Obj, FaceBeyondTheVertices) {
   const fs::path file = write_file(temp_dir() / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
-  EXPECT_EQ(load_error(file), file.string() + ": error: face refers to vertex 9, but the file has 3");
+  EXPECT_EQ(load_error(file), file.string() + ":4: error: face refers to vertex 9, but the file has 3");
+}
+
+TEST(Obj, NegativeIndexBeforeTheFirstVertex) {
+  const fs::path file = write_file(temp_dir() / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -5\n");
+  EXPECT_EQ(load_error(file), file.string() + ":4: error: face refers to vertex -5, but only 3 precede the face");
+}
+
+TEST(Obj, NegativeIndicesCountBackFromTheirLine) {
+  const fs::path file = write_file(temp_dir() / "relative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
+  ASSERT_EQ(load_obj(file).size(), 1u);
+  EXPECT_EQ(load_obj(file)[0].positions[2], glm::vec3(0, 1, 0));
+}
+
+TEST(Obj, IndexBeyondAnIntegerAndIndexZero) {
+  const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n";
+  const fs::path huge = write_file(temp_dir() / "huge.obj", triangle + "f 1 2 2147483648\n");
+  EXPECT_EQ(load_error(huge), huge.string() + ":5: error: face refers to vertex 2147483648, but the file has 3");
+  const fs::path normal = write_file(temp_dir() / "normal.obj", triangle + "f 1//1 2//1 3//2\n");
+  EXPECT_EQ(load_error(normal), normal.string() + ":5: error: face refers to normal 2, but the file has 1");
+  const fs::path zero = write_file(temp_dir() / "zero.obj", triangle + "f 0 1 2\n");
+  EXPECT_EQ(load_error(zero), zero.string() + ":5: error: face refers to vertex 0; OBJ indices start at 1");
+  const fs::path word = write_file(temp_dir() / "word.obj", triangle + "f 1 2 x\n");
+  EXPECT_EQ(load_error(word), word.string() + ":5: error: face vertex index 'x' is not an integer in range");
 }
 
 TEST(Bunny, IsTheStanfordBunnyOnAFloor) {

@@ -1,6 +1,7 @@
 #include "scene/obj_loader.hpp"
 
 #include "scene/mesh_ops.hpp"
+#include "scene/obj_face_check.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_notes.hpp"
 
@@ -17,6 +18,7 @@ std::string first_line(const std::string& text) { return text.substr(0, text.fin
 tinyobj::ObjReader parse(const std::filesystem::path& file) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) throw SceneError(file, "cannot read file");
+  check_obj_face_indices(file);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
@@ -27,6 +29,8 @@ tinyobj::ObjReader parse(const std::filesystem::path& file) {
   return reader;
 }
 
+constexpr int kNoNormal = -1;  // tinyobjloader's index of a corner that names no normal
+
 // One shape's faces of one material, its vertices shared where the file shares them.
 class MeshAssembler {
  public:
@@ -35,13 +39,13 @@ class MeshAssembler {
 
   void add_corner(const tinyobj::index_t& corner) {
     check(corner.vertex_index, attrib_.vertices.size(), "vertex");
-    check(corner.normal_index, attrib_.normals.size(), "normal");
+    if (corner.normal_index != kNoNormal) check(corner.normal_index, attrib_.normals.size(), "normal");
     const auto key = std::make_pair(corner.vertex_index, corner.normal_index);
     auto [slot, added] = shared_.try_emplace(key, static_cast<std::uint32_t>(mesh_.positions.size()));
     if (added) {
       mesh_.positions.push_back(read(attrib_.vertices, corner.vertex_index));
-      mesh_.normals.push_back(corner.normal_index >= 0 ? read(attrib_.normals, corner.normal_index) : glm::vec3(0));
-      if (corner.normal_index < 0) without_normals_ = true;
+      mesh_.normals.push_back(corner.normal_index != kNoNormal ? read(attrib_.normals, corner.normal_index) : glm::vec3(0));
+      if (corner.normal_index == kNoNormal) without_normals_ = true;
     }
     mesh_.indices.push_back(slot->second);
   }
@@ -54,7 +58,7 @@ class MeshAssembler {
  private:
   void check(int index, std::size_t floats, const char* what) const {
     const auto count = static_cast<long long>(floats / 3);
-    if (index >= count)
+    if (index < 0 || index >= count)
       throw SceneError(file_, "face refers to " + std::string(what) + " " + std::to_string(index + 1) + ", but the file has " +
                                   std::to_string(count));
   }

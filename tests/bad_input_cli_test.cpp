@@ -1,0 +1,42 @@
+// Bad input through the command line, as fuzzing found it (issue 16): each gets one clear line
+// naming the file or option and exit code 2, before any long work, and loses nothing already made.
+#include "pipeline/config_error.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <fstream>
+
+namespace aolab::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kConfig = AOLAB_SOURCE_DIR "/configs/alchemy.yaml";
+const std::string kSmallRun = " --size 32x18 --frames 1 --warmup 0";
+const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+int line_count(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+
+TEST(BadInput, ObjFaceIndexOutOfRangeNamesFileAndLine) {
+  const fs::path obj = write_file(temp_dir() / "bad.obj", kTriangle + "f 1 2 -5\n");
+  const CommandResult result = run_cli("scenes --export " + obj.string() + " " + (temp_dir() / "x.glb").string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.output, obj.string() + ":4: error: face refers to vertex -5, but only 3 precede the face\n");
+  const fs::path huge = write_file(temp_dir() / "huge.obj", kTriangle + "f 1 2 2147483648\n");
+  const CommandResult crashed = run_cli("run " + kConfig + kSmallRun + " --scene " + huge.string());
+  EXPECT_EQ(crashed.exit_code, 2);
+  EXPECT_TRUE(contains(crashed.output, huge.string() + ":4: error: face refers to vertex 2147483648, but the file has 3"))
+      << crashed.output;
+}
+
+}  // namespace
+}  // namespace aolab::test
