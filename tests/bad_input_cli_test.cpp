@@ -38,5 +38,14 @@ TEST(BadInput, ObjFaceIndexOutOfRangeNamesFileAndLine) {
       << crashed.output;
 }
 
+TEST(BadInput, PfmHeaderLargerThanTheFileIsRefusedBeforeAllocating) {
+  const fs::path pfm = write_file(temp_dir() / "huge.pfm", "Pf\n2147483647 2147483647\n-1.0\n0123456789abcdef");
+  const CommandResult result = run_cli("compare " + pfm.string() + " " + pfm.string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.output, "aolab: " + pfm.string() +
+                               ": truncated PFM data: the header's 2147483647x2147483647 pixels need more than the 16 "
+                               "bytes the file has\n");
+}
+
 }  // namespace
 }  // namespace aolab::test

@@ -1,6 +1,7 @@
 #include "image/image.hpp"
 
 #include <bit>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -12,6 +13,20 @@ namespace {
 
 std::runtime_error file_error(const std::filesystem::path& file, const std::string& what) {
   return std::runtime_error(file.string() + ": " + what);
+}
+
+// The header's size against the bytes left in the file, before anything that size is allocated.
+void check_data_size(const std::filesystem::path& file, std::ifstream& in, const Image& image) {
+  const std::streampos data_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto available = static_cast<std::uint64_t>(in.tellg() - data_start);
+  in.seekg(data_start);
+  const auto pixels = static_cast<std::uint64_t>(image.width) * static_cast<std::uint64_t>(image.height);
+  const std::uint64_t pixel_bytes = static_cast<std::uint64_t>(image.channels) * sizeof(float);
+  if (pixels > available / pixel_bytes)
+    throw file_error(file, "truncated PFM data: the header's " + std::to_string(image.width) + "x" +
+                               std::to_string(image.height) + " pixels need more than the " + std::to_string(available) +
+                               " bytes the file has");
 }
 
 }  // namespace
@@ -43,6 +58,7 @@ Image read_pfm(const std::filesystem::path& file) {
     throw file_error(file, "not a PFM file (expected 'Pf' or 'PF', width, height, scale)");
   in.get();  // the single whitespace after the header
   image.channels = magic == "Pf" ? 1 : 3;
+  check_data_size(file, in, image);
   image.pixels.resize(static_cast<std::size_t>(image.width) * image.height * image.channels);
   in.read(reinterpret_cast<char*>(image.pixels.data()),
           static_cast<std::streamsize>(image.pixels.size() * sizeof(float)));
