@@ -47,5 +47,16 @@ TEST(BadInput, PfmHeaderLargerThanTheFileIsRefusedBeforeAllocating) {
                                "bytes the file has\n");
 }
 
+TEST(BadInput, SceneExportThatCannotWriteFailsBeforeLoading) {
+  const fs::path folder = temp_dir();
+  const CommandResult directory = run_cli("scenes --export corner " + folder.string());
+  EXPECT_EQ(directory.exit_code, 2);
+  EXPECT_EQ(directory.output, "aolab: cannot write '" + folder.string() + "': is a directory\n");
+  const CommandResult proc = run_cli("scenes --export corner /proc/x.glb");
+  EXPECT_EQ(proc.exit_code, 2);
+  EXPECT_TRUE(contains(proc.output, "aolab: cannot write '/proc/x.glb': ")) << proc.output;
+  EXPECT_FALSE(contains(proc.output, "wrote")) << proc.output;
+}
+
 }  // namespace
 }  // namespace aolab::test

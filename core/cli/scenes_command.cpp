@@ -1,5 +1,6 @@
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
+#include "io/output_path.hpp"
 #include "pipeline/json_writer.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "scene/glb_writer.hpp"
@@ -106,6 +107,8 @@ void print_json(const std::vector<Listing>& listings) {
 int export_scene(const std::string& name, const std::string& file) {
   if (!find_builtin_scene(name) && !scene_file_kind(name))
     throw UsageError("unknown scene '" + name + "': give a built-in name (see 'aolab scenes') or a scene file");
+  if (const std::optional<std::string> problem = file_problem(file))
+    throw UsageError("cannot write '" + file + "': " + *problem);
   const Scene scene = load_scene(name);
   write_glb(scene, file);
   std::cout << "wrote " << file << ": " << scene.triangle_count() << " triangles in " << scene.meshes.size()

@@ -1,11 +1,13 @@
 #include "scene/glb_writer.hpp"
 
+#include "io/output_path.hpp"
 #include "scene/mesh_ops.hpp"
 #include "scene/scene_error.hpp"
 
 #include <tiny_gltf.h>
 
 #include <cstring>
+#include <sstream>
 
 namespace aolab {
 namespace {
@@ -82,9 +84,11 @@ void write_glb(const Scene& scene, const std::filesystem::path& file) {
   model.defaultScene = 0;
   for (const Mesh& mesh : scene.meshes)
     if (!mesh.indices.empty()) add_mesh(model, mesh);
+  // Into memory first: tinygltf's own file writing reports success whether or not the file was written.
+  std::ostringstream bytes;
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToFile(&model, file.string(), true, true, false, true))
-    throw SceneError(file, "cannot write file");
+  if (!writer.WriteGltfSceneToStream(&model, bytes, false, true)) throw SceneError(file, "cannot encode the scene as glTF");
+  write_whole_file(file, bytes.view());
 }
 
 }  // namespace aolab
