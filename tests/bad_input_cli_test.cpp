@@ -1,5 +1,6 @@
 // Bad input through the command line, as fuzzing found it (issue 16): each gets one clear line
 // naming the file or option and exit code 2, before any long work, and loses nothing already made.
+#include "bench/folder_lock.hpp"
 #include "pipeline/config_error.hpp"
 #include "test_support.hpp"
 
@@ -56,6 +57,23 @@ TEST(BadInput, SceneExportThatCannotWriteFailsBeforeLoading) {
   EXPECT_EQ(proc.exit_code, 2);
   EXPECT_TRUE(contains(proc.output, "aolab: cannot write '/proc/x.glb': ")) << proc.output;
   EXPECT_FALSE(contains(proc.output, "wrote")) << proc.output;
+}
+
+TEST(BadInput, ASecondBenchIntoALockedFolderIsRefused) {
+  setenv("AOLAB_CACHE_DIR", temp_dir().c_str(), 1);
+  const fs::path sweep = write_file(
+      temp_dir() / "tiny.yaml", "name: tiny\nframes: 1\nwarmup: 0\nreference: {rays: 8}\ntechniques: {alchemy: " + kConfig +
+                                    "}\nseries: [{name: one, scenes: {corner: [front]}, sizes: [16x9]}]\n");
+  const fs::path out = temp_dir() / "bench";
+  fs::create_directories(out);
+  const FolderLock held(out);  // as a first run would hold it
+  const CommandResult result = run_cli("bench " + sweep.string() + " --no-report --out " + out.string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.output, (out / ".lock").string() + ": error: another 'aolab bench' (pid " +
+                               std::to_string(getpid()) +
+                               ") is writing to this folder: wait for it to finish, or give another --out\n");
+  EXPECT_FALSE(fs::exists(out / "results.jsonl"));
+  unsetenv("AOLAB_CACHE_DIR");
 }
 
 }  // namespace

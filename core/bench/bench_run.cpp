@@ -1,6 +1,7 @@
 #include "bench/bench_run.hpp"
 
 #include "bench/accuracy_cells.hpp"
+#include "bench/folder_lock.hpp"
 #include "bench/machine_info.hpp"
 #include "bench/results_store.hpp"
 #include "bench/row_cells.hpp"
@@ -67,6 +68,8 @@ BenchPlan plan_bench(const std::filesystem::path& sweep_file, const Shard& shard
 
 BenchOutcome run_bench(const BenchPlan& plan, const PluginRegistry& plugins, const std::filesystem::path& folder,
                        const BenchProgress& progress) {
+  std::filesystem::create_directories(folder);
+  const FolderLock lock(folder);
   claim_folder(folder, plan.identity);
   ResultsStore store(folder);
   BenchOutcome outcome;
