@@ -76,5 +76,18 @@ TEST(BadInput, ASecondBenchIntoALockedFolderIsRefused) {
   unsetenv("AOLAB_CACHE_DIR");
 }
 
+TEST(BadInput, AnUnwritableCacheWarnsAndStillWritesTheReference) {
+  const fs::path not_a_folder = write_file(temp_dir() / "cache", "a file");
+  setenv("AOLAB_CACHE_DIR", not_a_folder.c_str(), 1);
+  const fs::path out = temp_dir() / "out";
+  const CommandResult result = run_cli("reference " + kConfig + " --size 16x9 --rays 4 --out " + out.string());
+  unsetenv("AOLAB_CACHE_DIR");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(contains(result.output, "aolab: warning: the reference cache " + (not_a_folder / "reference").string() +
+                                          " cannot be written (Not a directory): tracing without it"))
+      << result.output;
+  EXPECT_TRUE(fs::exists(out / "reference.pfm"));
+}
+
 }  // namespace
 }  // namespace aolab::test

@@ -2,6 +2,7 @@
 
 #include "cli/progress_bar.hpp"
 #include "cli/usage_error.hpp"
+#include "io/output_path.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -37,6 +38,17 @@ bool ReferenceOptions::parse(const std::string& arg, ArgumentReader& reader) {
   } else if (arg == "--no-cache") cache = false;
   else return false;
   return true;
+}
+
+std::filesystem::path ReferenceOptions::cache_dir() const {
+  if (!cache) return {};
+  const std::filesystem::path dir = reference_cache_dir();
+  if (const std::optional<std::string> problem = folder_problem(dir)) {
+    std::cerr << "aolab: warning: the reference cache " << dir.string() << " cannot be written (" << *problem
+              << "): tracing without it\n";
+    return {};
+  }
+  return dir;
 }
 
 ReferenceSettings ReferenceOptions::settings(const PipelineConfig& config) const {

@@ -17,7 +17,8 @@ struct ReferenceOptions {
   // Takes --rays, --radius, --falloff and --no-cache; false for any other argument.
   bool parse(const std::string& arg, ArgumentReader& reader);
   ReferenceSettings settings(const PipelineConfig& config) const;  // throws UsageError without a radius
-  std::filesystem::path cache_dir() const { return cache ? reference_cache_dir() : std::filesystem::path(); }
+  // The cache folder; empty with --no-cache, or with a warning when the folder cannot be written.
+  std::filesystem::path cache_dir() const;
 };
 
 // Traces (or finds in the cache) the reference of a rendered run, with a progress bar on stderr.

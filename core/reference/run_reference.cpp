@@ -5,6 +5,7 @@
 #include "pipeline/content_hash.hpp"
 
 #include <cstdlib>
+#include <iostream>
 #include <span>
 #include <stdexcept>
 
@@ -45,12 +46,17 @@ std::optional<float> radius_in(const ParamValues& params) {
   return params.real("radius");
 }
 
-// Written beside its final name and renamed, so an interrupted run never leaves half a file.
-void store(const std::filesystem::path& file, const Image& image) {
-  std::filesystem::create_directories(file.parent_path());
-  const std::filesystem::path partial = file.string() + ".partial";
-  write_pfm(partial, image);
-  std::filesystem::rename(partial, file);
+// Written beside its final name and renamed, so an interrupted run never leaves half a file. A
+// cache that cannot be written costs the next run a trace, not this run its result.
+void store_or_warn(const std::filesystem::path& file, const Image& image) {
+  try {
+    std::filesystem::create_directories(file.parent_path());
+    const std::filesystem::path partial = file.string() + ".partial";
+    write_pfm(partial, image);
+    std::filesystem::rename(partial, file);
+  } catch (const std::exception& error) {
+    std::cerr << "aolab: warning: the reference was not cached: " << error.what() << "\n";
+  }
 }
 
 }  // namespace
@@ -92,7 +98,7 @@ RunReference resolve_reference(const ReferenceRequest& request, const ReferenceP
     return reference;
   }
   reference.visibility = trace_reference(request.scene, request.camera, request.depth, request.settings, progress);
-  if (!request.cache_file.empty()) store(request.cache_file, reference.visibility);
+  if (!request.cache_file.empty()) store_or_warn(request.cache_file, reference.visibility);
   return reference;
 }
 
