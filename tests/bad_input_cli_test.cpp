@@ -89,5 +89,18 @@ TEST(BadInput, AnUnwritableCacheWarnsAndStillWritesTheReference) {
   EXPECT_TRUE(fs::exists(out / "reference.pfm"));
 }
 
+TEST(BadInput, AnUnwritableOutIsAnErrorBeforeRendering) {
+  const fs::path file = write_file(temp_dir() / "afile", "");
+  const CommandResult run = run_cli("run " + kConfig + kSmallRun + " --out " + (file / "sub").string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.output, "aolab: --out '" + (file / "sub").string() + "': cannot write there: Not a directory\n");
+  const CommandResult reference = run_cli("reference " + kConfig + " --size 16x9 --out " + file.string());
+  EXPECT_EQ(reference.exit_code, 2);
+  EXPECT_EQ(reference.output, "aolab: --out '" + file.string() + "': cannot write there: Not a directory\n");
+  const CommandResult bench = run_cli("bench " AOLAB_SOURCE_DIR "/configs/bench/quick.yaml --out ''");
+  EXPECT_EQ(bench.exit_code, 2);
+  EXPECT_EQ(bench.output, "aolab: --out '': cannot write there: the path is empty\n");
+}
+
 }  // namespace
 }  // namespace aolab::test

@@ -2,6 +2,7 @@
 #include "bench/bench_run.hpp"
 #include "bench/report_script.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_folder.hpp"
 #include "cli/pipeline_options.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/usage_error.hpp"
@@ -105,6 +106,7 @@ int merge_command(std::span<const std::string> args) {
   }
   if (shards.empty() || !out)
     throw UsageError("'bench merge' needs shard folders and --out, e.g. aolab bench merge a b --out merged");
+  require_output_folder(*out);
   const MergeOutcome merged = merge_results(shards, *out);
   std::cout << "merged " << merged.rows << " of " << merged.combinations << " rows into "
             << (*out / "results.csv").string() << "\n";
@@ -122,6 +124,7 @@ int bench_command(std::span<const std::string> args) {
   const PluginRegistry plugins = load_plugins_or_warn();
   const BenchPlan plan = plan_bench(parsed.sweep, parsed.shard, parsed.quick, plugins);
   const std::filesystem::path folder = parsed.out.value_or(default_folder(plan));
+  require_output_folder(folder);
 
   std::unique_ptr<ProgressBar> rows_bar, reference_bar;
   const BenchOutcome outcome = run_bench(plan, plugins, folder, progress_bars(rows_bar, reference_bar));

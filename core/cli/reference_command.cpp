@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/output_folder.hpp"
 #include "cli/reference_options.hpp"
 #include "cli/usage_error.hpp"
 #include "gl/context.hpp"
@@ -35,13 +36,13 @@ int reference_command(std::span<const std::string> args) {
   const PluginRegistry plugins = load_plugins_or_warn();
   PipelineConfig config = parsed.pipeline.load("reference", plugins);
   parsed.reference.settings(config);  // fails now, before any rendering, when there is no radius
+  require_output_folder(parsed.out);
 
   std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
   PipelineRun run(plugins, std::move(config));
   run.render(1);
   const RunReference reference = trace_with_progress(run, parsed.reference);
 
-  std::filesystem::create_directories(parsed.out);
   write_reference_files(parsed.out, reference);
   write_camera_json(parsed.out / "camera.json", run);
   std::cout << "wrote " << (parsed.out / "reference.pfm").string() << " (sky = " << kNoGeometry << "), "

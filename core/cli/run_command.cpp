@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/output_folder.hpp"
 #include "cli/pipeline_options.hpp"
 #include "cli/reference_options.hpp"
 #include "cli/usage_error.hpp"
@@ -73,13 +74,13 @@ int run_once(const RunArgs& args) {
   const PluginRegistry plugins = load_plugins_or_warn();
   PipelineConfig config = args.pipeline.load("run", plugins);
   if (args.with_reference) args.reference.settings(config);  // no radius: fail before rendering
+  require_output_folder(args.out);
   // Passes render into their own targets; the context's default framebuffer is never read.
   std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
   PipelineRun run(plugins, std::move(config));
   const RunSummary summary{context->renderer(), args.warmup};
   render(run, args);
 
-  std::filesystem::create_directories(args.out);
   std::optional<RunAccuracy> accuracy;
   if (args.with_reference) {
     const RunReference reference = trace_with_progress(run, args.reference);
@@ -91,6 +92,7 @@ int run_once(const RunArgs& args) {
 }
 
 int run_watching(const RunArgs& args) {
+  require_output_folder(args.out);
   std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
   LivePipeline live(load_plugins_or_warn(),
                     [&](const PluginRegistry& plugins) { return args.pipeline.load("run", plugins); });
@@ -99,7 +101,6 @@ int run_watching(const RunArgs& args) {
     render(live.run(), args);
     write_outputs(live.run(), args, summary, nullptr);
   };
-  std::filesystem::create_directories(args.out);
   render_and_write();
   watch_until_interrupted(live, render_and_write);
   return 0;

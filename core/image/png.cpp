@@ -4,6 +4,8 @@
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdint>
 #include <stdexcept>
 
@@ -24,7 +26,7 @@ void write_png(const std::filesystem::path& file, const Image& image, float valu
   }
   if (!stbi_write_png(file.string().c_str(), image.width, image.height, out_channels, bytes.data(),
                       image.width * out_channels))
-    throw std::runtime_error(file.string() + ": cannot write PNG");
+    throw std::runtime_error(file.string() + ": cannot write PNG: " + std::strerror(errno));
 }
 
 Image read_png(const std::filesystem::path& file) {
