@@ -102,5 +102,23 @@ TEST(BadInput, AnUnwritableOutIsAnErrorBeforeRendering) {
   EXPECT_EQ(bench.output, "aolab: --out '': cannot write there: the path is empty\n");
 }
 
+TEST(BadInput, CountsAndSweepGridsHaveUpperBounds) {
+  const CommandResult rays = run_cli("reference " + kConfig + " --rays 2147483647");
+  EXPECT_EQ(rays.exit_code, 2);
+  EXPECT_EQ(rays.output, "aolab: --rays expects an integer from 1 to 1048576, got '2147483647'\n");
+  const CommandResult frames = run_cli("run " + kConfig + " --frames 2147483647");
+  EXPECT_EQ(frames.exit_code, 2);
+  EXPECT_EQ(frames.output, "aolab: --frames expects an integer from 1 to 100000, got '2147483647'\n");
+  const fs::path sweep = write_file(temp_dir() / "big.yaml", "techniques: {alchemy: " + kConfig +
+                                                                 "}\nseries: [{name: big, scenes: {corner: [front]}, "
+                                                                 "sizes: [16x9],\n  grid: {ao.radius: {from: 1, to: 1000, step: 1}, "
+                                                                 "ao.samples: {from: 1, to: 1000, step: 1}}}]\n");
+  const CommandResult grid = run_cli("bench " + sweep.string() + " --out " + (temp_dir() / "b").string());
+  EXPECT_EQ(grid.exit_code, 2);
+  EXPECT_EQ(grid.output, sweep.string() +
+                             ":3:9: error: series 'big' has 1000000 combinations (1 techniques x 1 scene views x 1 sizes x "
+                             "1000000 grid points); a series may have at most 10000\n");
+}
+
 }  // namespace
 }  // namespace aolab::test

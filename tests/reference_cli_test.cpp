@@ -82,7 +82,7 @@ TEST_F(ReferenceCli, BadOptionsAreOneLineWithExitCode2) {
       << falloff.output;
   const CommandResult rays = run_cli("reference " + kConfig + " --rays 0");
   EXPECT_EQ(rays.exit_code, 2);
-  EXPECT_NE(rays.output.find("--rays expects an integer >= 1, got '0'"), std::string::npos) << rays.output;
+  EXPECT_NE(rays.output.find("--rays expects an integer from 1 to 1048576, got '0'"), std::string::npos) << rays.output;
   const CommandResult without = run_cli("run " + kConfig + " --rays 64");
   EXPECT_EQ(without.exit_code, 2);
   EXPECT_NE(without.output.find("add --reference"), std::string::npos) << without.output;

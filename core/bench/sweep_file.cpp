@@ -4,9 +4,11 @@
 #include "pipeline/config_node.hpp"
 #include "pipeline/config_values.hpp"
 #include "pipeline/did_you_mean.hpp"
+#include "pipeline/pipeline_run.hpp"
 #include "pipeline/yaml_file.hpp"
 #include "scene/scene_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,11 +17,12 @@
 namespace aolab {
 namespace {
 
-constexpr NumberRange kFrames{1, 100000, ""};
-constexpr NumberRange kWarmup{0, 100000, ""};
-constexpr NumberRange kRays{1, 1 << 20, ""};
+constexpr NumberRange kFrames{1, kMaxFrames, ""};
+constexpr NumberRange kWarmup{0, kMaxFrames, ""};
+constexpr NumberRange kRays{1, kMaxReferenceRays, ""};
 constexpr int kMaxSize = 16384;
 constexpr int kMaxRangeValues = 1000;
+constexpr double kMaxSeriesCombinations = 10000;  // expanding and checking more would take minutes
 
 // The value as a --set would spell it, so equal values give equal combination keys: numbers in
 // their shortest form ("1" for 1.0), lists and maps in flow style.
@@ -141,6 +144,28 @@ void read_series_techniques(const std::optional<ConfigNode>& node, const Sweep& 
   }
 }
 
+std::string count_text(double count) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f", count);
+  return text;
+}
+
+// Checked before the series is expanded: two ranges of 1000 values would make a million pipelines.
+void check_series_size(const ConfigNode& node, const SweepSeries& series) {
+  double views = 0;
+  for (const SweepScene& scene : series.scenes) views += std::max<std::size_t>(scene.views.size(), 1);
+  double grid_points = 1;
+  for (const SweepAxis& axis : series.grid) grid_points *= static_cast<double>(axis.values.size());
+  const double combinations =
+      static_cast<double>(series.techniques.size()) * views * static_cast<double>(series.sizes.size()) * grid_points;
+  if (combinations > kMaxSeriesCombinations)
+    (series.grid.empty() ? node : node.at("grid"))
+        .fail("series '" + series.name + "' has " + count_text(combinations) + " combinations (" +
+              std::to_string(series.techniques.size()) + " techniques x " + count_text(views) + " scene views x " +
+              std::to_string(series.sizes.size()) + " sizes x " + count_text(grid_points) +
+              " grid points); a series may have at most " + count_text(kMaxSeriesCombinations));
+}
+
 SweepSeries read_series(const ConfigNode& node, const Sweep& sweep) {
   const std::filesystem::path folder = sweep.file.parent_path();
   node.expect_keys({"name", "techniques", "scenes", "sizes", "set", "grid"});
@@ -154,6 +179,7 @@ SweepSeries read_series(const ConfigNode& node, const Sweep& sweep) {
     for (const ConfigNode::Entry& entry : grid->entries()) series.grid.push_back(read_axis(entry));
   if (series.scenes.empty()) node.at("scenes").fail(series.name + ": scenes must name at least one scene");
   if (series.sizes.empty()) node.at("sizes").fail(series.name + ": sizes must list at least one size");
+  check_series_size(node, series);
   return series;
 }
 

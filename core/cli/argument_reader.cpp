@@ -11,12 +11,14 @@ const std::string& ArgumentReader::value_of(const std::string& option) {
   return next();
 }
 
-int parse_count(const std::string& option, const std::string& text, int minimum) {
+int parse_count(const std::string& option, const std::string& text, int minimum, int maximum) {
   int value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || value < minimum)
+  if (error == std::errc() && end == text.data() + text.size() && value >= minimum && value <= maximum) return value;
+  if (maximum == std::numeric_limits<int>::max())
     throw UsageError(option + " expects an integer >= " + std::to_string(minimum) + ", got '" + text + "'");
-  return value;
+  throw UsageError(option + " expects an integer from " + std::to_string(minimum) + " to " + std::to_string(maximum) +
+                   ", got '" + text + "'");
 }
 
 float parse_positive(const std::string& option, const std::string& text) {

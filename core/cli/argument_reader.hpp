@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <string>
 
@@ -20,7 +21,9 @@ class ArgumentReader {
   std::size_t index_ = 0;
 };
 
-int parse_count(const std::string& option, const std::string& text, int minimum);
+// An integer from `minimum` to `maximum`, or a UsageError naming the option and the range.
+int parse_count(const std::string& option, const std::string& text, int minimum,
+                int maximum = std::numeric_limits<int>::max());
 float parse_positive(const std::string& option, const std::string& text);
 
 }  // namespace aolab

@@ -27,7 +27,7 @@ Image for_display(const Image& visibility) {
 }  // namespace
 
 bool ReferenceOptions::parse(const std::string& arg, ArgumentReader& reader) {
-  if (arg == "--rays") rays = parse_count(arg, reader.value_of(arg), 1);
+  if (arg == "--rays") rays = parse_count(arg, reader.value_of(arg), 1, kMaxReferenceRays);
   else if (arg == "--radius") radius = parse_positive(arg, reader.value_of(arg));
   else if (arg == "--falloff") {
     try {

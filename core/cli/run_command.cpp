@@ -35,8 +35,8 @@ RunArgs parse_run_args(std::span<const std::string> args) {
   while (!reader.done()) {
     const std::string& arg = reader.next();
     if (arg == "--out") parsed.out = reader.value_of(arg);
-    else if (arg == "--frames") parsed.frames = parse_count(arg, reader.value_of(arg), 1);
-    else if (arg == "--warmup") parsed.warmup = parse_count(arg, reader.value_of(arg), 0);
+    else if (arg == "--frames") parsed.frames = parse_count(arg, reader.value_of(arg), 1, kMaxFrames);
+    else if (arg == "--warmup") parsed.warmup = parse_count(arg, reader.value_of(arg), 0, kMaxFrames);
     else if (arg == "--dump") parsed.dump = true;
     else if (arg == "--watch") parsed.watch = true;
     else if (arg == "--reference") parsed.with_reference = true;

@@ -17,6 +17,10 @@
 
 namespace aolab {
 
+// The most frames (measured or warm-up) a run or a sweep asks for: enough for any timing, and a
+// typo of 2^31 fails at once instead of rendering without end.
+constexpr int kMaxFrames = 100000;
+
 class PipelineRun {
  public:
   // `config` comes from load_pipeline, which validates it before any GL work is done. Needs a
@@ -24,7 +28,7 @@ class PipelineRun {
   PipelineRun(const PluginRegistry& plugins, PipelineConfig config);
 
   // Warm-up frames are rendered and their timings dropped; then `frames` measured frames.
-  void render(int frames, int warmup_frames = 0);
+  void render(int frames, int warmup_frames = 0);  // each at most kMaxFrames
 
   // Replaces the config and the renderer, keeping the program cache and, when `config` names the
   // same scene, the loaded scene. Throws like the constructor, and then leaves the run as it was.

@@ -25,6 +25,8 @@ enum class Falloff {
 std::string_view falloff_name(Falloff falloff);
 Falloff parse_falloff(std::string_view name);  // throws std::invalid_argument listing the names
 
+constexpr int kMaxReferenceRays = 1 << 20;  // per pixel; more would allocate gigabytes of directions
+
 struct ReferenceSettings {
   int rays = 256;
   float radius = 1.0f;  // metres
