@@ -120,5 +120,34 @@ TEST(BadInput, CountsAndSweepGridsHaveUpperBounds) {
                              "1000000 grid points); a series may have at most 10000\n");
 }
 
+TEST(BadInput, ErrorsPointAtWhatTheUserTyped) {
+  const CommandResult nested = run_cli("run " + kConfig + " --set ao.smaples.x=4");
+  EXPECT_EQ(nested.exit_code, 2);
+  EXPECT_EQ(nested.output, "--set ao.smaples.x=4: error: unknown parameter 'ao.smaples' of plugin 'alchemy' (did you mean 'samples'?)\n");
+  const CommandResult size = run_cli("run " + kConfig + " --size 64x0");
+  EXPECT_EQ(size.exit_code, 2);
+  EXPECT_TRUE(size.output.starts_with("--size 64x0: error: output.height")) << size.output;
+  const CommandResult scene = run_cli("run " + kConfig + " --scene nowhere.obj");
+  EXPECT_EQ(scene.exit_code, 2);
+  EXPECT_TRUE(scene.output.starts_with("--scene nowhere.obj: error: scene file 'nowhere.obj' not found")) << scene.output;
+  const CommandResult view = run_cli("run " + kConfig + " --scene corner --view 'front, eye: [0,0,0]'");
+  EXPECT_EQ(view.exit_code, 2);
+  EXPECT_TRUE(view.output.starts_with("--view front, eye: [0,0,0]: error: unknown view 'front, eye: [0,0,0]'"))
+      << view.output;
+  const CommandResult swallowed = run_cli("run " + kConfig + " --out --dump");
+  EXPECT_EQ(swallowed.exit_code, 2);
+  EXPECT_EQ(swallowed.output, "aolab: --out expects a value, got the option '--dump'\n");
+}
+
+TEST(BadInput, ASweepGridKeyBelowAParameterPointsAtTheSweepLine) {
+  const fs::path sweep = write_file(temp_dir() / "nested.yaml", "techniques: {alchemy: " + kConfig +
+                                                                    "}\nseries: [{name: s, scenes: {corner: [front]}, "
+                                                                    "sizes: [16x9],\n  grid: {ao.smaples.x: [4]}}]\n");
+  const CommandResult result = run_cli("bench " + sweep.string() + " --out " + (temp_dir() / "b").string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_TRUE(result.output.starts_with(sweep.string() + ":3:25: error: technique 'alchemy': unknown parameter 'ao.smaples'"))
+      << result.output;
+}
+
 }  // namespace
 }  // namespace aolab::test

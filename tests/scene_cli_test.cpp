@@ -68,7 +68,7 @@ TEST(ScenesCli, RunFromAView) {
 TEST(ScenesCli, UnknownViewExitsWithCodeTwo) {
   const CommandResult result = run_cli("run " + kConfig + " --scene forge --view anvill" + kSmallRun + (temp_dir() / "o").string());
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.output.find("--set camera={view: anvill}: error: unknown view 'anvill' of scene 'forge' (did you mean "
+  EXPECT_NE(result.output.find("--view anvill: error: unknown view 'anvill' of scene 'forge' (did you mean "
                                "'anvil'?); its views are front, anvil"),
             std::string::npos)
       << result.output;

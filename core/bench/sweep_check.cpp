@@ -1,5 +1,7 @@
 #include "bench/sweep_check.hpp"
 
+#include "pipeline/config_overrides.hpp"
+
 namespace aolab {
 namespace {
 
@@ -11,7 +13,7 @@ PipelineConfig check(const Combination& combination, const PluginRegistry& plugi
     return load_pipeline(combination.config, overrides, plugins, scene_names);
   } catch (const ConfigError& error) {
     for (const SweepOverride& change : combination.overrides)
-      if (error.location().origin == "--set " + change.text())
+      if (error.location().origin == override_origin(change.text()))
         throw ConfigError(change.location, "technique '" + combination.technique + "': " + error.message());
     throw;
   }

@@ -8,6 +8,8 @@ namespace aolab {
 
 const std::string& ArgumentReader::value_of(const std::string& option) {
   if (done()) throw UsageError(option + " expects a value");
+  if (args_[index_].starts_with("--"))
+    throw UsageError(option + " expects a value, got the option '" + args_[index_] + "'");
   return next();
 }
 

@@ -13,9 +13,15 @@
 
 namespace aolab {
 
+// An override for load_pipeline and the option the user typed for it: errors point at the option.
+struct TypedOverride {
+  std::string text;    // "output.width=64"
+  std::string option;  // "--size 64x36"
+};
+
 struct PipelineOptions {
   std::optional<std::filesystem::path> config;
-  std::vector<std::string> overrides;  // as given to load_pipeline
+  std::vector<TypedOverride> overrides;  // in the order given
   std::optional<std::string> view;
 
   // Takes `arg` when it is the config file, --size, --scene, --view or --set; false otherwise.

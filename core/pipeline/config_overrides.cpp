@@ -40,7 +40,7 @@ std::vector<std::string> split_key(const std::string& key) {
 
 Override parse_override(const std::string& text) {
   Override result;
-  result.origin.origin = "--set " + text;
+  result.origin.origin = override_origin(text);
   const std::size_t equals = text.find('=');
   if (equals == std::string::npos)
     throw ConfigError(result.origin, "override '" + text + "' must have the form KEY=VALUE");
@@ -92,10 +92,11 @@ std::vector<std::string> pass_field_path(const Override& change) {
   return path;
 }
 
-// Sets `map` at `path` to the override's value, making maps for keys not there yet. A YAML::Node
-// is a handle, so writing through this copy writes the tree; it recurses rather than loops
-// because assigning one Node variable to another overwrites the node it points at.
-void set_path(YAML::Node map, std::span<const std::string> path, const Override& change) {
+// Sets `map` at `path` to the override's value, making maps for keys not there yet; those belong
+// to the override, so errors about them (a misspelt key) point at it. A YAML::Node is a handle,
+// so writing through this copy writes the tree; it recurses rather than loops because assigning
+// one Node variable to another overwrites the node it points at.
+void set_path(YAML::Node map, std::span<const std::string> path, const Override& change, SourceMap& sources) {
   if (path.size() == 1) {
     map[path.front()] = change.value;
     return;
@@ -103,14 +104,21 @@ void set_path(YAML::Node map, std::span<const std::string> path, const Override&
   YAML::Node child = map[path.front()];
   if (child.IsDefined() && !child.IsMap() && !child.IsNull())
     throw ConfigError(change.origin, "cannot set '" + change.key + "': '" + path.front() + "' is not a map");
-  set_path(child, path.subspan(1), change);
+  if (child.IsMap()) {
+    set_path(child, path.subspan(1), change, sources);
+    return;
+  }
+  YAML::Node created(YAML::NodeType::Map);
+  map[path.front()] = created;
+  sources.add_override(created, change.origin);
+  set_path(created, path.subspan(1), change, sources);
 }
 
-void apply_override(YAML::Node& config, const Override& change) {
+void apply_override(YAML::Node& config, const Override& change, SourceMap& sources) {
   if (contains(kTopLevelKeys, change.path.front()))
-    set_path(config, change.path, change);
+    set_path(config, change.path, change, sources);
   else
-    set_path(find_pass(config, change), pass_field_path(change), change);
+    set_path(find_pass(config, change), pass_field_path(change), change, sources);
 }
 
 }  // namespace
@@ -118,9 +126,11 @@ void apply_override(YAML::Node& config, const Override& change) {
 void apply_overrides(YAML::Node& config, std::span<const std::string> overrides, SourceMap& sources) {
   for (const std::string& text : overrides) {
     const Override change = parse_override(text);
-    apply_override(config, change);
+    apply_override(config, change, sources);
     sources.add_override(change.value, change.origin);
   }
 }
+
+std::string override_origin(const std::string& text) { return "--set " + text; }
 
 }  // namespace aolab

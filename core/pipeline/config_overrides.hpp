@@ -20,4 +20,8 @@ namespace aolab {
 // which nodes each wrote.
 void apply_overrides(YAML::Node& config, std::span<const std::string> overrides, SourceMap& sources);
 
+// "--set KEY=VALUE": the origin of errors about the override `text`, so a caller that took the
+// override from elsewhere (a sweep line, --size) can point the error there instead.
+std::string override_origin(const std::string& text);
+
 }  // namespace aolab
