@@ -149,5 +149,20 @@ TEST(BadInput, ASweepGridKeyBelowAParameterPointsAtTheSweepLine) {
       << result.output;
 }
 
+TEST(BadInput, TheFirstFrameRecordsNoImpossibleGlTime) {
+  const fs::path out = temp_dir() / "out";
+  const CommandResult result = run_cli("run " + kConfig + kSmallRun + " --out " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const std::string timings = read_text(out / "timings.json");
+  const std::size_t gbuffer = timings.find("\"name\": \"gbuffer\"");
+  ASSERT_NE(gbuffer, std::string::npos) << timings;
+  const std::size_t wall_at = timings.find("\"wall_ms_median\": ", gbuffer) + 18;
+  const std::size_t gl_at = timings.find("\"gl_ms_median\": ", gbuffer) + 16;
+  const double wall = std::stod(timings.substr(wall_at));
+  if (timings.compare(gl_at, 4, "null") != 0) {
+    EXPECT_LE(std::stod(timings.substr(gl_at)), 2 * wall + 1) << timings;
+  }
+}
+
 }  // namespace
 }  // namespace aolab::test

@@ -21,4 +21,11 @@ double median(std::vector<double> samples) {
   return (*middle + *std::max_element(samples.begin(), middle)) / 2.0;
 }
 
+std::optional<double> plausible_gl_ms(std::uint64_t nanoseconds, double wall_ms) {
+  constexpr double kClockSlackMs = 1.0;  // the two clocks are read at slightly different moments
+  const double gl_ms = static_cast<double>(nanoseconds) * 1e-6;
+  if (gl_ms > 2 * wall_ms + kClockSlackMs) return std::nullopt;
+  return gl_ms;
+}
+
 }  // namespace aolab

@@ -1,7 +1,9 @@
 // Per-frame timing samples of a pipeline, and their medians.
 #pragma once
 
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,5 +25,10 @@ struct FrameTimings {
 };
 
 double median(std::vector<double> samples);
+
+// A pass's GL_TIME_ELAPSED in ms, or nothing when it cannot be the pass's time: the wall clock
+// around the pass encloses its GL work, yet llvmpipe's first query of a context can read the
+// machine's uptime.
+std::optional<double> plausible_gl_ms(std::uint64_t nanoseconds, double wall_ms);
 
 }  // namespace aolab

@@ -182,7 +182,8 @@ void Renderer::render_frame() {
   for (std::size_t i = 0; i < passes_.size(); ++i) {
     GLuint64 nanoseconds = 0;
     glGetQueryObjectui64v(passes_[i]->timer_query, GL_QUERY_RESULT, &nanoseconds);
-    timings_.passes[i].gl_ms.push_back(static_cast<double>(nanoseconds) * 1e-6);
+    PassTimings& pass = timings_.passes[i];
+    if (const std::optional<double> gl_ms = plausible_gl_ms(nanoseconds, pass.wall_ms.back())) pass.gl_ms.push_back(*gl_ms);
   }
 }
 

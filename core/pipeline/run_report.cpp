@@ -67,7 +67,7 @@ void write_timings_json(const std::filesystem::path& file, PipelineRun& run, con
         .field("name", pass.name)
         .field("plugin", pass.plugin)
         .field("wall_ms_median", median(pass.wall_ms))
-        .field("gl_ms_median", median(pass.gl_ms));
+        .field("gl_ms_median", pass.gl_ms.empty() ? NAN : median(pass.gl_ms));  // null: no plausible sample
     json.key("sections").begin_object();
     for (const auto& [name, samples] : pass.sections_ms) json.field(name, median(samples));
     json.end_object().end_object();
@@ -104,8 +104,10 @@ void print_timing_table(std::ostream& out, PipelineRun& run, const RunSummary& s
   std::snprintf(line, sizeof line, "%-16s %-12s %12s %12s\n", "pass", "plugin", "wall ms", "gl ms");
   out << line;
   for (const PassTimings& pass : timings.passes) {
-    std::snprintf(line, sizeof line, "%-16s %-12s %12.3f %12.3f\n", pass.name.c_str(), pass.plugin.c_str(),
-                  median(pass.wall_ms), median(pass.gl_ms));
+    char gl[32] = "-";  // no plausible GL time
+    if (!pass.gl_ms.empty()) std::snprintf(gl, sizeof gl, "%.3f", median(pass.gl_ms));
+    std::snprintf(line, sizeof line, "%-16s %-12s %12.3f %12s\n", pass.name.c_str(), pass.plugin.c_str(),
+                  median(pass.wall_ms), gl);
     out << line;
     for (const auto& [name, samples] : pass.sections_ms) {
       std::snprintf(line, sizeof line, "  %-27s %12.3f\n", name.c_str(), median(samples));
