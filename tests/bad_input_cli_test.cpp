@@ -164,5 +164,17 @@ TEST(BadInput, TheFirstFrameRecordsNoImpossibleGlTime) {
   }
 }
 
+TEST(BadInput, ScenesWithoutTrianglesAreRefused) {
+  const fs::path points = write_file(temp_dir() / "points.obj", kTriangle + "p 1 2 3\n");
+  const CommandResult obj = run_cli("run " + kConfig + kSmallRun + " --scene " + points.string());
+  EXPECT_EQ(obj.exit_code, 2);
+  EXPECT_TRUE(contains(obj.output, points.string() + ": error: the scene has no triangles to render\n")) << obj.output;
+  EXPECT_FALSE(contains(obj.output, "GL_INVALID_VALUE")) << obj.output;
+  const fs::path gltf = write_file(temp_dir() / "empty.gltf", R"({"asset": {"version": "2.0"}})");
+  const CommandResult empty = run_cli("run " + kConfig + kSmallRun + " --scene " + gltf.string());
+  EXPECT_EQ(empty.exit_code, 2);
+  EXPECT_EQ(empty.output, gltf.string() + ": error: the scene has no triangles to render\n");
+}
+
 }  // namespace
 }  // namespace aolab::test

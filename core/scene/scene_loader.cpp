@@ -3,6 +3,7 @@
 #include "scene/builtin_scenes.hpp"
 #include "scene/gltf_loader.hpp"
 #include "scene/obj_loader.hpp"
+#include "scene/scene_error.hpp"
 #include "scene/scene_file.hpp"
 
 #include <algorithm>
@@ -34,7 +35,11 @@ SceneDefinition scene_definition(const std::string& scene) {
   return {file.stem().string(), "model file " + scene, {}, {}, [file] { return load_model_file(file); }};
 }
 
-Scene load_scene(const std::string& scene) { return scene_definition(scene).build(); }
+Scene load_scene(const std::string& scene) {
+  Scene built = scene_definition(scene).build();
+  if (built.triangle_count() == 0) throw SceneError(scene, "the scene has no triangles to render");
+  return built;
+}
 
 std::vector<Viewpoint> scene_views(const std::string& scene) {
   if (const SceneDefinition* builtin = find_builtin_scene(scene)) return builtin->views;
