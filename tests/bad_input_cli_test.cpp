@@ -176,5 +176,32 @@ TEST(BadInput, ScenesWithoutTrianglesAreRefused) {
   EXPECT_EQ(empty.output, gltf.string() + ": error: the scene has no triangles to render\n");
 }
 
+TEST(BadInput, NamesAndMessagesWithAnyBytes) {
+  const fs::path obj = write_file(temp_dir() / "latin1.obj", "o caf\xE9\n" + kTriangle + "f 1 2 3\n");
+  const fs::path glb = temp_dir() / "latin1.glb";
+  const CommandResult exported = run_cli("scenes --export " + obj.string() + " " + glb.string());
+  EXPECT_EQ(exported.exit_code, 0) << exported.output;
+  EXPECT_TRUE(contains(read_text(glb), "caf\xEF\xBF\xBD"));
+  const fs::path config = write_file(temp_dir() / "key.yaml", read_text(kConfig) + "\"bad\\nkey\\x01\": 1\n");
+  const CommandResult key = run_cli("run " + config.string());
+  EXPECT_EQ(key.exit_code, 2);
+  EXPECT_EQ(line_count(key.output), 1) << key.output;
+  EXPECT_TRUE(contains(key.output, "unknown key 'bad\\nkey\\x01'")) << key.output;
+  const fs::path deep = write_file(temp_dir() / "deep.yaml", std::string(3000, '[') + std::string(3000, ']') + "\n");
+  const CommandResult nested = run_cli("run " + deep.string());
+  EXPECT_EQ(nested.exit_code, 2);
+  EXPECT_TRUE(nested.output.starts_with(deep.string() + ":")) << nested.output;
+  EXPECT_TRUE(contains(nested.output, ": error: YAML nested too deeply (500 levels)\n")) << nested.output;
+  const CommandResult radius = run_cli("reference " + kConfig + " --radius inf");
+  EXPECT_EQ(radius.exit_code, 2);
+  EXPECT_EQ(radius.output, "aolab: --radius expects a finite number > 0, got 'inf'\n");
+  const fs::path folder = temp_dir() / "folder.obj";
+  fs::create_directories(folder);
+  const CommandResult directory = run_cli("run " + kConfig + " --scene " + folder.string());
+  EXPECT_EQ(directory.exit_code, 2);
+  EXPECT_TRUE(contains(directory.output, "cannot be read: " + folder.string() + " is a directory, not a file"))
+      << directory.output;
+}
+
 }  // namespace
 }  // namespace aolab::test

@@ -3,6 +3,7 @@
 #include "cli/usage_error.hpp"
 
 #include <charconv>
+#include <cmath>
 
 namespace aolab {
 
@@ -26,8 +27,8 @@ int parse_count(const std::string& option, const std::string& text, int minimum,
 float parse_positive(const std::string& option, const std::string& text) {
   float value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || !(value > 0))
-    throw UsageError(option + " expects a number > 0, got '" + text + "'");
+  if (error != std::errc() || end != text.data() + text.size() || !(value > 0) || !std::isfinite(value))
+    throw UsageError(option + " expects a finite number > 0, got '" + text + "'");
   return value;
 }
 

@@ -1,5 +1,6 @@
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
+#include "io/text_escape.hpp"
 #include "pipeline/config_error.hpp"
 #include "scene/scene_error.hpp"
 
@@ -84,16 +85,16 @@ int main(int argc, char** argv) {
     if (command == "report") return aolab::report_command(rest);
     throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, plugins, scenes)");
   } catch (const aolab::ConfigError& error) {
-    std::cerr << error.what() << "\n";
+    std::cerr << aolab::one_line(error.what()) << "\n";
     return 2;
   } catch (const aolab::SceneError& error) {
-    std::cerr << error.what() << "\n";
+    std::cerr << aolab::one_line(error.what()) << "\n";
     return 2;
   } catch (const aolab::UsageError& error) {
-    std::cerr << "aolab: " << error.what() << "\n";
+    std::cerr << "aolab: " << aolab::one_line(error.what()) << "\n";
     return 2;
   } catch (const std::exception& error) {
-    std::cerr << "aolab: error: " << error.what() << "\n";
+    std::cerr << "aolab: error: " << error.what() << "\n";  // shader logs keep their lines
     return 1;
   }
 }

@@ -1,6 +1,7 @@
 // load_pipeline: the config file and its overrides, read into a PipelineConfig and validated.
 #include "pipeline/pipeline_config.hpp"
 
+#include "io/input_path.hpp"
 #include "pipeline/config_node.hpp"
 #include "pipeline/config_overrides.hpp"
 #include "pipeline/config_values.hpp"
@@ -32,9 +33,8 @@ std::string resolve_scene_file(const ConfigNode& node, const std::string& scene,
   const bool from_command_line = !node.location().origin.empty();
   const std::filesystem::path path =
       from_command_line ? std::filesystem::path(scene) : (config_file.parent_path() / scene).lexically_normal();
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error))
-    node.fail("scene file '" + scene + "' not found: no file " + path.string());
+  if (const std::optional<std::string> problem = input_file_problem(path))
+    node.fail("scene file '" + scene + "' " + *problem);
   return path.string();
 }
 

@@ -3,6 +3,8 @@
 #include "pipeline/config_error.hpp"
 #include "pipeline/did_you_mean.hpp"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <algorithm>
 #include <array>
 #include <string_view>
@@ -50,6 +52,8 @@ Override parse_override(const std::string& text) {
     throw ConfigError(result.origin, "override key '" + result.key + "' must be names separated by single dots");
   try {
     result.value = YAML::Load(text.substr(equals + 1));
+  } catch (const YAML::DeepRecursion&) {
+    throw ConfigError(result.origin, "override value for '" + result.key + "' is nested too deeply");
   } catch (const YAML::ParserException& error) {
     throw ConfigError(result.origin, "override value for '" + result.key + "' is not valid YAML: " + error.msg);
   }

@@ -1,6 +1,7 @@
 #include "scene/glb_writer.hpp"
 
 #include "io/output_path.hpp"
+#include "io/text_escape.hpp"
 #include "scene/mesh_ops.hpp"
 #include "scene/scene_error.hpp"
 
@@ -39,7 +40,7 @@ int add_accessor(tinygltf::Model& model, int view, int type, int component_type,
 
 int add_material(tinygltf::Model& model, const Mesh& mesh) {
   tinygltf::Material material;
-  material.name = mesh.name;
+  material.name = valid_utf8(mesh.name);
   material.pbrMetallicRoughness.baseColorFactor = {mesh.albedo.r, mesh.albedo.g, mesh.albedo.b, 1.0};
   material.pbrMetallicRoughness.metallicFactor = 0.0;
   model.materials.push_back(material);
@@ -62,11 +63,11 @@ void add_mesh(tinygltf::Model& model, const Mesh& mesh) {
   primitive.material = add_material(model, mesh);
 
   tinygltf::Mesh gltf_mesh;
-  gltf_mesh.name = mesh.name;
+  gltf_mesh.name = valid_utf8(mesh.name);
   gltf_mesh.primitives.push_back(primitive);
   model.meshes.push_back(gltf_mesh);
   tinygltf::Node node;
-  node.name = mesh.name;
+  node.name = valid_utf8(mesh.name);
   node.mesh = static_cast<int>(model.meshes.size() - 1);
   model.nodes.push_back(node);
   model.scenes.front().nodes.push_back(static_cast<int>(model.nodes.size() - 1));
@@ -80,7 +81,7 @@ void write_glb(const Scene& scene, const std::filesystem::path& file) {
   model.asset.generator = "aolab";
   model.buffers.emplace_back();
   model.scenes.emplace_back();
-  model.scenes.front().name = scene.name;
+  model.scenes.front().name = valid_utf8(scene.name);
   model.defaultScene = 0;
   for (const Mesh& mesh : scene.meshes)
     if (!mesh.indices.empty()) add_mesh(model, mesh);

@@ -1,5 +1,6 @@
 #include "scene/scene_file.hpp"
 
+#include "io/input_path.hpp"
 #include "pipeline/config_node.hpp"
 #include "pipeline/config_values.hpp"
 #include "pipeline/did_you_mean.hpp"
@@ -125,8 +126,8 @@ fs::path read_model_path(const ConfigNode& node, const fs::path& scene_file) {
   const std::optional<SceneFileKind> kind = scene_file_kind(path);
   if (!kind || *kind == SceneFileKind::SceneYaml)
     node.fail(node.key() + " '" + name + "' must be a .gltf, .glb or .obj file");
-  std::error_code error;
-  if (!fs::is_regular_file(path, error)) node.fail(node.key() + " '" + name + "' not found: no file " + path.string());
+  if (const std::optional<std::string> problem = input_file_problem(path))
+    node.fail(node.key() + " '" + name + "' " + *problem);
   return path;
 }
 
