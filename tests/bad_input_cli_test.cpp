@@ -203,5 +203,16 @@ TEST(BadInput, NamesAndMessagesWithAnyBytes) {
       << directory.output;
 }
 
+TEST(BadInput, AGltfBufferNamingAFifoIsRefusedNotRead) {
+  const fs::path folder = temp_dir();
+  ASSERT_EQ(mkfifo((folder / "pipe.bin").c_str(), 0600), 0);
+  const fs::path gltf = write_file(folder / "fifo.gltf",
+                                   R"({"asset": {"version": "2.0"}, "buffers": [{"uri": "pipe.bin", "byteLength": 36}]})");
+  const CommandResult result = run_cli("scenes --export " + gltf.string() + " " + (folder / "x.glb").string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_TRUE(contains(result.output, gltf.string() + ": error: cannot read glTF: ")) << result.output;
+  EXPECT_TRUE(contains(result.output, "is not a regular file (a FIFO, socket or device)")) << result.output;
+}
+
 }  // namespace
 }  // namespace aolab::test

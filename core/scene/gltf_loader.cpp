@@ -1,5 +1,6 @@
 #include "scene/gltf_loader.hpp"
 
+#include "io/input_path.hpp"
 #include "scene/gltf_accessor.hpp"
 #include "scene/mesh_ops.hpp"
 #include "scene/scene_error.hpp"
@@ -22,10 +23,26 @@ namespace fs = std::filesystem;
 
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
 
+// tinygltf's file access, made to refuse what is not a regular file: its own opens the file to see
+// whether it exists and reads it whole, and both block forever on a FIFO a buffer URI names.
+bool file_exists(const std::string& file, void* /*user_data*/) {
+  std::error_code error;
+  return fs::exists(file, error);
+}
+
+bool read_regular_file(std::vector<unsigned char>* bytes, std::string* problem, const std::string& file, void* user_data) {
+  if (const std::optional<std::string> why = input_file_problem(file)) {
+    if (problem) *problem += "buffer file " + *why;
+    return false;
+  }
+  return tinygltf::ReadWholeFile(bytes, problem, file, user_data);
+}
+
 tinygltf::Model read_model(const fs::path& file) {
   std::error_code error;
   if (!fs::is_regular_file(file, error)) throw SceneError(file, "cannot read file");
   tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks({&file_exists, &tinygltf::ExpandFilePath, &read_regular_file, &tinygltf::WriteWholeFile, nullptr});
   tinygltf::Model model;
   std::string problem, warning;
   const bool binary = file.extension() == ".glb";
