@@ -77,7 +77,7 @@ TEST(ViewCli, ShowsTheLevelsMssaoInspects) {
   const std::filesystem::path dir = temp_dir();
   const std::string mssao = std::string(AOLAB_SOURCE_DIR) + "/configs/mssao.yaml";
   std::vector<Image> images;
-  for (const std::string& label : {"ao/level0", "ao/level2"}) {
+  for (const char* label : {"ao/level0", "ao/level2"}) {
     const CommandResult result =
         run_cli("view " + mssao + " --scene forge --view front --size 640x360 --frames 3 --show " + label +
                 " --screenshot " + (dir / "level.png").string());
