@@ -66,6 +66,18 @@ TEST(Cli, BadOptionsAreUsageErrors) {
   EXPECT_NE(unknown.output.find("unknown option '--bogus'"), std::string::npos);
 }
 
+TEST(Cli, CommandHelpPrintsThatCommandsUsage) {
+  const CommandResult run = run_cli("run --help");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_TRUE(run.output.starts_with("usage: aolab run CONFIG [--out DIR]")) << run.output;
+  EXPECT_NE(run.output.find("--watch keeps running"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("view CONFIG"), std::string::npos) << run.output;
+  const CommandResult bench = run_cli("bench -h");
+  EXPECT_EQ(bench.exit_code, 0);
+  EXPECT_TRUE(bench.output.starts_with("usage: aolab bench SWEEP.yaml")) << bench.output;
+  EXPECT_NE(bench.output.find("usage: aolab bench merge DIR..."), std::string::npos) << bench.output;
+}
+
 TEST(Cli, PluginsListsDeclaredParameters) {
   const CommandResult text = run_cli("plugins");
   ASSERT_EQ(text.exit_code, 0) << text.output;

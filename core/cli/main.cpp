@@ -6,6 +6,7 @@
 
 #include <iostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -64,6 +65,21 @@ commands:
       pixels different instead, ignoring nothing and ignoring less (Resemble.js-style).
 )";
 
+// The usage entries of kUsage for `command` (its lines from "  <command> " to the next entry), or
+// empty when it has none.
+std::string command_usage(const std::string& command) {
+  const std::string_view usage = kUsage;
+  std::string entries;
+  for (std::size_t at = usage.find("\n  " + command + " "); at != std::string_view::npos;
+       at = usage.find("\n  " + command + " ", at + 1)) {
+    std::size_t end = at + 1;
+    do end = usage.find('\n', end) + 1;
+    while (end < usage.size() && usage.compare(end, 6, "      ") == 0);
+    entries += "usage: aolab " + std::string(usage.substr(at + 3, end - at - 3));
+  }
+  return entries;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -74,6 +90,10 @@ int main(int argc, char** argv) {
   }
   const std::string command = args[0];
   const std::span<const std::string> rest(args.begin() + 1, args.end());
+  if (rest.size() == 1 && (rest[0] == "--help" || rest[0] == "-h") && !command_usage(command).empty()) {
+    std::cout << command_usage(command);
+    return 0;
+  }
   try {
     if (command == "run") return aolab::run_command(rest);
     if (command == "view") return aolab::view_command(rest);
