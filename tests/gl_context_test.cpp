@@ -1,12 +1,26 @@
 #include "gl/context.hpp"
+#include "test_support.hpp"
 
 #include <glad/gl.h>
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
 namespace aolab {
 namespace {
+
+void store_an_empty_buffer() {
+  GLuint buffer = 0;
+  glCreateBuffers(1, &buffer);
+  glNamedBufferStorage(buffer, 0, nullptr, 0);
+  glDeleteBuffers(1, &buffer);
+}
+
+TEST(GlContext, AGlErrorFailsTheTestThatCausedIt) {
+  test::ensure_gl_context();
+  EXPECT_NONFATAL_FAILURE(store_an_empty_buffer(), "GL error: GL_INVALID_VALUE in glNamedBufferStorage");
+}
 
 TEST(GlContext, HeadlessContextNamesRendererAndVersion) {
   const std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 4, 4);

@@ -1,6 +1,7 @@
 #include "test_support.hpp"
 
 #include "gl/context.hpp"
+#include <glad/gl.h>
 #include "pipeline/pipeline_config.hpp"
 #include "plugin/plugin_loader.hpp"
 #include "scene/builtin_scenes.hpp"
@@ -20,8 +21,30 @@ namespace aolab::test {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+void GLAD_API_PTR fail_on_gl_error(GLenum /*source*/, GLenum type, GLuint /*id*/, GLenum /*severity*/,
+                                   GLsizei /*length*/, const GLchar* message, const void* /*user*/) {
+  if (type == GL_DEBUG_TYPE_ERROR) ADD_FAILURE() << "GL error: " << message;
+}
+
+// KHR_debug errors fail the test that made the call: synchronous output runs the callback inside it.
+void fail_tests_on_gl_errors() {
+  glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+  glDebugMessageControl(GL_DONT_CARE, GL_DEBUG_TYPE_ERROR, GL_DONT_CARE, 0, nullptr, GL_TRUE);
+  // Tests of bad shaders expect compile errors; those reach them through ShaderError.
+  glDebugMessageControl(GL_DEBUG_SOURCE_SHADER_COMPILER, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_FALSE);
+  glDebugMessageCallback(fail_on_gl_error, nullptr);
+}
+
+}  // namespace
+
 void ensure_gl_context() {
-  static std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
+  static std::unique_ptr<GlContext> context = [] {
+    std::unique_ptr<GlContext> created = create_context(ContextKind::Headless, 64, 64);
+    fail_tests_on_gl_errors();
+    return created;
+  }();
   context->make_current();
 }
 
