@@ -108,6 +108,15 @@ TEST(BenchResults, ATornLastLineIsCutOffAndTheCsvRebuilt) {
   EXPECT_EQ(ResultsStore(folder).rows().size(), 3u);
 }
 
+TEST(BenchResults, ARowAppendedTwiceIsKeptOnce) {
+  const fs::path folder = temp_dir();
+  write_file(folder / "results.jsonl", "{\"key\": \"a\", \"ms\": 1}\n{\"key\": \"b\", \"ms\": 2}\n{\"key\": \"a\", \"ms\": 3}\n");
+  const ResultsStore store(folder);
+  ASSERT_EQ(store.rows().size(), 2u);
+  EXPECT_EQ(read_text(folder / "results.jsonl"), "{\"key\": \"a\", \"ms\": 1}\n{\"key\": \"b\", \"ms\": 2}\n");
+  EXPECT_EQ(read_text(folder / "results.csv"), "key,ms\na,1\nb,2\n");
+}
+
 TEST_F(BenchRun, ARerunAfterATornWriteEndsWithTheSameRows) {
   const std::vector<StableRow> whole = uninterrupted();
   ASSERT_EQ(whole.size(), 4u);

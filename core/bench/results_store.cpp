@@ -48,16 +48,24 @@ void ResultsStore::read_jsonl() {
     std::filesystem::resize_file(jsonl_file(), complete);
     text.resize(complete);
   }
+  // Two runs into one folder, before folders were locked, could append a row twice: the first stays.
+  std::string kept;
   std::size_t start = 0;
   for (int line = 1; start < text.size(); ++line) {
     const std::size_t end = text.find('\n', start);
+    const std::string json = text.substr(start, end - start);
     try {
-      rows_.push_back(ResultRow::from_json_line(text.substr(start, end - start)));
+      ResultRow row = ResultRow::from_json_line(json);
+      if (!has(row.text("key"))) {
+        rows_.push_back(std::move(row));
+        kept += json + "\n";
+      }
     } catch (const std::runtime_error& error) {
       throw std::runtime_error(jsonl_file().string() + ":" + std::to_string(line) + ": " + error.what());
     }
     start = end + 1;
   }
+  if (kept.size() < text.size()) replace_durably(jsonl_file(), kept);
 }
 
 bool ResultsStore::has(std::string_view key) const {

@@ -13,8 +13,9 @@ namespace aolab {
 
 class ResultsStore {
  public:
-  // Reads the rows already in results.jsonl. A last line without its newline, from a kill while
-  // writing it, is cut off; results.csv is rewritten from the rows, which also mends a torn CSV.
+  // Reads the rows already in results.jsonl, each key once (a repeat is dropped from the file). A
+  // last line without its newline, from a kill while writing it, is cut off; results.csv is
+  // rewritten from the rows, which also mends a torn CSV.
   explicit ResultsStore(std::filesystem::path folder);
 
   const std::vector<ResultRow>& rows() const { return rows_; }
