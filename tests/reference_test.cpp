@@ -116,7 +116,7 @@ TEST(Reference, MatchesTheCornerClosedFormForEachFalloff) {
     // A weighted hit varies less than a binary one, so the binary error bounds it.
     expect_profile(trace(*run, {rays, radius, falloff}), rays, 0.05, 2e-3,
                    [](glm::vec3 p) { return static_cast<double>(p.z); },
-                   [&](double d) { return corner_obscurance(d, radius, rho); });
+                   [&, &rho = rho](double d) { return corner_obscurance(d, radius, rho); });  // clang 14: no binding captures
   }
 }
 
