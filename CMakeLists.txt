@@ -12,6 +12,20 @@ endif()
 
 option(AOLAB_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
 option(AOLAB_BUILD_TESTS "Build the test suite" ON)
+option(AOLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
+option(AOLAB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; scripts/fuzz.sh)" OFF)
+
+if(AOLAB_SANITIZE)
+  # Any UB report aborts, so it fails the test that caused it instead of scrolling past.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(AOLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AOLAB_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the fuzzers; they link libFuzzer themselves
+endif()
 
 include(GNUInstallDirs)
 set(AOLAB_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
@@ -53,4 +67,7 @@ install(PROGRAMS scripts/report.py DESTINATION ${AOLAB_DATA_INSTALL_DIR}/scripts
 if(AOLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(AOLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -11,6 +11,7 @@ function(aolab_add_plugin name)
     CXX_VISIBILITY_PRESET hidden)
   aolab_warnings(${target})
   add_dependencies(aolab ${target})
+  set_property(GLOBAL APPEND PROPERTY AOLAB_PLUGIN_TARGETS ${target})
   install(TARGETS ${target} LIBRARY DESTINATION ${AOLAB_PLUGIN_INSTALL_DIR})
   file(GLOB shaders ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag
                     ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages aolab builds and runs with. Safe to run again.
+# Installs the Debian 12 packages aolab builds and runs with, and any packages given as arguments
+# (scripts/configure-instrumented.sh adds clang). Safe to run again.
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config python3-glad
@@ -9,6 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev python3-matplotlib
   xvfb xauth  # a display for the viewer's tests (xvfb-run)
 )
+packages+=("$@")
 missing=()
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")

@@ -1,0 +1,20 @@
+# libFuzzer targets, one per file format aolab reads (AOLAB_FUZZ=ON, clang). scripts/fuzz.sh
+# builds and runs them on corpus/<target>/ with <target>.dict.
+set(fuzz_targets pipeline_yaml scene_yaml gltf obj pfm sweep)
+get_property(plugin_targets GLOBAL PROPERTY AOLAB_PLUGIN_TARGETS)
+add_library(aolab_fuzz_support STATIC fuzz_support.cpp)
+target_include_directories(aolab_fuzz_support PUBLIC ${CMAKE_SOURCE_DIR}/core)
+target_link_libraries(aolab_fuzz_support PUBLIC aolab_core)
+target_compile_definitions(aolab_fuzz_support PRIVATE AOLAB_BUILD_PLUGIN_DIR="${AOLAB_PLUGIN_OUTPUT_DIR}")
+
+add_custom_target(aolab_fuzzers)
+foreach(name IN LISTS fuzz_targets)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE aolab_fuzz_support yaml-cpp)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(fuzz_${name} PRIVATE AOLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+  add_dependencies(aolab_fuzzers fuzz_${name})
+endforeach()
+add_dependencies(fuzz_pipeline_yaml ${plugin_targets})
+add_dependencies(fuzz_sweep ${plugin_targets})
