@@ -2,6 +2,7 @@
 
 #include "cli/progress_bar.hpp"
 #include "cli/usage_error.hpp"
+#include "io/output_path.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -26,7 +27,7 @@ Image for_display(const Image& visibility) {
 }  // namespace
 
 bool ReferenceOptions::parse(const std::string& arg, ArgumentReader& reader) {
-  if (arg == "--rays") rays = parse_count(arg, reader.value_of(arg), 1);
+  if (arg == "--rays") rays = parse_count(arg, reader.value_of(arg), 1, kMaxReferenceRays);
   else if (arg == "--radius") radius = parse_positive(arg, reader.value_of(arg));
   else if (arg == "--falloff") {
     try {
@@ -41,6 +42,17 @@ bool ReferenceOptions::parse(const std::string& arg, ArgumentReader& reader) {
   else if (arg == "--no-cache") cache = false;
   else return false;
   return true;
+}
+
+std::filesystem::path ReferenceOptions::cache_dir() const {
+  if (!cache) return {};
+  const std::filesystem::path dir = reference_cache_dir();
+  if (const std::optional<std::string> problem = folder_problem(dir)) {
+    std::cerr << "aolab: warning: the reference cache " << dir.string() << " cannot be written (" << *problem
+              << "): tracing without it\n";
+    return {};
+  }
+  return dir;
 }
 
 ReferenceSettings ReferenceOptions::settings(const PipelineConfig& config, Occluders occluders) const {

@@ -22,7 +22,8 @@ struct ReferenceOptions {
   bool parse(const std::string& arg, ArgumentReader& reader);
   // Throws UsageError without a radius.
   ReferenceSettings settings(const PipelineConfig& config, Occluders occluders = Occluders::Scene) const;
-  std::filesystem::path cache_dir() const { return cache ? reference_cache_dir() : std::filesystem::path(); }
+  // The cache folder; empty with --no-cache, or with a warning when the folder cannot be written.
+  std::filesystem::path cache_dir() const;
 };
 
 // Traces (or finds in the cache) the reference of a rendered run, with a progress bar on stderr.

@@ -39,6 +39,8 @@ enum class Occluders {
 // projection. Its discretisation error is measured in docs/ground-truth.md (not yet converged).
 inline constexpr float kDefaultMarchStepPx = 0.5f;
 
+constexpr int kMaxReferenceRays = 1 << 20;  // per pixel; more would allocate gigabytes of directions
+
 struct ReferenceSettings {
   int rays = 256;
   float radius = 1.0f;  // metres
