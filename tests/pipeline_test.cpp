@@ -174,9 +174,11 @@ TEST(Pipeline, AGlErrorInAPassIsReportedOnceNamingIt) {
   setenv("AOLAB_SHADER_PATH", (shaders.string() + ":" + saved).c_str(), 1);
   auto run = make_run(kHeader + "  - {name: ao, plugin: depth_only, inputs: {depth: gbuffer.depth}}\n");
   setenv("AOLAB_SHADER_PATH", saved.c_str(), 1);
+  const ExpectedGlErrors gl_errors;
   testing::internal::CaptureStderr();
   run->render(3);
   const std::string log = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(gl_errors.seen(), 3) << "the driver reports the error in every frame";
   const std::string expected = "GL error GL_INVALID_OPERATION in pass 'ao' (plugin depth_only); reported once";
   EXPECT_NE(log.find(expected), std::string::npos) << log;
   EXPECT_EQ(log.find(expected), log.rfind(expected)) << "once, not once per frame: " << log;

@@ -23,9 +23,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+int expected_gl_error_scopes = 0;
+int expected_gl_errors_seen = 0;
+
 void GLAD_API_PTR fail_on_gl_error(GLenum /*source*/, GLenum type, GLuint /*id*/, GLenum /*severity*/,
                                    GLsizei /*length*/, const GLchar* message, const void* /*user*/) {
-  if (type == GL_DEBUG_TYPE_ERROR) ADD_FAILURE() << "GL error: " << message;
+  if (type != GL_DEBUG_TYPE_ERROR) return;
+  if (expected_gl_error_scopes > 0) ++expected_gl_errors_seen;
+  else ADD_FAILURE() << "GL error: " << message;
 }
 
 // KHR_debug errors fail the test that made the call: synchronous output runs the callback inside it.
@@ -38,6 +43,10 @@ void fail_tests_on_gl_errors() {
 }
 
 }  // namespace
+
+ExpectedGlErrors::ExpectedGlErrors() : seen_before_(expected_gl_errors_seen) { ++expected_gl_error_scopes; }
+ExpectedGlErrors::~ExpectedGlErrors() { --expected_gl_error_scopes; }
+int ExpectedGlErrors::seen() const { return expected_gl_errors_seen - seen_before_; }
 
 void ensure_gl_context() {
   static std::unique_ptr<GlContext> context = [] {

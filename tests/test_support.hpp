@@ -15,7 +15,19 @@
 
 namespace aolab::test {
 
-void ensure_gl_context();  // creates the process's headless context once and makes it current
+void ensure_gl_context();
+// A KHR_debug error fails the test that caused it, unless one of these is alive: then it is counted.
+class ExpectedGlErrors {
+ public:
+  ExpectedGlErrors();
+  ~ExpectedGlErrors();
+  ExpectedGlErrors(const ExpectedGlErrors&) = delete;
+  ExpectedGlErrors& operator=(const ExpectedGlErrors&) = delete;
+  int seen() const;
+
+ private:
+  int seen_before_;
+};  // creates the process's headless context once and makes it current
 const PluginRegistry& plugins();  // the build's plugins plus tests/plugins, loaded once
 
 std::filesystem::path temp_dir();  // fresh per call, removed at exit
