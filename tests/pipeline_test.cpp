@@ -2,6 +2,7 @@
 #include "test_support.hpp"
 
 #include "gl/readback.hpp"
+#include "pipeline/pass_timings.hpp"
 
 #include <gtest/gtest.h>
 
@@ -46,6 +47,14 @@ double local_variance(const Image& image) {
       ++count;
     }
   return sum / count;
+}
+
+// llvmpipe's first GL_TIME_ELAPSED of a context can read the machine's uptime (786,820 ms seen).
+TEST(PassTimings, AGlTimeLongerThanTheWallClockAroundThePassIsDropped) {
+  EXPECT_EQ(plausible_gl_ms(786'820'000'000ull, 4.0), std::nullopt);
+  EXPECT_EQ(plausible_gl_ms(20'000'000ull, 4.0), std::nullopt);
+  EXPECT_EQ(plausible_gl_ms(3'500'000ull, 4.0), 3.5);
+  EXPECT_EQ(plausible_gl_ms(0, 4.0), 0.0);
 }
 
 TEST(Pipeline, DepthOnlyTechniqueAllocatesNoNormalTarget) {
