@@ -109,6 +109,10 @@ TEST(ViewCli, ABadConfigFailsBeforeAWindowOpens) {
   const CommandResult result = run_cli("view " + kConfig + " --set ao.radius=-1");
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.output.find("--set ao.radius=-1: error:"), std::string::npos) << result.output;
+  const CommandResult frames = run_cli("view " + kConfig + " --frames 1000000");
+  EXPECT_EQ(frames.exit_code, 2);
+  EXPECT_NE(frames.output.find("--frames expects an integer from 1 to 100000, got '1000000'"), std::string::npos)
+      << frames.output;
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ ViewArgs parse_view_args(std::span<const std::string> args) {
   while (!reader.done()) {
     const std::string& arg = reader.next();
     if (arg == "--frames")
-      parsed.viewer.frames = parse_count(arg, reader.value_of(arg), 1);
+      parsed.viewer.frames = parse_count(arg, reader.value_of(arg), 1, kMaxFrames);
     else if (arg == "--screenshot")
       parsed.viewer.screenshot = reader.value_of(arg);
     else if (arg == "--out")
