@@ -32,10 +32,12 @@ void main() {
   vec3 normal = texelFetch(u_normal, pixel, 0).xyz;
   float disk_pixels = u_proj_scale * u_radius / depth;
   float rotation = rotation_angle(pixel);
+  vec2 direction = vec2(cos(rotation), sin(rotation));
 
   float sum = 0.0;
   for (int i = 0; i < SAMPLES; ++i) {
-    ivec2 tap = clamp(ivec2(gl_FragCoord.xy + disk_pixels * vogel_disk(i, SAMPLES, rotation)), ivec2(0), last);
+    ivec2 tap = clamp(ivec2(gl_FragCoord.xy + disk_pixels * vogel_radius(i, SAMPLES) * direction), ivec2(0), last);
+    direction = kGoldenAngleStep * direction;
     vec3 v = view_position(vec2(tap) + 0.5, texelFetch(u_depth, tap, 0).r, size) - center;
     sum += max(0.0, dot(v, normal) - u_beta * depth) / (dot(v, v) + u_epsilon);
   }

@@ -8,12 +8,13 @@ float rotation_angle(ivec2 pixel) {
   return kTwoPi * fract(52.9829189 * fract(dot(vec2(pixel), vec2(0.06711056, 0.00583715))));
 }
 
-// Tap i of n on a unit disk, Vogel's spiral (golden-angle increments, area-uniform radii).
-vec2 vogel_disk(int i, int n, float rotation) {
-  float radius = sqrt((float(i) + 0.5) / float(n));
-  float angle = float(i) * kGoldenAngle + rotation;
-  return radius * vec2(cos(angle), sin(angle));
-}
+// Vogel's spiral on a unit disk (golden-angle increments, area-uniform radii), walked tap by tap:
+// tap i of n is vogel_radius(i, n) * direction_i, with direction_0 = (cos, sin) of the pixel's
+// rotation and direction_{i+1} = kGoldenAngleStep * direction_i, so no tap pays for cos and sin
+// (in a loop with a constant count the radii are constants too).
+const mat2 kGoldenAngleStep = mat2(cos(kGoldenAngle), sin(kGoldenAngle), -sin(kGoldenAngle), cos(kGoldenAngle));
+
+float vogel_radius(int i, int n) { return sqrt((float(i) + 0.5) / float(n)); }
 
 // The frame index where a temporal pass accumulates frames, else 0 (set by the host).
 uniform int u_frame;
