@@ -49,6 +49,30 @@ double local_variance(const Image& image) {
   return sum / count;
 }
 
+// The bilateral blur by its definition, on the CPU in floats: horizontal, then vertical, taps
+// clamped to the image.
+Image bilateral_blur(const Image& ao, const Image& depth, int radius, float sigma, float tolerance) {
+  auto filter = [&](const Image& values, glm::ivec2 direction) {
+    Image result = values;
+    for (int y = 0; y < values.height; ++y)
+      for (int x = 0; x < values.width; ++x) {
+        const float center = depth.at(x, y);
+        double sum = 0, weight_sum = 0;
+        for (int i = -radius; i <= radius; ++i) {
+          const int tx = std::clamp(x + i * direction.x, 0, values.width - 1);
+          const int ty = std::clamp(y + i * direction.y, 0, values.height - 1);
+          const float relative = (depth.at(tx, ty) - center) / (tolerance * center);
+          const double weight = std::exp(-i * i / (2.0 * sigma * sigma)) * std::max(0.0f, 1.0f - relative * relative);
+          sum += weight * values.at(tx, ty);
+          weight_sum += weight;
+        }
+        result.at(x, y) = static_cast<float>(sum / weight_sum);
+      }
+    return result;
+  };
+  return filter(filter(ao, {1, 0}), {0, 1});
+}
+
 // llvmpipe's first GL_TIME_ELAPSED of a context can read the machine's uptime (786,820 ms seen).
 TEST(PassTimings, AGlTimeLongerThanTheWallClockAroundThePassIsDropped) {
   EXPECT_EQ(plausible_gl_ms(786'820'000'000ull, 4.0), std::nullopt);
@@ -91,6 +115,29 @@ TEST(Pipeline, BlurKeepsTheMeanAndRemovesNoise) {
   EXPECT_NEAR(channel_stats(blurred).mean, channel_stats(noisy).mean, 0.01);
   EXPECT_LT(channel_stats(blurred).variance, channel_stats(noisy).variance);
   EXPECT_LT(local_variance(blurred), 0.2 * local_variance(noisy));
+}
+
+TEST(Pipeline, BilateralBlurIsItsDefinitionAtAnOddSize) {
+  // Odd sizes leave the last column and row without a 2x2 quad partner inside the image.
+  auto run = make_run(kHeader + kAlchemy +
+                          "  - {name: blur, plugin: blur, params: {mode: bilateral}, inputs: {ao: ao.ao, depth: gbuffer.depth}}\n",
+                      {"output.width=81", "output.height=47", "ao.samples=3"});
+  run->render(1);
+  const Image noisy = run->read("ao", "ao");
+  const Image expected = bilateral_blur(noisy, run->read("gbuffer", "depth"), 4, 2.0f, 0.05f);
+  const Image blurred = run->read("blur", "ao");
+  double error_sum = 0;
+  float worst = 0, change = 0;
+  for (std::size_t i = 0; i < blurred.pixels.size(); ++i) {
+    error_sum += std::abs(blurred.pixels[i] - expected.pixels[i]);
+    worst = std::max(worst, std::abs(blurred.pixels[i] - expected.pixels[i]));
+    change = std::max(change, std::abs(blurred.pixels[i] - noisy.pixels[i]));
+  }
+  // The plugin keeps the intermediate AO and depth in half floats: a depth one half-float step off
+  // moves a weight near the tolerance by about 2 %.
+  EXPECT_LT(error_sum / blurred.pixels.size(), 5e-4);
+  EXPECT_LT(worst, 1e-2f);
+  EXPECT_GT(change, 0.05f);  // the comparison saw real filtering
 }
 
 TEST(Pipeline, BilateralBlurNeedsDepth) {

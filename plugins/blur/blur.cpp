@@ -1,4 +1,5 @@
-// Separable blur of an AO image: horizontal into a pooled target, then vertical into the output.
+// Separable blur of an AO image: horizontal into a pooled target that carries each pixel's depth
+// beside its AO, then vertical from that one texture into the output.
 #include <aolab/host.hpp>
 
 #include <stdexcept>
@@ -31,28 +32,31 @@ class Blur final : public Pass {
  public:
   Blur(Host& host, const PassSetup& setup)
       : host_(host), bilateral_(setup.params->choice("mode") == std::string_view("bilateral")),
-        program_(host.program("blur/blur.frag", defines(*setup.params, bilateral_))) {}
+        horizontal_(host.program("blur/blur.frag", defines(*setup.params, bilateral_, {}))),
+        vertical_(host.program("blur/blur.frag", defines(*setup.params, bilateral_, {"VERTICAL", "KEYED"}))) {}
 
   void execute(Frame& frame) override {
     if (bilateral_ && !frame.input("depth"))
       throw std::runtime_error("blur: mode 'bilateral' needs the 'depth' input wired");
     const Texture source = frame.input("ao");
-    const Texture horizontal = host_.acquire(Format::R16F, source.width, source.height);
-    host_.fullscreen(frame, program_, {.targets = {horizontal}, .uniforms = {{"u_direction", glm::ivec2(1, 0)}}});
-    host_.fullscreen(frame, program_, {.textures = {{"ao", horizontal}}, .uniforms = {{"u_direction", glm::ivec2(0, 1)}}});
+    const Texture horizontal = host_.acquire(Format::RG16F, source.width, source.height);  // (AO, depth)
+    host_.fullscreen(frame, horizontal_, {.targets = {horizontal}});
+    host_.fullscreen(frame, vertical_, {.textures = {{"ao", horizontal}}});
     host_.release(horizontal);
   }
 
  private:
-  static std::vector<std::string> defines(const ParamValues& params, bool bilateral) {
-    std::vector<std::string> result{param_define(params, "radius"), param_define(params, "sigma")};
+  static std::vector<std::string> defines(const ParamValues& params, bool bilateral, std::vector<std::string> result) {
+    result.push_back(param_define(params, "radius"));
+    result.push_back(param_define(params, "sigma"));
     if (bilateral) result.push_back("BILATERAL");
     return result;
   }
 
   Host& host_;
   bool bilateral_;
-  ProgramId program_;
+  ProgramId horizontal_;
+  ProgramId vertical_;
 };
 
 constexpr PluginDescriptor kDescriptor{
