@@ -49,5 +49,23 @@ TEST(Alchemy, MoreRadiusDarkensTheCreaseNeighbourhood) {
   EXPECT_LT(large->read("ao", "ao").at(near_box.x, near_box.y), 0.9f);
 }
 
+TEST(Alchemy, ThePyramidChangesFarTapsOnlySlightly) {
+  auto full = make_run(ao_pipeline("box", kBoxView), {"ao.radius=1.5"});
+  auto pyramid = make_run(ao_pipeline("box", kBoxView), {"ao.radius=1.5", "ao.levels=4"});
+  full->render(1);
+  pyramid->render(1);
+  const Image a = full->read("ao", "ao");
+  const Image b = pyramid->read("ao", "ao");
+  double difference = 0;
+  int differing = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    difference += std::abs(a.pixels[i] - b.pixels[i]);
+    differing += a.pixels[i] != b.pixels[i];
+  }
+  EXPECT_GT(differing, static_cast<int>(a.pixels.size() / 20));  // far taps did read coarse levels
+  EXPECT_LT(difference / a.pixels.size(), 0.01);
+  EXPECT_NEAR(channel_stats(b).mean, channel_stats(a).mean, 0.01);
+}
+
 }  // namespace
 }  // namespace aolab::test

@@ -1,4 +1,5 @@
 // Alchemy AO: the HPG 2011 obscurance estimator over depth and normals.
+#include <aolab/depth_pyramid.hpp>
 #include <aolab/host.hpp>
 
 namespace {
@@ -18,6 +19,9 @@ constexpr ParamInfo kParams[] = {
      "Exponent on the result: higher deepens dark regions."},
     {"epsilon", "Epsilon", ParamType::Float, 1e-4, 1e-6, 1.0, "m^2",
      "Guards the division by |v|^2 for taps very close to the shaded point."},
+    {"levels", "Pyramid levels", ParamType::Int, 1, 1, 8, "",
+     "Depth pyramid levels including full resolution: taps 16 px or more from the pixel read coarser levels "
+     "(fewer cache lines at large radii and sizes); 1 reads full resolution only and builds no pyramid."},
 };
 
 constexpr SlotInfo kInputs[] = {
@@ -28,11 +32,29 @@ constexpr SlotInfo kOutputs[] = {
     {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."},
 };
 
-// The sample count is compiled in, so the tap loop unrolls.
-class Alchemy final : public FullscreenPass {
+// The sample count is compiled in, so the tap loop unrolls; so is the pyramid's use (LEVELS).
+class Alchemy final : public Pass {
  public:
   Alchemy(Host& host, const PassSetup& setup)
-      : FullscreenPass(host, "alchemy/alchemy.frag", {param_define(*setup.params, "samples")}) {}
+      : host_(host), pyramid_(host), levels_(setup.params->integer("levels")),
+        program_(host.program("alchemy/alchemy.frag",
+                              {param_define(*setup.params, "samples"), param_define(*setup.params, "levels")})) {}
+
+  void execute(Frame& frame) override {
+    if (levels_ == 1) {
+      host_.fullscreen(frame, program_);
+      return;
+    }
+    const Texture pyramid = pyramid_.build(frame, frame.input("depth"), levels_);
+    host_.fullscreen(frame, program_, {.textures = {{"depth_pyramid", pyramid}}, .uniforms = {{"u_levels", pyramid.levels}}});
+    host_.release(pyramid);
+  }
+
+ private:
+  Host& host_;
+  DepthPyramid pyramid_;
+  int levels_;
+  ProgramId program_;
 };
 
 constexpr PluginDescriptor kDescriptor{

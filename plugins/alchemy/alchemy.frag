@@ -4,8 +4,13 @@
 // with v_i = P_i - C from the shaded point C to the surface point P_i seen at tap i of a disk of
 // world-space radius r around C, n the G-buffer normal and z the linear depth of C. The paper
 // writes "+ z_C beta" with z_C the (negative) camera-space z; with positive depth that is "- beta z".
+// With LEVELS > 1 a tap h pixels from the centre reads its depth from the pyramid level for h
+// (common/depth_pyramid.glsl), as SAO does; the tap's position stays its full-resolution texel.
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
+#if LEVELS > 1
+#include "common/depth_pyramid.glsl"
+#endif
 
 uniform sampler2D u_depth;
 uniform sampler2D u_normal;
@@ -18,6 +23,17 @@ uniform float u_proj_scale;
 uniform float u_far;
 
 layout(location = 0) out float o_ao;
+
+// The view-space point seen at `tap`: with the pyramid, at the full-resolution texel its depth came from.
+vec3 tap_position(ivec2 tap, float offset_pixels, vec2 size) {
+#if LEVELS > 1
+  ivec2 source;
+  float depth = pyramid_depth(tap, offset_pixels, source);
+  return view_position(vec2(source) + 0.5, depth, size);
+#else
+  return view_position(vec2(tap) + 0.5, texelFetch(u_depth, tap, 0).r, size);
+#endif
+}
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -36,9 +52,10 @@ void main() {
 
   float sum = 0.0;
   for (int i = 0; i < SAMPLES; ++i) {
-    ivec2 tap = clamp(ivec2(gl_FragCoord.xy + disk_pixels * vogel_radius(i, SAMPLES) * direction), ivec2(0), last);
+    float offset_pixels = disk_pixels * vogel_radius(i, SAMPLES);
+    ivec2 tap = clamp(ivec2(gl_FragCoord.xy + offset_pixels * direction), ivec2(0), last);
     direction = kGoldenAngleStep * direction;
-    vec3 v = view_position(vec2(tap) + 0.5, texelFetch(u_depth, tap, 0).r, size) - center;
+    vec3 v = tap_position(tap, offset_pixels, size) - center;
     sum += max(0.0, dot(v, normal) - u_beta * depth) / (dot(v, v) + u_epsilon);
   }
   float visibility = max(0.0, 1.0 - 2.0 * u_sigma / float(SAMPLES) * sum);
