@@ -32,13 +32,15 @@ constexpr SlotInfo kOutputs[] = {
     {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."},
 };
 
-// The sample count is compiled in, so the tap loop unrolls; so is the pyramid's use (LEVELS).
+// The sample count is compiled in, so the tap loop unrolls; so are the pyramid's use (LEVELS) and
+// the contrast k (pow folds away at k = 1).
 class Alchemy final : public Pass {
  public:
   Alchemy(Host& host, const PassSetup& setup)
       : host_(host), pyramid_(host), levels_(setup.params->integer("levels")),
         program_(host.program("alchemy/alchemy.frag",
-                              {param_define(*setup.params, "samples"), param_define(*setup.params, "levels")})) {}
+                              {param_define(*setup.params, "samples"), param_define(*setup.params, "levels"),
+                               param_define(*setup.params, "k")})) {}
 
   void execute(Frame& frame) override {
     if (levels_ == 1) {

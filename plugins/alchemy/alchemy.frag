@@ -17,7 +17,6 @@ uniform sampler2D u_normal;
 uniform float u_radius;
 uniform float u_sigma;
 uniform float u_beta;
-uniform float u_k;
 uniform float u_epsilon;
 uniform float u_proj_scale;
 uniform float u_far;
@@ -59,5 +58,5 @@ void main() {
     sum += max(0.0, dot(v, normal) - u_beta * depth) / (dot(v, v) + u_epsilon);
   }
   float visibility = max(0.0, 1.0 - 2.0 * u_sigma / float(SAMPLES) * sum);
-  o_ao = pow(visibility, u_k);
+  o_ao = pow(visibility, K);  // K compiled in: with the default 1 no pixel pays for pow
 }
