@@ -66,6 +66,26 @@ TEST(ScreenSpaceLimit, SeesAnOpenPlaneExactlyUnoccluded) {
   for (const TracedPixel& pixel : pixels) ASSERT_EQ(pixel.visibility, 1.0);
 }
 
+// A convex surface never occludes itself. The sphere is tessellated, and at every edge between
+// two facets a pixel's plane extended over its square juts out in front of the next facet: a point
+// there must be behind the neighbour's plane too, else grazing rays are blocked by those steps
+// (more of them the finer the march, so the march did not converge). Points on the upper half of
+// the sphere are out of reach of the floor. Mean occlusion 0.0012 here, 0.0022 without the
+// neighbours' planes; the rest is near the rim, where the planes are seen edge-on.
+TEST(ScreenSpaceLimit, SeesAConvexSurfaceUnoccluded) {
+  auto run = rendered("sphere_on_plane", "{eye: [0, 3, 3], target: [0, 1, 0], fov_y_deg: 40}", 128, 96);
+  ReferenceSettings fine = screen_space(64, 0.25f);
+  fine.march_step_px = 0.25f;
+  double occlusion = 0;
+  int upper = 0;
+  for (const TracedPixel& pixel : trace(*run, fine)) {
+    if (pixel.world.y < 1.05f) continue;
+    occlusion += 1.0 - pixel.visibility, ++upper;
+  }
+  ASSERT_GT(upper, 1500);
+  EXPECT_LT(occlusion / upper, 1.6e-3);
+}
+
 // A finite thickness blocks a subset of what an infinite one blocks, and opens the rays that
 // pass far behind the box's silhouette.
 TEST(ScreenSpaceLimit, AFiniteThicknessOnlyOpensRays) {

@@ -1,8 +1,17 @@
 #include "reference/height_field.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace aolab {
+
+namespace {
+
+// Two pixels' planes, extended to one eye ray, closer than this share of its depth are one surface
+// bending (a tessellated curve's facets meet within a pixel); farther, one surface hides another.
+constexpr float kContinuousDepth = 0.02f;
+
+}  // namespace
 
 HeightField::HeightField(const std::vector<std::optional<SurfacePoint>>& points, const Camera& camera, int width,
                          int height)
@@ -23,14 +32,31 @@ glm::vec2 HeightField::to_pixels(glm::vec3 view_point) const {
   return (ndc * 0.5f + 0.5f) * glm::vec2(width_, height_);
 }
 
-float HeightField::depth_behind(glm::vec3 point, int x, int y) const {
+std::optional<float> HeightField::surface_depth(glm::vec3 point, int x, int y) const {
   const glm::vec4 plane = planes_[static_cast<std::size_t>(y) * width_ + x];
+  const float side = glm::dot(glm::vec3(plane), point);
+  // A visible plane has n . p < 0 along every eye ray that meets it; zero on sky.
+  if (!(plane.w < 0.0f && side < 0.0f)) return std::nullopt;
+  // The eye ray through `point` meets the plane at `point` scaled by w / (n . point).
+  return plane.w / side * -point.z;
+}
+
+float HeightField::depth_behind(glm::vec3 point, glm::vec2 pixel, int x, int y) const {
   const float depth = -point.z;
-  const float side = glm::dot(glm::vec3(plane), point);  // < plane.w: beyond the plane, seen from the eye
-  if (!(side < plane.w - 1e-5f * depth)) return 0.0f;  // in front, within float rounding; or sky
-  // The eye ray through `point` meets the plane at `point` scaled by this.
-  const float surface_scale = std::max(0.0f, plane.w / side);
-  return (1.0f - surface_scale) * depth;
+  const std::optional<float> own = surface_depth(point, x, y);
+  if (!own) return 0.0f;
+  float behind = depth - *own;
+  if (!(behind > 1e-5f * depth)) return 0.0f;  // in front, within float rounding
+  // The neighbours nearest the point, across the two edges and the corner of the pixel's square.
+  const int side_x = pixel.x - static_cast<float>(x) < 0.5f ? x - 1 : x + 1;
+  const int side_y = pixel.y - static_cast<float>(y) < 0.5f ? y - 1 : y + 1;
+  for (const glm::ivec2 neighbour : {glm::ivec2(side_x, y), glm::ivec2(x, side_y), glm::ivec2(side_x, side_y)}) {
+    if (neighbour.x < 0 || neighbour.y < 0 || neighbour.x >= width_ || neighbour.y >= height_) continue;
+    const std::optional<float> other = surface_depth(point, neighbour.x, neighbour.y);
+    // A plane that far from this one there is another surface: a silhouette, not a bend.
+    if (other && std::abs(*other - *own) < kContinuousDepth * *own) behind = std::min(behind, depth - *other);
+  }
+  return behind > 1e-5f * depth ? behind : 0.0f;
 }
 
 std::optional<float> HeightField::first_hit(glm::vec3 origin, glm::vec3 direction, float length, float thickness,
@@ -51,7 +77,7 @@ std::optional<float> HeightField::first_hit(glm::vec3 origin, glm::vec3 directio
     if (x < 0 || y < 0 || x >= width_ || y >= height_) return std::nullopt;
     const float inverse_w = glm::mix(1.0f / first_w, 1.0f / last_w, u);
     const glm::vec3 point = glm::mix(origin / first_w, last / last_w, u) / inverse_w;
-    const float behind = depth_behind(point, x, y);
+    const float behind = depth_behind(point, pixel, x, y);
     if (behind > 0.0f && behind < thickness) return glm::distance(point, origin);
   }
   return std::nullopt;

@@ -1,7 +1,10 @@
 // The depth buffer taken as a height field, as a perfect screen-space method sees the scene: each
 // pixel is the plane through its surface point with its geometric normal, covering the pixel's
 // square on screen (so a flat surface stays exactly flat, with no staircase of pixel depths to
-// occlude itself), sky is empty, and nothing exists off screen or behind the near plane.
+// occlude itself), sky is empty, and nothing exists off screen or behind the near plane. Where a
+// surface bends between two pixels, each plane extended over its square juts out in front of its
+// neighbour's at a convex edge; a point there is behind the surface only when it is behind the
+// neighbour's plane too, so the field has no steps a grazing ray could pass behind.
 #pragma once
 
 #include "reference/pixel_geometry.hpp"
@@ -26,8 +29,13 @@ class HeightField {
 
  private:
   glm::vec2 to_pixels(glm::vec3 view_point) const;
-  // How far (metres of view depth) `point` lies behind the surface of pixel (x, y); <= 0 in front.
-  float depth_behind(glm::vec3 point, int x, int y) const;
+  // The view depth at which the eye ray through `point` meets pixel (x, y)'s plane; empty on sky
+  // and where the plane, extended, does not face that ray.
+  std::optional<float> surface_depth(glm::vec3 point, int x, int y) const;
+  // How far (metres of view depth) `point`, which projects to `pixel` in pixel (x, y), lies behind
+  // the surface: behind that pixel's plane and the planes of the neighbours nearest `pixel` that
+  // continue its surface there; <= 0 in front.
+  float depth_behind(glm::vec3 point, glm::vec2 pixel, int x, int y) const;
 
   glm::mat4 view_;
   glm::mat4 projection_;

@@ -15,7 +15,7 @@ namespace {
 
 // Bump when the tracer changes what it computes, so stale cache entries are never read.
 constexpr std::string_view kReferenceVersion = "aolab-reference-1";
-constexpr std::string_view kScreenSpaceVersion = "aolab-screen-space-1";
+constexpr std::string_view kScreenSpaceVersion = "aolab-screen-space-2";
 
 std::string cache_key(const Scene& scene, const Camera& camera, const Image& depth, const ReferenceSettings& settings) {
   ContentHash hash;
