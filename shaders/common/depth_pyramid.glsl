@@ -14,14 +14,14 @@ float pyramid_depth(ivec2 tap, float offset_pixels) {
   return texelFetch(u_depth_pyramid, tap >> level, level).r;
 }
 
-// As pyramid_depth, and the full-resolution texel that depth was taken from (the downsample's
-// choice, followed back down), for a technique that needs the tap's exact position.
+// As pyramid_depth, and the full-resolution texel that depth was taken from, for a technique that
+// needs the tap's exact position. The downsample takes child 2 t + (t.y & 1, t.x & 1) of texel t
+// (GL's level sizes halve rounding down, so its clamp never binds); followed back down `level`
+// levels the parities add alternately, (y, x, y, ...) into x, in closed form.
 float pyramid_depth(ivec2 tap, float offset_pixels, out ivec2 source) {
   int level = pyramid_level(offset_pixels);
   ivec2 texel = tap >> level;
-  float depth = texelFetch(u_depth_pyramid, texel, level).r;
-  for (int below = level - 1; below >= 0; --below)
-    texel = min(texel * 2 + ivec2(texel.y & 1, texel.x & 1), textureSize(u_depth_pyramid, below) - 1);
-  source = texel;
-  return depth;
+  ivec2 parity = texel & 1;
+  source = (texel << level) + parity.yx * ((2 << level) / 3) + parity * ((1 << level) / 3);
+  return texelFetch(u_depth_pyramid, texel, level).r;
 }
