@@ -6,7 +6,7 @@ passes:
   - {name: gbuffer, plugin: gbuffer}
   - name: ao
     plugin: gtao
-    params: {radius: 0.5, slices: 2, steps: 4}
+    params: {radius: 0.5, slices: 1, steps: 4}
     inputs: {depth: gbuffer.depth, normal: gbuffer.normal}
   - name: blur
     plugin: blur

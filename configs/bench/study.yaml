@@ -10,7 +10,7 @@ techniques:
   sao: ../sao.yaml          # r 10 m, 8 samples
   ue4: ../ue4.yaml          # r 0.05 m, 8 samples
   mssao: ../mssao.yaml      # over Alchemy, r 2 m, 16 samples, 5 levels
-  gtao: ../gtao.yaml        # not in the study: ground-truth AO, 2 slices x 4 steps
+  gtao: ../gtao.yaml        # not in the study: ground-truth AO, 1 slice x 4 steps
   hbao: ../hbao.yaml        # not in the study: 4 directions x 4 steps
   ssao: ../ssao.yaml        # not in the study: the classic hemisphere kernel, 16 samples
   temporal: ../temporal.yaml  # not in the study: GTAO 1 slice x 4 steps per frame, accumulated over 13 frames

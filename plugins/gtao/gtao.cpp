@@ -13,13 +13,14 @@ using namespace aolab;
 constexpr ParamInfo kParams[] = {
     {"radius", "Radius", ParamType::Float, 0.5, 0.005, 20.0, "m",
      "World-space reach of the horizon search: occluders farther from the point do not count."},
-    {"slices", "Slices", ParamType::Int, 2, 1, 16, "",
+    {"slices", "Slices", ParamType::Int, 1, 1, 16, "",
      "Planes through the view vector per pixel, rotated per pixel: more lowers noise at a linear cost."},
     {"steps", "Steps", ParamType::Int, 4, 1, 16, "",
      "Depth taps on each side of a slice: more finds thinner and nearer occluders; taps = 2 slices steps."},
-    {"levels", "Pyramid levels", ParamType::Int, 5, 1, 8, "",
+    {"levels", "Pyramid levels", ParamType::Int, 1, 1, 8, "",
      "Depth pyramid levels including full resolution: taps 16 px or farther read coarser levels, "
-     "touching fewer cache lines; 1 reads full resolution only."},
+     "touching fewer cache lines; 1 reads full resolution only, builds no pyramid and is faster on "
+     "llvmpipe, whose fetch from a per-pixel level costs more than the cache misses it saves."},
     {"falloff", "Falloff", ParamType::Float, 0.0, 0.0, 1.0, "",
      "Fraction of the radius over which occluders fade out linearly; 0 cuts them off at the radius."},
     {"thickness", "Thickness heuristic", ParamType::Float, 0.0, 0.0, 1.0, "",
@@ -40,7 +41,8 @@ constexpr SlotInfo kOutputs[] = {
 };
 
 // Slices and steps are compiled in so the loops unroll (llvmpipe stops unrolling past about 24
-// taps with uniform bounds); the program cache builds each variant once.
+// taps with uniform bounds), and full resolution so that its fetches have a constant level; the
+// program cache builds each variant once.
 class Gtao final : public Pass {
  public:
   Gtao(Host& host, const PassSetup& setup) : host_(host), pyramid_(host) {
@@ -49,12 +51,17 @@ class Gtao final : public Pass {
 
   // A child run by a wrapper is handed only the outputs it is to write: absent means unread.
   void execute(Frame& frame) override {
+    const ProgramId program = program_for(*frame.params, static_cast<bool>(frame.output("bent_normal")));
+    const int levels = frame.params->integer("levels");
+    if (levels == 1) {
+      host_.fullscreen(frame, program);
+      return;
+    }
     host_.begin_section("pyramid");
-    const Texture pyramid = pyramid_.build(frame, frame.input("depth"), frame.params->integer("levels"));
+    const Texture pyramid = pyramid_.build(frame, frame.input("depth"), levels);
     host_.end_section();
     host_.begin_section("taps");
-    host_.fullscreen(frame, program_for(*frame.params, static_cast<bool>(frame.output("bent_normal"))),
-                     {.textures = {{"depth_pyramid", pyramid}}});
+    host_.fullscreen(frame, program, {.textures = {{"depth_pyramid", pyramid}}});
     host_.end_section();
     host_.release(pyramid);
   }
@@ -63,6 +70,7 @@ class Gtao final : public Pass {
   ProgramId program_for(const ParamValues& params, bool bent_normal) {
     std::vector<std::string> defines{param_define(params, "slices"), param_define(params, "steps")};
     if (bent_normal) defines.emplace_back("WRITE_BENT_NORMAL");
+    if (params.integer("levels") == 1) defines.emplace_back("FULL_RESOLUTION");
     return host_.program("gtao/gtao.frag", defines);
   }
 

@@ -5,14 +5,17 @@
 // direction d_k at angle pi (k + xi) / SLICES (xi a 4x4 interleaved rotation). In it, angles are
 // measured from the view vector v (C to the eye), positive toward +d_k. n_p is the normal projected
 // into the slice, gamma its angle. On each side STEPS taps find the highest horizon within the
-// radius, h1 toward -d_k and h2 toward +d_k, clamped to the hemisphere about n_p: with e the
-// horizon's elevation above the slice's tangent, h2 = gamma + pi/2 - e+ and h1 = gamma - pi/2 + e-.
+// radius, as its elevation e above the slice's tangent (e- toward -d_k, e+ toward +d_k), clamped to
+// the hemisphere about n_p: the horizons are h2 = gamma + pi/2 - e+ and h1 = gamma - pi/2 + e-.
 // The cosine-weighted visible arc between them is, in closed form,
 //   arc = a(h1) + a(h2),   a(h) = (-cos(2 h - gamma) + cos(gamma) + 2 h sin(gamma)) / 4,
 // and cos(gamma) + gamma sin(gamma) for the whole open half-disk. Then
 //   AO = sum_k |n_p| arc_k / sum_k |n_p| (cos(gamma_k) + gamma_k sin(gamma_k)),
 //   output = saturate(1 - (1 - AO) * intensity).
 // (The paper divides by the slice count, which the denominator tends to; see the page.)
+// With the horizons written through e, cos(2 h - gamma) = -cos(gamma -+ 2 e) expands into cos and
+// sin of gamma (the projected normal's components) and of 2 e (from sin e), so a slice needs no
+// cos or sin, and gamma and e themselves come from a short acos.
 #ifndef SLICES
 #define SLICES 2
 #endif
@@ -48,38 +51,62 @@ void write(float visibility, vec3 bent_normal) {
 #endif
 }
 
-// The elevation of the highest horizon above the tangent on the side of `direction`, as its sine
-// (D . n / (|D| |n_p|), the ue4 plugin's form: exactly 0 for taps on the tangent plane, even those
+// acos to within 7e-5 rad: a square root and a cubic (Abramowitz and Stegun 4.4.45) instead of the
+// library's longer polynomial; the error is far below what the taps resolve.
+float short_acos(float x) {
+  float a = min(abs(x), 1.0);
+  float angle = sqrt(1.0 - a) * (1.5707288 + a * (-0.2121144 + a * (0.0742610 - 0.0187293 * a)));
+  return x < 0.0 ? kPi - angle : angle;
+}
+
+// Where a tap's texel centre and depth put it in view space: view_position with its divisions
+// folded into a per-pixel scale and offset (view_space.glsl).
+struct Unprojection {
+  vec2 scale;
+  vec2 offset;
+};
+
+Unprojection unprojection(vec2 size) {
+  vec2 focal = vec2(u_projection[0][0], u_projection[1][1]);
+  vec2 skew = vec2(u_projection[2][0], u_projection[2][1]);
+  vec2 scale = 2.0 / (size * focal);
+  return Unprojection(scale, (skew - 1.0) / focal + 0.5 * scale);
+}
+
+// The sine of the highest horizon's elevation above the tangent on the side of `direction`,
+// D . n / (|D| |n_p|) (the ue4 plugin's form: exactly 0 for taps on the tangent plane, even those
 // that rounding to texel centres moved out of the slice). A tap counts while it is nearer than the
 // radius, fading to the tangent over the last `falloff` fraction of it; a counted tap lower than
-// the horizon so far pulls it down by `thickness` (what was seen so far may be thin). Far taps
-// read coarse pyramid levels (common/depth_pyramid.glsl).
-float horizon_sine(vec3 center, vec3 normal, float normal_length, vec2 center_pixel, vec2 direction,
-                   float radius_pixels, float offset) {
-  vec2 depth_size = vec2(textureSize(u_depth, 0));
-  vec2 last = depth_size - 1.0;
-  float fade_length = max(u_falloff * u_radius, 1e-20);
+// the horizon so far pulls it down by `thickness` (what was seen so far may be thin). Unless
+// FULL_RESOLUTION, far taps read coarse pyramid levels (common/depth_pyramid.glsl). The loop has
+// no branch.
+float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 center_pixel, vec2 direction,
+                   float radius_pixels, float offset, Unprojection to_view, vec2 last) {
+  float inverse_fade = 1.0 / max(u_falloff * u_radius, 1e-20);
+  float nearest_squared = 1e-12 * u_radius * u_radius;
   float horizon = 0.0;
   for (int j = 0; j < STEPS; ++j) {
     float reach = max(1.0, radius_pixels * (float(j) + offset) / float(STEPS));
     // Clamped as floats: a huge radius near the camera must not overflow the integer conversion.
-    ivec2 tap = ivec2(clamp(floor(center_pixel + reach * direction), vec2(0.0), last));
+    ivec2 tap = ivec2(clamp(center_pixel + reach * direction, vec2(0.0), last));
+#ifdef FULL_RESOLUTION
+    ivec2 source = tap;
+    float tap_depth = texelFetch(u_depth, tap, 0).r;
+#else
     ivec2 source;
     float tap_depth = pyramid_depth(tap, reach, source);
-    vec3 delta = view_position(vec2(source) + 0.5, tap_depth, depth_size) - center;
-    float distance = length(delta);
+#endif
+    vec3 delta = vec3(tap_depth * (vec2(source) * to_view.scale + to_view.offset), -tap_depth) - center;
+    float distance_squared = dot(delta, delta);
+    float inverse_distance = inversesqrt(max(distance_squared, 1e-30));
+    float weight = clamp((u_radius - distance_squared * inverse_distance) * inverse_fade, 0.0, 1.0);
+    float tap_sine = weight * clamp(dot(delta, normal) * inverse_distance * inverse_normal_length, -1.0, 1.0);
     // Sky, and a tap clamped back onto the centre texel at the border, tell nothing.
-    if (!(tap_depth < u_far && distance > 1e-6 * u_radius)) continue;
-    float weight = clamp((u_radius - distance) / fade_length, 0.0, 1.0);
-    float tap_sine = weight * clamp(dot(delta, normal) / (distance * normal_length), -1.0, 1.0);
-    if (weight > 0.0) horizon = tap_sine > horizon ? tap_sine : mix(horizon, tap_sine, u_thickness);
+    bool counted = tap_depth < u_far && distance_squared > nearest_squared && weight > 0.0;
+    float lowered = tap_sine > horizon ? tap_sine : mix(horizon, tap_sine, u_thickness);
+    horizon = counted ? lowered : horizon;
   }
   return max(horizon, 0.0);  // the hemisphere about n_p
-}
-
-// a(h) of the header: the cosine-weighted arc between the view vector and the horizon h.
-float half_arc(float horizon, float gamma) {
-  return 0.25 * (-cos(2.0 * horizon - gamma) + cos(gamma) + 2.0 * horizon * sin(gamma));
 }
 
 void main() {
@@ -92,38 +119,55 @@ void main() {
   }
   normal = normalize(normal);
   vec2 depth_size = vec2(textureSize(u_depth, 0));
+  vec2 last = depth_size - 1.0;
+  Unprojection to_view = unprojection(depth_size);
   vec2 center_pixel = vec2(pixel) + 0.5;
-  vec3 center = view_position(center_pixel, depth, depth_size);
+  vec3 center = vec3(depth * (vec2(pixel) * to_view.scale + to_view.offset), -depth);
   vec3 view = normalize(-center);
   float radius_pixels = pixels_in_input(u_radius, depth, depth_size);
   vec2 noise = interleaved_4x4_pair(interleaved_4x4(ivec2(gl_FragCoord.xy)));  // rotation, step offset
+  // The slices' directions: the first from the rotation, each next one pi / SLICES further.
+  float first_angle = kPi * noise.x / float(SLICES);
+  vec2 direction = vec2(cos(first_angle), sin(first_angle));
+  const float kSliceAngle = kPi / float(SLICES);
+  const mat2 kNextSlice = mat2(cos(kSliceAngle), sin(kSliceAngle), -sin(kSliceAngle), cos(kSliceAngle));
 
   float visible = 0.0;
   float open = 0.0;
   vec3 bent_change = vec3(0.0);
-  for (int k = 0; k < SLICES; ++k) {
-    float angle = kPi * (float(k) + noise.x) / float(SLICES);
-    vec2 direction = vec2(cos(angle), sin(angle));
+  for (int k = 0; k < SLICES; ++k, direction = kNextSlice * direction) {
     // The slice's unit vector perpendicular to v on the side of +d, and its normal.
     vec3 screen = vec3(direction, 0.0);
     vec3 side = normalize(screen - dot(screen, view) * view);
     vec3 axis = cross(side, view);
     vec3 projected_normal = normal - dot(normal, axis) * axis;
     float normal_length = length(projected_normal);
-    float gamma = sign(dot(projected_normal, side)) *
-                  acos(clamp(dot(projected_normal, view) / max(normal_length, 1e-6), 0.0, 1.0));
-    float forward = horizon_sine(center, normal, max(normal_length, 1e-3), center_pixel, direction, radius_pixels, noise.y);
-    float backward = horizon_sine(center, normal, max(normal_length, 1e-3), center_pixel, -direction, radius_pixels, noise.y);
-    float h2 = gamma + kHalfPi - asin(forward);
-    float h1 = gamma - kHalfPi + asin(backward);
-    float arc = normal_length * (half_arc(h1, gamma) + half_arc(h2, gamma));
-    float open_arc = normal_length * (cos(gamma) + gamma * sin(gamma));
+    float inverse_normal_length = 1.0 / max(normal_length, 1e-3);
+    float cos_gamma = clamp(dot(projected_normal, view) * inverse_normal_length, 0.0, 1.0);
+    float sin_gamma = clamp(dot(projected_normal, side) * inverse_normal_length, -1.0, 1.0);
+    float gamma = sign(sin_gamma) * short_acos(cos_gamma);
+    float forward = horizon_sine(center, normal, inverse_normal_length, center_pixel, direction, radius_pixels,
+                                 noise.y, to_view, last);
+    float backward = horizon_sine(center, normal, inverse_normal_length, center_pixel, -direction, radius_pixels,
+                                  noise.y, to_view, last);
+    // Elevations e = asin(sine) = pi/2 - acos(sine); cos(2 e) and sin(2 e) from the sine itself.
+    float elevation_forward = kHalfPi - short_acos(forward);
+    float elevation_backward = kHalfPi - short_acos(backward);
+    vec2 cos_double = 1.0 - 2.0 * vec2(forward, backward) * vec2(forward, backward);
+    vec2 sin_double = 2.0 * vec2(forward, backward) * sqrt(max(1.0 - vec2(forward, backward) * vec2(forward, backward), 0.0));
+    // 4 (a(h1) + a(h2)) with h2 = gamma + pi/2 - e+ and h1 = gamma - pi/2 + e-.
+    float four_arcs = cos_gamma * (cos_double.x + cos_double.y) + sin_gamma * (sin_double.x - sin_double.y) +
+                      2.0 * cos_gamma + (4.0 * gamma + 2.0 * (elevation_backward - elevation_forward)) * sin_gamma;
+    float arc = normal_length * 0.25 * four_arcs;
+    float open_arc = normal_length * (cos_gamma + gamma * sin_gamma);
     visible += arc;
     open += open_arc;
+#ifdef WRITE_BENT_NORMAL
     // The arc's bisector, less what the open half-disk would give (along n_p), so that an open
     // surface bends nothing whatever the slices.
-    float middle = 0.5 * (h1 + h2);
-    bent_change += arc * (cos(middle) * view + sin(middle) * side) - open_arc * (cos(gamma) * view + sin(gamma) * side);
+    float middle = gamma + 0.5 * (elevation_backward - elevation_forward);
+    bent_change += arc * (cos(middle) * view + sin(middle) * side) - open_arc * (cos_gamma * view + sin_gamma * side);
+#endif
   }
   float visibility = open > 1e-6 ? clamp(visible / open, 0.0, 1.0) : 1.0;
   vec3 bent_normal = open * normal + bent_change;
