@@ -76,22 +76,22 @@ TEST_P(EveryTechnique, KeepsAFlatPlaneUnoccluded) {
   }
 }
 
-TEST_P(EveryTechnique, DarkensAContactCrease) {
-  auto run = make_run(pipeline(GetParam(), "box", kBoxView));
-  run->render(1);
-  const Image ao = run->read("ao", "ao");
-  const glm::ivec2 crease = project(*run, {0.0f, 0.02f, 0.53f});     // the unit box's front face is at z = 0.5
-  const glm::ivec2 open_floor = project(*run, {0.0f, 0.0f, 2.2f});   // 1.7 m from it
-  EXPECT_LT(ao.at(crease.x, crease.y), 0.8f);
-  EXPECT_GT(ao.at(open_floor.x, open_floor.y), 0.95f);
-}
-
 // Mean visibility over a 5x5 window: single pixels carry the per-pixel rotation's noise.
 float window_mean(const Image& image, glm::ivec2 centre) {
   float sum = 0;
   for (int dy = -2; dy <= 2; ++dy)
     for (int dx = -2; dx <= 2; ++dx) sum += image.at(centre.x + dx, centre.y + dy);
   return sum / 25.0f;
+}
+
+TEST_P(EveryTechnique, DarkensAContactCrease) {
+  auto run = make_run(pipeline(GetParam(), "box", kBoxView));
+  run->render(1);
+  const Image ao = run->read("ao", "ao");
+  const glm::ivec2 crease = project(*run, {0.0f, 0.02f, 0.53f});     // the unit box's front face is at z = 0.5
+  const glm::ivec2 open_floor = project(*run, {0.0f, 0.0f, 2.2f});   // 1.7 m from it
+  EXPECT_LT(window_mean(ao, crease), 0.8f);  // one slice per pixel may run along the crease
+  EXPECT_GT(ao.at(open_floor.x, open_floor.y), 0.95f);
 }
 
 // Visibility around `point` on the box scene for each value of `key`.
