@@ -433,6 +433,23 @@ TEST_F(ConfigTest, UnknownOutputKey) {
   EXPECT_EQ(error(yaml), at(yaml, "hieght") + "unknown key 'output.hieght' (did you mean 'height'?)");
 }
 
+TEST_F(ConfigTest, GuardBandDefaultsToNoneAndReads) {
+  EXPECT_EQ(load(kValid).guard_band, 0.0);
+  EXPECT_EQ(load(with(kValid, "height: 720", "height: 720, guard_band: 0.1")).guard_band, 0.1);
+  EXPECT_EQ(load(kValid, {"output.guard_band=0.5"}).guard_band, 0.5);
+}
+
+TEST_F(ConfigTest, GuardBandOutOfRangeOrNotANumber) {
+  const std::string too_wide = with(kValid, "height: 720", "height: 720, guard_band: 0.7");
+  EXPECT_EQ(error(too_wide),
+            at(too_wide, "0.7") + "output.guard_band = 0.7 is out of range [0, 0.5] of the width and height per side");
+  EXPECT_EQ(error(kValid, {"output.guard_band=-0.1"}),
+            "--set output.guard_band=-0.1: error: output.guard_band = -0.1 is out of range [0, 0.5] of the width and "
+            "height per side");
+  EXPECT_EQ(error(kValid, {"output.guard_band=wide"}),
+            "--set output.guard_band=wide: error: output.guard_band must be a number, got 'wide'");
+}
+
 TEST_F(ConfigTest, MissingOutputHeight) {
   const std::string yaml = with(kValid, "{width: 1280, height: 720}", "{width: 1280}");
   EXPECT_EQ(error(yaml), file() + ":1:9: error: missing required key 'output.height'");

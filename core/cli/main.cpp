@@ -26,7 +26,9 @@ commands:
       at 1280x720) and every image's error against it. --frames N renders N measured
       frames after the warm-up ones; the outputs are the last frame's. --watch keeps running: whenever the config, a shader it reads or a plugin
       library changes, it re-renders and rewrites the outputs (an error keeps the last good
-      pipeline) until Ctrl-C; it cannot be combined with --reference.
+      pipeline) until Ctrl-C; it cannot be combined with --reference. --set output.guard_band=F
+      (0 to 0.5) renders F of the width and height beyond each side, so the passes see what is just
+      off screen; every image, metric and reference is of the visible frame, the timings of all.
   view CONFIG [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--out DIR]
               [--show IMAGE] [--frames N --screenshot FILE]
       Renders the pipeline live in a window (GLFW), with panels for every pass's timings, the

@@ -56,7 +56,10 @@ RunArgs parse_run_args(std::span<const std::string> args) {
 
 void render(PipelineRun& run, const RunArgs& args) {
   std::cerr << "aolab: rendering " << args.warmup << " warm-up + " << args.frames << " frames at "
-            << run.config().width << "x" << run.config().height << "\n";
+            << run.config().width << "x" << run.config().height;
+  if (const EnlargedFrame& enlarged = run.renderer().enlarged_frame(); enlarged.has_band())
+    std::cerr << " (rendered " << enlarged.width << "x" << enlarged.height << " with the guard band)";
+  std::cerr << "\n";
   run.render(args.frames, args.warmup);
 }
 

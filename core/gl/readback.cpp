@@ -4,13 +4,15 @@
 
 namespace aolab {
 
-Image read_texture(const Texture& texture) {
+Image read_texture(const Texture& texture) { return read_texture_region(texture, 0, 0, texture.width, texture.height); }
+
+Image read_texture_region(const Texture& texture, int x, int y, int width, int height) {
   const int channels = gl_format(texture.format).channels;
-  Image image{texture.width, texture.height, channels, {}};
-  image.pixels.resize(static_cast<std::size_t>(texture.width) * texture.height * channels);
+  Image image{width, height, channels, {}};
+  image.pixels.resize(static_cast<std::size_t>(width) * height * channels);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glGetTextureImage(texture.id, 0, gl_pixel_format(channels), GL_FLOAT,
-                    static_cast<GLsizei>(image.pixels.size() * sizeof(float)), image.pixels.data());
+  glGetTextureSubImage(texture.id, 0, x, y, 0, width, height, 1, gl_pixel_format(channels), GL_FLOAT,
+                       static_cast<GLsizei>(image.pixels.size() * sizeof(float)), image.pixels.data());
   return image;
 }
 

@@ -20,11 +20,14 @@ namespace aolab {
 namespace {
 
 constexpr NumberRange kImageSize{1, 16384, ""};
+constexpr NumberRange kGuardBand{0, 0.5, "of the width and height per side"};
 
 void read_output(const ConfigNode& output, PipelineConfig& config) {
-  output.expect_keys({"width", "height"});
+  output.expect_keys({"width", "height", "guard_band"});
   config.width = static_cast<int>(read_integer(output.at("width"), kImageSize));
   config.height = static_cast<int>(read_integer(output.at("height"), kImageSize));
+  if (const std::optional<ConfigNode> guard_band = output.find("guard_band"))
+    config.guard_band = read_number(*guard_band, kGuardBand);
 }
 
 // A scene file named in the config is relative to the config's folder; one named on the command

@@ -72,7 +72,9 @@ std::string pipeline_yaml(const PipelineConfig& config) {
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "output" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "width" << YAML::Value
-      << config.width << YAML::Key << "height" << YAML::Value << config.height << YAML::EndMap;
+      << config.width << YAML::Key << "height" << YAML::Value << config.height;
+  if (config.guard_band > 0) out << YAML::Key << "guard_band" << YAML::Value << format_number(config.guard_band);
+  out << YAML::EndMap;
   out << YAML::Key << "scene" << YAML::Value << scene_value(config.scene);
   const CameraConfig& camera = config.camera;
   out << YAML::Key << "camera" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "eye" << YAML::Value

@@ -46,8 +46,9 @@ struct PassConfig {
 
 struct PipelineConfig {
   std::filesystem::path file;
-  int width = 0;
+  int width = 0;  // of the visible frame
   int height = 0;
+  double guard_band = 0;  // fraction of the width and of the height rendered beyond each side
   std::string scene = "default";
   CameraConfig camera;
   std::vector<PassConfig> passes;  // in config order; the last one is the pipeline's output

@@ -1,6 +1,5 @@
 #include "pipeline/pipeline_run.hpp"
 
-#include "gl/readback.hpp"
 #include "scene/scene_loader.hpp"
 
 #include <stdexcept>
@@ -50,7 +49,7 @@ void PipelineRun::set_params(std::string_view pass, ParamValues params, bool bas
 
 Image PipelineRun::read(std::string_view pass, std::string_view slot) const {
   for (const Renderer::Output& output : renderer_->outputs())
-    if (output.pass == pass && output.slot == slot) return read_texture(output.texture);
+    if (output.pass == pass && output.slot == slot) return renderer_->read_visible(output.texture);
   throw std::out_of_range("no computed output '" + std::string(pass) + "." + std::string(slot) + "'");
 }
 

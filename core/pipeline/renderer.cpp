@@ -1,5 +1,6 @@
 #include "pipeline/renderer.hpp"
 
+#include "gl/readback.hpp"
 #include "scene/camera.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -113,7 +114,9 @@ class Renderer::Child final : public ChildPass {
 
 Renderer::Renderer(const PipelineConfig& config, const PluginRegistry& plugins, const Scene& scene, ProgramCache& programs)
     : config_(config), plugins_(plugins), programs_(programs), scene_(scene),
-      camera_(make_camera(config.camera, config.width, config.height)), previous_camera_(camera_),
+      enlarged_(aolab::enlarged_frame(config.width, config.height, config.guard_band)),
+      visible_camera_(make_camera(config.camera, config.width, config.height)),
+      camera_(widen_for_guard_band(visible_camera_, enlarged_)), previous_camera_(camera_),
       accumulates_frames_(any_accumulates_frames(config)) {
   glCreateVertexArrays(1, &empty_vertex_array_);
   create_live_passes(build_pass_graph(config));
@@ -134,11 +137,11 @@ void Renderer::create_live_passes(const PassGraph& graph) {
       live->setup.base_plugin = pass_config.base->plugin;
       live->setup.base_params = &pass_config.base->params;
     }
-    live->frame = {&camera_, &pass_config.params, config_.width, config_.height, {}, {}};
+    live->frame = {&camera_, &pass_config.params, enlarged_.width, enlarged_.height, {}, {}};
     for (const std::string& slot : node.used_outputs) {
       const SlotInfo& info = live->plugin->outputs[slot_index(*live->plugin, slot)];
       live->frame.outputs.push_back(
-          {slot, pool_.acquire(info.format, scaled(config_.width, info.scale), scaled(config_.height, info.scale))});
+          {slot, pool_.acquire(info.format, scaled(enlarged_.width, info.scale), scaled(enlarged_.height, info.scale))});
     }
     for (const PassGraph::Input& input : node.inputs) {
       const LivePass& producer = *passes_[graph.position_of(input.producer)];
@@ -147,13 +150,16 @@ void Renderer::create_live_passes(const PassGraph& graph) {
     glCreateQueries(GL_TIME_ELAPSED, 1, &live->timer_query);
     timing_pass_ = &timings_.passes.emplace_back(PassTimings{pass_config.name, pass_config.plugin, {}, {}, {}});
     live->pass = live->plugin->create(*this, live->setup);
-    live->pass->resize(config_.width, config_.height);
+    live->pass->resize(enlarged_.width, enlarged_.height);
     passes_.push_back(std::move(live));
   }
   timing_pass_ = nullptr;
 }
 
-void Renderer::set_camera(const CameraConfig& pose) { camera_ = make_camera(pose, config_.width, config_.height); }
+void Renderer::set_camera(const CameraConfig& pose) {
+  visible_camera_ = make_camera(pose, config_.width, config_.height);
+  camera_ = widen_for_guard_band(visible_camera_, enlarged_);
+}
 
 void Renderer::recreate_pass(std::string_view name) {
   const auto live = std::find_if(passes_.begin(), passes_.end(), [&](const auto& p) { return p->setup.name == name; });
@@ -162,7 +168,7 @@ void Renderer::recreate_pass(std::string_view name) {
   timing_pass_ = &timings_.passes[static_cast<std::size_t>(live - passes_.begin())];
   // The new instance is made first, so a program that fails to build leaves the old one running.
   Pass* created = pass.plugin->create(*this, pass.setup);
-  created->resize(config_.width, config_.height);
+  created->resize(enlarged_.width, enlarged_.height);
   pass.plugin->destroy(pass.pass);
   pass.pass = created;
   timing_pass_ = nullptr;
@@ -213,6 +219,11 @@ std::vector<Renderer::Output> Renderer::outputs() const {
 
 Texture Renderer::final_output() const { return passes_.back()->frame.outputs.front().texture; }
 
+Image Renderer::read_visible(const Texture& texture) const {
+  const PixelRectangle visible = visible_rectangle(enlarged_, texture.width, texture.height);
+  return read_texture_region(texture, visible.x, visible.y, visible.width, visible.height);
+}
+
 ProgramId Renderer::program(std::string_view fragment_path, const std::vector<std::string>& defines,
                             std::string_view vertex_path) {
   return programs_.get(vertex_path, fragment_path, defines);
@@ -239,6 +250,7 @@ GLuint Renderer::bind_targets(const Frame& frame, const std::vector<Texture>& ex
 void Renderer::set_standard_uniforms(ProgramId program, const Frame& frame, int target_width, int target_height) {
   const Camera& camera = *frame.camera;
   const float proj_scale = static_cast<float>(target_height) / (2.0f * std::tan(camera.fov_y_rad * 0.5f));
+  const PixelRectangle visible = visible_rectangle(enlarged_, target_width, target_height);
   const Uniform standard[] = {
       {"u_projection", camera.projection},
       {"u_inv_projection", glm::inverse(camera.projection)},
@@ -251,6 +263,7 @@ void Renderer::set_standard_uniforms(ProgramId program, const Frame& frame, int 
       {"u_prev_view", previous_camera_.view},
       {"u_prev_view_projection", previous_camera_.projection * previous_camera_.view},
       {"u_frame", accumulates_frames_ ? frame_index_ : 0},
+      {"u_visible_origin", glm::ivec2(visible.x, visible.y)},
   };
   for (const Uniform& uniform : standard) set_uniform(programs_.uniform_location(program, uniform.name), uniform.value);
 

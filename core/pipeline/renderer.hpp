@@ -3,6 +3,8 @@
 #pragma once
 
 #include "gl/framebuffer_cache.hpp"
+#include "image/image.hpp"
+#include "pipeline/guard_band.hpp"
 #include "pipeline/pass_graph.hpp"
 #include "pipeline/pass_timings.hpp"
 #include "pipeline/pipeline_config.hpp"
@@ -35,7 +37,10 @@ class Renderer final : public Host {
 
   void render_frame();
   FrameTimings& timings() { return timings_; }
-  const Camera& camera() const { return camera_; }
+  // The camera of the visible frame; the passes render through it widened by the guard band.
+  const Camera& camera() const { return visible_camera_; }
+  // The size every pass renders at: the config's with the guard band on each side.
+  const EnlargedFrame& enlarged_frame() const { return enlarged_; }
   // Every pass sees the new camera from the next frame on.
   void set_camera(const CameraConfig& pose);
   // Creates pass `name` anew from its (edited) config: programs its parameters compile in are
@@ -43,6 +48,9 @@ class Renderer final : public Host {
   void recreate_pass(std::string_view name);
   std::vector<Output> outputs() const;  // every computed pass output, in execution order
   Texture final_output() const;         // first output of the final pass
+  // The visible frame's part of a texture that covers the enlarged frame (one of outputs(), an
+  // inspected image), read back.
+  Image read_visible(const Texture& texture) const;
   // The images passes offered to inspect() in the last frame, as "<pass>/<name>"; and a copy of
   // one, made from the next frame on once asked for (empty until then).
   const std::vector<std::string>& inspectable() const { return inspectable_; }
@@ -80,7 +88,9 @@ class Renderer final : public Host {
   const PluginRegistry& plugins_;
   ProgramCache& programs_;
   GpuScene scene_;
-  Camera camera_;
+  EnlargedFrame enlarged_;
+  Camera visible_camera_;
+  Camera camera_;            // the visible one widened to the enlarged frame: what passes see
   Camera previous_camera_;   // the last frame's; this one's until a frame is rendered
   int frame_index_ = 0;      // frames rendered so far
   bool accumulates_frames_;  // some pass reuses earlier frames: u_frame counts them

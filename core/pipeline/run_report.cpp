@@ -1,6 +1,5 @@
 #include "pipeline/run_report.hpp"
 
-#include "gl/readback.hpp"
 #include "pipeline/json_writer.hpp"
 #include "reference/run_accuracy.hpp"
 
@@ -56,6 +55,9 @@ void write_timings_json(const std::filesystem::path& file, PipelineRun& run, con
       .field("scene", run.config().scene)
       .field("width", run.config().width)
       .field("height", run.config().height)
+      .field("guard_band", run.config().guard_band)
+      .field("rendered_width", run.renderer().enlarged_frame().width)
+      .field("rendered_height", run.renderer().enlarged_frame().height)
       .field("warmup_frames", summary.warmup_frames)
       .field("frames", timings.frame_ms.size())
       .field("frame_wall_ms_median", frame)
@@ -101,6 +103,11 @@ void print_timing_table(std::ostream& out, PipelineRun& run, const RunSummary& s
   std::snprintf(line, sizeof line, "%d x %d, %zu measured frames after %d warm-up\n", run.config().width,
                 run.config().height, timings.frame_ms.size(), summary.warmup_frames);
   out << line;
+  if (const EnlargedFrame& enlarged = run.renderer().enlarged_frame(); enlarged.has_band()) {
+    std::snprintf(line, sizeof line, "rendered %d x %d: guard band %g, %d x %d px per side\n", enlarged.width,
+                  enlarged.height, run.config().guard_band, enlarged.band_x, enlarged.band_y);
+    out << line;
+  }
   std::snprintf(line, sizeof line, "%-16s %-12s %12s %12s\n", "pass", "plugin", "wall ms", "gl ms");
   out << line;
   for (const PassTimings& pass : timings.passes) {
@@ -124,7 +131,7 @@ void print_timing_table(std::ostream& out, PipelineRun& run, const RunSummary& s
 
 void dump_outputs(const std::filesystem::path& folder, PipelineRun& run) {
   for (const Renderer::Output& output : run.renderer().outputs()) {
-    const Image image = read_texture(output.texture);
+    const Image image = run.renderer().read_visible(output.texture);
     const std::string stem = output.pass + "." + output.slot;
     write_pfm(folder / (stem + ".pfm"), image);
     write_png(folder / (stem + ".png"), for_display(image, output.texture.format, run.renderer().camera().far));
@@ -132,7 +139,7 @@ void dump_outputs(const std::filesystem::path& folder, PipelineRun& run) {
 }
 
 void write_final_png(const std::filesystem::path& file, PipelineRun& run) {
-  write_png(file, read_texture(run.renderer().final_output()));
+  write_png(file, run.renderer().read_visible(run.renderer().final_output()));
 }
 
 }  // namespace aolab

@@ -1,6 +1,5 @@
 #include "reference/run_reference.hpp"
 
-#include "gl/readback.hpp"
 #include "gl/texture_format.hpp"
 #include "pipeline/content_hash.hpp"
 
@@ -43,7 +42,7 @@ std::string cache_key(const Scene& scene, const Camera& camera, const Image& dep
 
 Image gbuffer_depth(const PipelineRun& run) {
   for (const Renderer::Output& output : run.renderer().outputs())
-    if (output.slot == "depth" && output.texture.format == Format::R32F) return read_texture(output.texture);
+    if (output.slot == "depth" && output.texture.format == Format::R32F) return run.renderer().read_visible(output.texture);
   throw std::runtime_error(run.config().file.string() + ": the pipeline computes no depth output to trace a reference for");
 }
 
@@ -117,7 +116,7 @@ std::vector<AoImage> ao_images(const PipelineRun& run) {
   std::vector<AoImage> images;
   for (const Renderer::Output& output : run.renderer().outputs())
     if (output.slot == "ao" && gl_format(output.texture.format).channels == 1)
-      images.push_back({output.pass, output.slot, read_texture(output.texture)});
+      images.push_back({output.pass, output.slot, run.renderer().read_visible(output.texture)});
   return images;
 }
 

@@ -58,7 +58,8 @@ OutputDisplay::OutputDisplay(ProgramCache& programs)
 
 OutputDisplay::~OutputDisplay() { glDeleteVertexArrays(1, &vertex_array_); }
 
-void OutputDisplay::draw(const DisplayChoice& choice, const Camera& camera, int width, int height, Texture reference) {
+void OutputDisplay::draw(const DisplayChoice& choice, const Camera& camera, int width, int height, glm::vec2 image_band,
+                         Texture reference) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, width, height);
   glDisable(GL_DEPTH_TEST);
@@ -70,6 +71,7 @@ void OutputDisplay::draw(const DisplayChoice& choice, const Camera& camera, int 
   glUniform1i(location("u_reference"), 1);
   glUniform1i(location("u_mode"), static_cast<int>(choice.mode));
   glUniform2f(location("u_viewport_size"), static_cast<float>(width), static_cast<float>(height));
+  glUniform2f(location("u_image_band"), image_band.x, image_band.y);
   glUniform1f(location("u_near"), camera.near);
   glUniform1f(location("u_far"), camera.far);
   glUniform1f(location("u_error_range"), kErrorRange);

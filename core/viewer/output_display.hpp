@@ -46,9 +46,11 @@ class OutputDisplay {
   OutputDisplay(const OutputDisplay&) = delete;
   OutputDisplay& operator=(const OutputDisplay&) = delete;
 
-  // Into the default framebuffer, filling a viewport of `width` x `height` pixels. `reference`
-  // is read by the SignedError mode only.
-  void draw(const DisplayChoice& choice, const Camera& camera, int width, int height, Texture reference = {});
+  // Into the default framebuffer, filling a viewport of `width` x `height` pixels with the image
+  // less `image_band` (a fraction of its size) on each side: the guard band. `reference` is read
+  // by the SignedError mode only.
+  void draw(const DisplayChoice& choice, const Camera& camera, int width, int height, glm::vec2 image_band,
+            Texture reference = {});
 
  private:
   ProgramCache& programs_;

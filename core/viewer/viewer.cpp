@@ -255,7 +255,10 @@ void Viewer::draw_image() {
     else
       choice.texture = final_ao_texture();
   }
-  display_.draw(choice, camera, window_width(), window_height(), reference_image_.texture());
+  // The reference is of the visible frame; every other image covers the guard band too.
+  const glm::vec2 band =
+      choice.label == kReferenceChoice ? glm::vec2(0.0f) : live_.run().renderer().enlarged_frame().band_fraction();
+  display_.draw(choice, camera, window_width(), window_height(), band, reference_image_.texture());
 }
 
 Texture Viewer::final_ao_texture() const {

@@ -67,6 +67,8 @@ void Viewer::pipeline_panel() {
   ImGui::TextWrapped("%s", window_.renderer().c_str());
   ImGui::Text("%dx%d, render targets %.1f MiB", config.width, config.height,
               static_cast<double>(live_.run().renderer().target_bytes()) / (1024.0 * 1024.0));
+  if (const EnlargedFrame& enlarged = live_.run().renderer().enlarged_frame(); enlarged.has_band())
+    ImGui::Text("rendered %dx%d with the guard band", enlarged.width, enlarged.height);
   ImGui::Text("frame %.1f ms, UI %.1f ms", last_or_zero(timings_.frame_ms()), ui_ms_.empty() ? 0.0 : ui_ms_.back());
   plot("##frame", timings_.frame_ms());
   for (const TimingHistory::Series& pass : timings_.passes()) {

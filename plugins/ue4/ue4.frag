@@ -83,7 +83,7 @@ void main() {
   float rotation = rotation_angle(fragment);
   // Step offset in (0, 1]: a second noise value (the transposed pixel decorrelates it from the
   // rotation); 1 without jitter, so the last step lands on the radius.
-  float offset = u_jitter != 0 ? 1.0 - rotation_angle(fragment.yx) / kTwoPi : 1.0;
+  float offset = u_jitter != 0 ? 1.0 - transposed_rotation_angle(fragment) / kTwoPi : 1.0;
 
   float open = 0.0;
   float weight = 0.0;

@@ -2,11 +2,20 @@
 const float kTwoPi = 6.28318530718;
 const float kGoldenAngle = 2.39996322973;
 
-// A per-pixel rotation in [0, 2pi): interleaved gradient noise (Jimenez 2014), which spreads
-// neighbouring pixels' patterns evenly so a small blur removes the structure.
-float rotation_angle(ivec2 pixel) {
-  return kTwoPi * fract(52.9829189 * fract(dot(vec2(pixel), vec2(0.06711056, 0.00583715))));
+// The target pixel where the visible frame starts, (0, 0) without a guard band (set by the host).
+// The noise below is keyed on a pixel's place in the visible frame, so a guard band moves no pattern.
+uniform ivec2 u_visible_origin;
+
+// Interleaved gradient noise (Jimenez 2014) in [0, 1), which spreads neighbouring pixels' values
+// evenly so a small blur removes the structure.
+float gradient_noise(ivec2 visible_pixel) {
+  return fract(52.9829189 * fract(dot(vec2(visible_pixel), vec2(0.06711056, 0.00583715))));
 }
+
+// A per-pixel rotation in [0, 2pi) for the target pixel `pixel`.
+float rotation_angle(ivec2 pixel) { return kTwoPi * gradient_noise(pixel - u_visible_origin); }
+// A second one, decorrelated from rotation_angle's: the transposed pixel's.
+float transposed_rotation_angle(ivec2 pixel) { return kTwoPi * gradient_noise((pixel - u_visible_origin).yx); }
 
 // Tap i of n on a unit disk, Vogel's spiral (golden-angle increments, area-uniform radii).
 vec2 vogel_disk(int i, int n, float rotation) {
@@ -23,8 +32,9 @@ uniform int u_frame;
 // XORs the index with f's 4-bit radical inverse, so at each pixel the first 2^k frames' indices
 // are evenly spaced (2 frames half a cycle apart, 4 a quarter...), and frame 0 changes nothing.
 int interleaved_4x4(ivec2 pixel) {
-  ivec2 low = pixel & 1;
-  ivec2 high = (pixel >> 1) & 1;
+  ivec2 visible_pixel = pixel - u_visible_origin;
+  ivec2 low = visible_pixel & 1;
+  ivec2 high = (visible_pixel >> 1) & 1;
   int fine = ((low.x ^ low.y) << 1) | low.y;
   int coarse = ((high.x ^ high.y) << 1) | high.y;
   return ((fine << 2) | coarse) ^ (bitfieldReverse(u_frame & 15) >> 28 & 15);

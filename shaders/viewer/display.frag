@@ -4,6 +4,7 @@ uniform sampler2D u_image;
 uniform sampler2D u_reference;  // error mode: the reference the image is compared with
 uniform int u_mode;             // see DisplayMode in core/viewer/output_display.hpp
 uniform vec2 u_viewport_size;
+uniform vec2 u_image_band;      // the fraction of u_image's size on each side that is not shown (guard band)
 uniform float u_near;
 uniform float u_far;
 uniform float u_error_range;    // error mode: the |estimate - reference| shown at full colour
@@ -12,9 +13,10 @@ layout(location = 0) out vec4 o_color;
 const int kColor = 0, kVisibility = 1, kDepth = 2, kNormal = 3, kTwoChannel = 4, kSignedError = 5;
 const vec3 kSky = vec3(0.18, 0.2, 0.26);
 
-ivec2 texel_of(sampler2D image) {
+ivec2 texel_of(sampler2D image, vec2 band) {
   vec2 size = vec2(textureSize(image, 0));
-  return ivec2(min(gl_FragCoord.xy / u_viewport_size * size, size - 1.0));
+  vec2 shown = gl_FragCoord.xy / u_viewport_size * (1.0 - 2.0 * band) + band;
+  return ivec2(min(shown * size, size - 1.0));
 }
 
 // Blue where the estimate is too dark, red where it is too bright, white where it is right.
@@ -24,7 +26,7 @@ vec3 diverging(float error) {
 }
 
 void main() {
-  vec4 value = texelFetch(u_image, texel_of(u_image), 0);
+  vec4 value = texelFetch(u_image, texel_of(u_image, u_image_band), 0);
   vec3 color;
   if (u_mode == kColor) {
     color = value.rgb;
@@ -37,7 +39,7 @@ void main() {
   } else if (u_mode == kTwoChannel) {
     color = vec3(value.rg, 0.0);
   } else {
-    float reference = texelFetch(u_reference, texel_of(u_reference), 0).r;
+    float reference = texelFetch(u_reference, texel_of(u_reference, vec2(0.0)), 0).r;
     color = reference < 0.0 ? kSky : diverging(value.r - reference);
   }
   o_color = vec4(color, 1.0);

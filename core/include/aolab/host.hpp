@@ -111,7 +111,9 @@ struct Uniform {
 // u_projection, u_inv_projection, u_view, u_inv_view, u_near, u_far, u_target_size (pixels),
 // u_proj_scale (pixels per metre at 1 m from the camera, at the target's resolution), the
 // previous frame's camera as u_prev_view and u_prev_view_projection (this frame's on the first),
-// and u_frame: the frame index where a pass of the pipeline accumulates frames, else 0.
+// u_frame: the frame index where a pass of the pipeline accumulates frames, else 0, and
+// u_visible_origin (ivec2): the target pixel where the visible frame starts inside the guard band,
+// (0, 0) without one; per-pixel noise keyed on pixel - u_visible_origin stays where it was.
 struct DrawArgs {
   std::vector<NamedTexture> textures = {};
   std::vector<Texture> targets = {};
