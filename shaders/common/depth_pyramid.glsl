@@ -8,17 +8,21 @@ const int kLogMaxOffset = 3;
 
 int pyramid_level(float offset_pixels) { return clamp(findMSB(int(offset_pixels)) - kLogMaxOffset, 0, u_levels - 1); }
 
-// `tap` is clamped to the full-resolution image, so tap >> level stays inside every level.
+// The texel of `level` over the full-resolution texel `tap`. A level's size is rounded down, so
+// the last rows and columns of an image whose size is no multiple of 2^level have none: they
+// read the level's last texel rather than outside the texture.
+ivec2 pyramid_texel(ivec2 tap, int level) { return min(tap >> level, textureSize(u_depth_pyramid, level) - 1); }
+
 float pyramid_depth(ivec2 tap, float offset_pixels) {
   int level = pyramid_level(offset_pixels);
-  return texelFetch(u_depth_pyramid, tap >> level, level).r;
+  return texelFetch(u_depth_pyramid, pyramid_texel(tap, level), level).r;
 }
 
 // As pyramid_depth, and the full-resolution texel that depth was taken from (the downsample's
 // choice, followed back down), for a technique that needs the tap's exact position.
 float pyramid_depth(ivec2 tap, float offset_pixels, out ivec2 source) {
   int level = pyramid_level(offset_pixels);
-  ivec2 texel = tap >> level;
+  ivec2 texel = pyramid_texel(tap, level);
   float depth = texelFetch(u_depth_pyramid, texel, level).r;
   for (int below = level - 1; below >= 0; --below)
     texel = min(texel * 2 + ivec2(texel.y & 1, texel.x & 1), textureSize(u_depth_pyramid, below) - 1);
