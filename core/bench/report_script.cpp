@@ -12,12 +12,11 @@
 namespace aolab {
 namespace {
 
-std::filesystem::path report_script() {
-  for (const std::filesystem::path& candidate :
-       {std::filesystem::path(AOLAB_SOURCE_DIR "/scripts/report.py"),
-        std::filesystem::path(AOLAB_INSTALL_DATA_DIR "/scripts/report.py")})
+std::filesystem::path script_file(const std::string& name) {
+  for (const std::filesystem::path& candidate : {std::filesystem::path(AOLAB_SOURCE_DIR "/scripts/") / name,
+                                                 std::filesystem::path(AOLAB_INSTALL_DATA_DIR "/scripts/") / name})
     if (std::filesystem::is_regular_file(candidate)) return candidate;
-  throw std::runtime_error("scripts/report.py not found in " AOLAB_SOURCE_DIR " or " AOLAB_INSTALL_DATA_DIR);
+  throw std::runtime_error("scripts/" + name + " not found in " AOLAB_SOURCE_DIR " or " AOLAB_INSTALL_DATA_DIR);
 }
 
 std::string python() {
@@ -25,11 +24,9 @@ std::string python() {
   return access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
 }
 
-}  // namespace
-
-int run_report_script(const std::filesystem::path& folder) {
+int run_script(const std::string& name, const std::filesystem::path& folder) {
   const std::string interpreter = python();
-  const std::string script = report_script().string();
+  const std::string script = script_file(name).string();
   const std::string target = folder.string();
   const pid_t child = fork();
   if (child < 0) throw std::runtime_error(std::string("cannot start the report script: ") + std::strerror(errno));
@@ -44,5 +41,10 @@ int run_report_script(const std::filesystem::path& folder) {
     throw std::runtime_error("cannot run " + interpreter + " for " + script + " (set AOLAB_PYTHON)");
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
+
+}  // namespace
+
+int run_report_script(const std::filesystem::path& folder) { return run_script("report.py", folder); }
+int run_tune_chart_script(const std::filesystem::path& folder) { return run_script("tune_chart.py", folder); }
 
 }  // namespace aolab

@@ -33,7 +33,8 @@ std::string read_whole(const std::filesystem::path& file) {
 
 }  // namespace
 
-ResultsStore::ResultsStore(std::filesystem::path folder) : folder_(std::move(folder)) {
+ResultsStore::ResultsStore(std::filesystem::path folder, std::string name)
+    : folder_(std::move(folder)), name_(std::move(name)) {
   std::filesystem::create_directories(folder_);
   read_jsonl();
   for (const ResultRow& row : rows_) add_columns(row);
