@@ -6,10 +6,10 @@ frames: 10
 warmup: 3
 reference: {rays: 256}
 techniques:
-  alchemy: ../alchemy.yaml  # Table 3 defaults: r 1 m, 16 samples
-  sao: ../sao.yaml          # r 10 m, 8 samples
-  ue4: ../ue4.yaml          # r 0.05 m, 8 samples
-  mssao: ../mssao.yaml      # over Alchemy, r 2 m, 16 samples, 5 levels
+  alchemy: study/alchemy.yaml  # Table 3 defaults (configs/*.yaml ship tuned ones): r 1 m, 16 samples
+  sao: study/sao.yaml          # r 10 m, 8 samples
+  ue4: study/ue4.yaml          # r 0.05 m, 8 samples
+  mssao: study/mssao.yaml      # over Alchemy, r 2 m, 16 samples, 5 levels
   gtao: ../gtao.yaml        # not in the study: ground-truth AO, 2 slices x 4 steps
   hbao: ../hbao.yaml        # not in the study: 4 directions x 4 steps
   ssao: ../ssao.yaml        # not in the study: the classic hemisphere kernel, 16 samples
