@@ -62,7 +62,7 @@ endforeach()
 
 install(DIRECTORY shaders/ DESTINATION ${AOLAB_DATA_INSTALL_DIR}/shaders)
 install(DIRECTORY configs/ DESTINATION ${AOLAB_DATA_INSTALL_DIR}/configs)
-install(PROGRAMS scripts/report.py DESTINATION ${AOLAB_DATA_INSTALL_DIR}/scripts)
+install(PROGRAMS scripts/report.py scripts/tune_chart.py DESTINATION ${AOLAB_DATA_INSTALL_DIR}/scripts)
 
 if(AOLAB_BUILD_TESTS)
   enable_testing()

@@ -3,12 +3,14 @@ file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/plugin/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/metrics/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/tune/*.cpp)
 
 find_package(TinyGLTF REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(Threads REQUIRED)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)  # aolab tune's local search
 
 add_library(aolab_core SHARED ${core_sources} $<TARGET_OBJECTS:aolab_glad>)
 add_library(aolab::core ALIAS aolab_core)
@@ -18,7 +20,7 @@ target_include_directories(aolab_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aolab_core
   PUBLIC glm::glm
-  PRIVATE yaml-cpp glfw PkgConfig::OSMESA PkgConfig::STB TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader embree Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE yaml-cpp glfw PkgConfig::OSMESA PkgConfig::STB TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader embree PkgConfig::NLOPT Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(aolab_core PRIVATE
   AOLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   AOLAB_BUILD_PLUGIN_DIR="${AOLAB_PLUGIN_OUTPUT_DIR}"

@@ -6,6 +6,7 @@ packages=(
   build-essential cmake pkg-config python3-glad
   libosmesa6-dev libglfw3-dev libglm-dev libyaml-cpp-dev libstb-dev
   libtinygltf-dev libtinyobjloader-dev libembree-dev libimgui-dev
+  libnlopt-dev  # aolab tune's derivative-free search
   glmark2-data  # the Stanford bunny of the scene "bunny"
   libgtest-dev libbenchmark-dev python3-matplotlib
   xvfb xauth  # a display for the viewer's tests (xvfb-run)

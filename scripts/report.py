@@ -226,6 +226,44 @@ TABLE_COLUMNS = ("technique", "params", "scene", "view", "size", "AO ms", "p10",
                  "% pixels AO changes", "% pixels off the reference's")
 
 
+BUDGETS_MS = (25, 50, 100, 200)
+
+
+def ao_blur_ms(row):
+    """The AO pass and its blur: the time `aolab recommend` and `aolab tune` hold to a budget."""
+    final = row.get("final_ao", "")
+    blur = number(row, final + ".wall_ms.median") if final and final != row["ao_pass"] else 0
+    ao = ao_ms(row)
+    return None if ao is None or blur is None else ao + blur
+
+
+def budget_tables(rows):
+    """Per size and reference radius: the most accurate setting (mean final RMSE over its views)
+    whose AO and blur fit each budget, as `aolab recommend` answers it."""
+    groups = collections.defaultdict(lambda: collections.defaultdict(list))
+    for row in rows:
+        ms, rmse = ao_blur_ms(row), error(row, "rmse")
+        if ms is not None and rmse is not None:
+            groups[(size(row), row["radius"])][(row["technique"], row["params"])].append((ms, rmse))
+    sections = []
+    for (size_text, radius), settings in sorted(groups.items()):
+        means = [(sum(v[0] for v in views) / len(views), sum(v[1] for v in views) / len(views), technique, params)
+                 for (technique, params), views in settings.items()]
+        lines = []
+        for budget in BUDGETS_MS:
+            fitting = [m for m in means if m[0] <= budget]
+            if not fitting:
+                lines.append(f"<tr><td>{budget}</td><td colspan='4'>nothing fits</td></tr>")
+                continue
+            ms, rmse, technique, params = min(fitting, key=lambda m: m[1])
+            lines.append(f"<tr><td>{budget}</td><td>{html.escape(technique)}</td>"
+                         f"<td>{html.escape(params or 'defaults')}</td><td>{rmse:.4f}</td><td>{ms:.2f}</td></tr>")
+        sections.append(f"<h3>{size_text}, reference R {html.escape(radius)} m</h3><table><tr><th>budget ms</th>"
+                        f"<th>technique</th><th>params</th><th>final RMSE</th><th>AO + blur ms</th></tr>"
+                        f"{''.join(lines)}</table>")
+    return "<h2>Most accurate technique per budget</h2>" + "".join(sections)
+
+
 def rows_table(rows):
     head = "".join(f"<th>{html.escape(c)}</th>" for c in TABLE_COLUMNS)
     body = []
@@ -340,7 +378,8 @@ def main():
             "Click a column to sort.</p>")
     title = html.escape(sweep.get("name", folder.name))
     page = (f"<!doctype html><html><head><meta charset='utf-8'><title>aolab bench: {title}</title>"
-            f"<style>{STYLE}</style></head><body><h1>aolab bench: {title}</h1>{meta}{speed}{timing}{images}"
+            f"<style>{STYLE}</style></head><body><h1>aolab bench: {title}</h1>{meta}{budget_tables(rows)}{speed}"
+            f"{timing}{images}"
             f"<h2>Every row</h2>{rows_table(rows)}<script>{SORT_SCRIPT}</script></body></html>")
     (folder / "report.html").write_text(page)
 

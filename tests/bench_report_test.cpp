@@ -58,11 +58,15 @@ TEST(BenchReport, TheQuickSweepWritesEveryRowChartAndTheReport) {
   const std::string body = html.substr(html.find("<tbody>"));
   const std::regex row_start("<tr>");
   EXPECT_EQ(std::distance(std::sregex_iterator(body.begin(), body.end(), row_start), std::sregex_iterator()), 6);
-  for (const char* text : {"ao.samples=4", "ao.samples=8", "ao.levels=3", "160x90", "320x180", "Pareto front"})
+  for (const char* text : {"ao.samples=4", "ao.samples=8", "ao.levels=3", "160x90", "320x180", "Pareto front",
+                           "Most accurate technique per budget", "<h3>320x180, reference R 2 m</h3>"})
     EXPECT_NE(html.find(text), std::string::npos) << text;
 
   const CommandResult again = run_cli("report " + out.string());
   EXPECT_EQ(again.exit_code, 0) << again.output;
+  const CommandResult recommended = run_cli("recommend --budget-ms 1000 " + out.string());
+  EXPECT_EQ(recommended.exit_code, 0) << recommended.output;
+  EXPECT_EQ(recommended.output.substr(0, 44), "within 1000 ms: mssao (ao.levels=3), rmse 0.") << recommended.output;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <string>
 
 namespace aolab {
 
@@ -30,6 +31,11 @@ float parse_positive(const std::string& option, const std::string& text) {
   if (error != std::errc() || end != text.data() + text.size() || !(value > 0) || !std::isfinite(value))
     throw UsageError(option + " expects a finite number > 0, got '" + text + "'");
   return value;
+}
+
+double parse_budget(const std::string& option, const std::string& text) {
+  parse_positive(option, text);
+  return std::stod(text);
 }
 
 }  // namespace aolab

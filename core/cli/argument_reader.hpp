@@ -25,5 +25,7 @@ class ArgumentReader {
 int parse_count(const std::string& option, const std::string& text, int minimum,
                 int maximum = std::numeric_limits<int>::max());
 float parse_positive(const std::string& option, const std::string& text);
+// A time budget in ms, checked as parse_positive does, at double precision (0.001 stays 0.001).
+double parse_budget(const std::string& option, const std::string& text);
 
 }  // namespace aolab

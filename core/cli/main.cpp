@@ -59,6 +59,24 @@ commands:
       not overlap.
   report DIR
       Writes DIR/charts/*.png and DIR/report.html from DIR/results.csv (python3-matplotlib).
+  tune CONFIG --reference-radius R [--scene S] [--view V]... [--size WxH] [--set KEY=VALUE]...
+             [--budget-ms B] [--metric rmse|mae|ssim|fitted_rmse] [--params ID,...] [--evaluations N]
+             [--seed N] [--validate SCENE:VIEW,...] [--rays N] [--falloff F] [--out DIR] [--no-chart]
+             [--all-techniques]
+      Searches the AO pass's declared parameters (and its base's; others as PASS.ID in --params,
+      e.g. blur.radius) for the lowest error of the final AO against the ray-traced reference of
+      radius R, averaged over the views (each --view of the latest --scene), with the AO passes
+      within B ms: a Latin hypercube, then NLopt's COBYLA, N distinct evaluations (default 100).
+      Each evaluation is appended to DIR/evaluations.jsonl (default DIR: out/tune/<config name>),
+      so a rerun continues. Writes DIR/tuned.yaml (the config with the tuned values), DIR/tune.json
+      (before and after, every metric and view), DIR/search.png (the search's chart, unless
+      --no-chart) and prints the table; --validate adds views that are measured before and after
+      but not tuned on. --all-techniques tunes every technique that can run as the AO pass into
+      DIR/<technique> and prints the most accurate of them all at budgets from the cheapest up.
+  recommend --budget-ms B [--radius R] [--metric rmse|mae|fitted_rmse] DIR...
+      Prints the most accurate technique and parameters whose AO pass and blur fit B ms, from the
+      results.jsonl of bench folders and the evaluations.jsonl of tune folders (at the largest
+      size among them; errors and times are means over the views of a setting).
   scenes [--json] | scenes --export SCENE FILE.glb
       Lists the built-in scenes with their triangle counts, bounds, views and camera paths;
       --export writes any scene (a built-in name or a scene, glTF or OBJ file) as binary glTF.
@@ -111,7 +129,9 @@ int main(int argc, char** argv) {
     if (command == "compare") return aolab::compare_command(rest);
     if (command == "bench") return aolab::bench_command(rest);
     if (command == "report") return aolab::report_command(rest);
-    throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, plugins, scenes)");
+    if (command == "tune") return aolab::tune_command(rest);
+    if (command == "recommend") return aolab::recommend_command(rest);
+    throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, tune, recommend, plugins, scenes)");
   } catch (const aolab::ConfigError& error) {
     std::cerr << aolab::one_line(error.what()) << "\n";
     return 2;

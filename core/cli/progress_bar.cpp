@@ -24,7 +24,7 @@ std::string time_left(double elapsed_seconds, long done, long total) {
 ProgressBar::ProgressBar(std::string label)
     : label_(std::move(label)), terminal_(isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
 
-void ProgressBar::update(long done, long total) {
+void ProgressBar::update(long done, long total, const std::string& note) {
   if (total <= 0) return;
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
@@ -33,9 +33,10 @@ void ProgressBar::update(long done, long total) {
   last_draw_ = now;
   last_tenth_ = tenth;
   const int filled = static_cast<int>(kBarWidth * done / total);
-  std::fprintf(stderr, "%s%s [%s%s] %3ld%%, %s left%s", terminal_ ? "\r" : "", label_.c_str(),
+  std::fprintf(stderr, "%s%s [%s%s] %3ld%%, %s left%s%s%s", terminal_ ? "\r" : "", label_.c_str(),
                std::string(filled, '#').c_str(), std::string(kBarWidth - filled, '.').c_str(), 100 * done / total,
-               time_left(elapsed, done, total).c_str(), terminal_ ? "\033[K" : "\n");
+               time_left(elapsed, done, total).c_str(), note.empty() ? "" : ", ", note.c_str(),
+               terminal_ ? "\033[K" : "\n");
   drawn_ = true;
 }
 

@@ -10,7 +10,8 @@ namespace aolab {
 class ProgressBar {
  public:
   explicit ProgressBar(std::string label);
-  void update(long done, long total);
+  // `note` follows the time left, e.g. the best value so far.
+  void update(long done, long total, const std::string& note = {});
   void finish();  // ends the bar's line, if it drew one
 
  private:

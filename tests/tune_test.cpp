@@ -1,0 +1,245 @@
+// aolab tune and recommend: the search space read from the declarations, the space-filling start,
+// a small tune that must improve a bad start, its resume, and recommend's one line.
+#include "bench/result_row.hpp"
+#include "pipeline/config_error.hpp"
+#include "scene/builtin_scenes.hpp"
+#include "test_support.hpp"
+#include "tune/search_space.hpp"
+#include "tune/tune_search.hpp"
+
+#include <gtest/gtest.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+
+namespace aolab::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+PipelineConfig load(const std::string& config) {
+  return load_pipeline(AOLAB_SOURCE_DIR "/configs/bench/study/" + config, {}, plugins(), builtin_scene_names());
+}
+
+const TuneParameter& parameter(const SearchSpace& space, const std::string& name) {
+  for (const TuneParameter& candidate : space.parameters())
+    if (candidate.name == name) return candidate;
+  throw std::out_of_range(name);
+}
+
+TEST(TuneSearchSpace, ComesFromTheDeclarations) {
+  const SearchSpace space(load("alchemy.yaml"), {}, "--params");
+  ASSERT_EQ(space.size(), 6u);  // radius, samples, sigma, beta, k, epsilon
+  const TuneParameter& radius = parameter(space, "radius");
+  EXPECT_TRUE(radius.log_scale);  // [0.01, 100] m spans four decades
+  EXPECT_DOUBLE_EQ(radius.value_at(0), 0.01);
+  EXPECT_DOUBLE_EQ(radius.value_at(0.5), 1);
+  EXPECT_DOUBLE_EQ(radius.value_at(1), 100);
+  EXPECT_NEAR(radius.unit_of(1), 0.5, 1e-12);
+  const TuneParameter& samples = parameter(space, "samples");
+  EXPECT_TRUE(samples.log_scale);
+  EXPECT_EQ(samples.value_at(0.5), 8);  // sqrt(1 * 64), an integer
+  EXPECT_EQ(samples.value_at(0.51), 8);
+  EXPECT_FALSE(parameter(space, "beta").log_scale);   // [0, 0.1] starts at 0
+  EXPECT_FALSE(parameter(space, "sigma").log_scale);  // [0, 10]
+  EXPECT_DOUBLE_EQ(parameter(space, "sigma").value_at(0.12345), 1.235);  // four significant digits
+}
+
+TEST(TuneSearchSpace, CoversAWrappersBaseListsAndEnums) {
+  const PipelineConfig config = load("mssao.yaml");
+  const SearchSpace space(config, {}, "--params");
+  EXPECT_EQ(parameter(space, "base.radius").pass, "ao");
+  EXPECT_TRUE(parameter(space, "base.radius").base);
+  EXPECT_EQ(parameter(space, "weights.4").element, 4);
+  const TuneParameter& combine = parameter(space, "combine");
+  ASSERT_EQ(combine.choices, (std::vector<std::string>{"weighted", "hoang_low"}));
+  EXPECT_EQ(combine.value_at(0.49), 0);
+  EXPECT_EQ(combine.value_at(0.75), 1);
+  EXPECT_EQ(parameter(space, "blur").choices.size(), 2u);
+  const std::vector<double> start = space.unit_point(config);
+  PipelineConfig changed = config;
+  space.apply(start, changed);
+  EXPECT_EQ(space.describe(start).substr(0, 47), "levels=5 combine=weighted weights.0=1 weights.1");
+  EXPECT_EQ(changed.passes[1].params.list("weights"), config.passes[1].params.list("weights"));
+  EXPECT_EQ(changed.passes[1].base->params.number("radius"), 2);
+}
+
+TEST(TuneSearchSpace, ParamsRestrictItAndReachOtherPasses) {
+  const std::vector<std::string> requested = {"samples", "blur.radius", "blur.mode"};
+  const SearchSpace space(load("alchemy.yaml"), requested, "--params");
+  ASSERT_EQ(space.size(), 3u);
+  EXPECT_EQ(parameter(space, "blur.radius").pass, "blur");
+  EXPECT_EQ(parameter(space, "blur.radius").type, ParamType::Int);
+  EXPECT_EQ(space.touched_passes(), (std::vector<std::pair<std::string, bool>>{{"ao", false}, {"blur", false}}));
+}
+
+TEST(TuneSearchSpace, AnUndeclaredParameterGetsADidYouMean) {
+  const std::vector<std::string> requested = {"radus"};
+  try {
+    const SearchSpace space(load("alchemy.yaml"), requested, "--params");
+    FAIL() << "no error";
+  } catch (const ConfigError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.substr(0, message.find(';')),
+              "--params: error: no pass declares a parameter 'radus' (did you mean 'radius'?)");
+    EXPECT_NE(message.find("; the parameters are radius, samples, sigma, beta, k, epsilon, blur.mode, blur.radius"),
+              std::string::npos)
+        << message;
+  }
+}
+
+TEST(TuneSearch, TheLatinHypercubeFillsEverySliceAndRepeatsForASeed) {
+  const std::vector<std::vector<double>> points = latin_hypercube(3, 8, 7);
+  ASSERT_EQ(points.size(), 8u);
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    std::vector<int> slices(8, 0);
+    for (const std::vector<double>& point : points) ++slices[static_cast<std::size_t>(point[axis] * 8)];
+    EXPECT_EQ(slices, std::vector<int>(8, 1)) << "axis " << axis;
+  }
+  EXPECT_EQ(latin_hypercube(3, 8, 7), points);
+  EXPECT_NE(latin_hypercube(3, 8, 8), points);
+}
+
+TEST(TuneSearch, FindsTheMinimumOfASmoothFunctionWithinTheEvaluations) {
+  SearchFunctions functions;
+  int calls = 0;
+  functions.key = [](std::span<const double> unit) { return std::to_string(unit[0]) + "," + std::to_string(unit[1]); };
+  functions.evaluate = [&](std::span<const double> unit, const std::string& key) {
+    ++calls;
+    const double dx = unit[0] - 0.3, dy = unit[1] - 0.7;
+    return SearchPoint{{}, key, dx * dx + dy * dy, unit[0] * 10};  // ms grows with x
+  };
+  const SearchSettings settings{40, 2.0, 1};  // within budget: x <= 0.2
+  const std::vector<double> start = {0.9, 0.1};
+  const std::vector<SearchPoint> points = run_search(start, settings, functions);
+  EXPECT_LE(points.size(), 40u);
+  EXPECT_EQ(calls, static_cast<int>(points.size()));  // each key evaluated once
+  double best = 1e9;
+  for (const SearchPoint& point : points)
+    if (within_budget(point, settings)) best = std::min(best, point.error);
+  EXPECT_LT(best, 0.01 + 1e-3);  // the constrained minimum: (0.2, 0.7), error 0.01
+}
+
+class TuneRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    setenv("AOLAB_CACHE_DIR", temp_dir().c_str(), 1);
+    // A deliberately bad start: 20 times the reference's radius and 8 times the occlusion, far too dark.
+    config_ = write_file(temp_dir() / "bad.yaml",
+                         "output: {width: 80, height: 45}\nscene: forge\npasses:\n  - {name: gbuffer, plugin: gbuffer}\n"
+                         "  - {name: ao, plugin: alchemy, params: {radius: 20, samples: 4, sigma: 8}, "
+                         "inputs: {depth: gbuffer.depth, normal: gbuffer.normal}}\n");
+  }
+  CommandResult tune(const fs::path& out, const std::string& extra) {
+    return run_cli("tune " + config_.string() + " --view front --reference-radius 1 --rays 16 --params radius,sigma" +
+                   " --out " + out.string() + " " + extra);
+  }
+  fs::path config_;
+};
+
+int line_count(const fs::path& file) {
+  std::ifstream in(file);
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  return lines;
+}
+
+TEST_F(TuneRun, TenEvaluationsLowerTheErrorOfABadStartAndResume) {
+  const fs::path out = temp_dir() / "tune";
+  const CommandResult first = tune(out, "--evaluations 6 --no-chart");
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_EQ(line_count(out / "evaluations.jsonl"), 6);
+  const CommandResult resumed = tune(out, "--evaluations 10");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("(10 evaluations, 6 from the folder"), std::string::npos) << resumed.output;
+  EXPECT_EQ(line_count(out / "evaluations.jsonl"), 10);
+  EXPECT_TRUE(fs::is_regular_file(out / "search.png")) << resumed.output;
+  const CommandResult replayed = tune(out, "--evaluations 10 --no-chart");  // nothing left to render
+  EXPECT_NE(replayed.output.find("(10 evaluations, 10 from the folder"), std::string::npos) << replayed.output;
+  EXPECT_EQ(line_count(out / "evaluations.jsonl"), 10);
+  const std::string tuned_line = resumed.output.substr(resumed.output.find("tuned: "));
+  EXPECT_EQ(replayed.output.substr(replayed.output.find("tuned: "), 60), tuned_line.substr(0, 60));
+
+  const YAML::Node report = YAML::LoadFile((out / "tune.json").string());
+  const double before = report["before"]["error"].as<double>(), after = report["after"]["error"].as<double>();
+  EXPECT_GT(before, 0.5) << "the start is not bad enough";
+  EXPECT_LT(after, 0.5 * before);
+  EXPECT_EQ(report["before"]["views"][0]["view"].as<std::string>(), "forge/front");
+  const YAML::Node tuned = YAML::LoadFile((out / "tuned.yaml").string());
+  EXPECT_LT(tuned["passes"][1]["params"]["sigma"].as<double>(), 2);
+  std::ifstream yaml(out / "tuned.yaml");
+  std::string comment;
+  std::getline(yaml, comment);
+  EXPECT_EQ(comment.substr(0, 22), "# tuned by aolab tune ");
+  EXPECT_NE(comment.find("against the reference at r 1 m over forge/front at 80x45"), std::string::npos) << comment;
+
+  const CommandResult other = tune(out, "--evaluations 10 --metric mae --no-chart");
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.output.find("sweep.json: error: this folder holds sweep 'tune bad'"), std::string::npos) << other.output;
+}
+
+TEST_F(TuneRun, ABudgetNoPointMeetsNamesTheCheapest) {
+  const CommandResult result = tune(temp_dir() / "tight", "--evaluations 10 --no-chart --budget-ms 0.001");
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("--budget-ms 0.001: error: no evaluated point fits the budget: the cheapest, radius="),
+            std::string::npos)
+      << result.output;
+}
+
+TEST_F(TuneRun, BadOptionsStopBeforeAnyWork) {
+  EXPECT_TRUE(run_cli("tune --help").output.starts_with("usage: aolab tune CONFIG --reference-radius R"));
+  EXPECT_TRUE(run_cli("recommend --help").output.starts_with("usage: aolab recommend --budget-ms B"));
+  const CommandResult no_radius = run_cli("tune " + config_.string());
+  EXPECT_EQ(no_radius.exit_code, 2);
+  EXPECT_NE(no_radius.output.find("'tune' needs --reference-radius R"), std::string::npos) << no_radius.output;
+  const CommandResult metric = run_cli("tune " + config_.string() + " --reference-radius 1 --metric psnr");
+  EXPECT_EQ(metric.exit_code, 2);
+  EXPECT_NE(metric.output.find("--metric: unknown metric 'psnr'"), std::string::npos) << metric.output;
+  const CommandResult params = run_cli("tune " + config_.string() + " --reference-radius 1 --params blur.radius");
+  EXPECT_EQ(params.exit_code, 2);
+  EXPECT_NE(params.output.find("--params: error: no pass declares a parameter 'blur.radius'"), std::string::npos)
+      << params.output;
+}
+
+void add_row(std::ofstream& out, const std::string& technique, const std::string& params, double rmse, double ao_ms,
+             double blur_ms, const std::string& view) {
+  ResultRow row;
+  row.set("key", technique + params + view);
+  row.set("technique", technique);
+  row.set("params", params);
+  row.set("width", 1920);
+  row.set("height", 1080);
+  row.set("radius", 1.0);
+  row.set("ao_pass", "ao");
+  row.set("final_ao", "blur");
+  row.set("ao.wall_ms.median", ao_ms);
+  row.set("blur.wall_ms.median", blur_ms);
+  row.set("err.blur.rmse", rmse);
+  out << row.json_line() << "\n";
+}
+
+TEST(Recommend, PrintsTheMostAccurateSettingWithinTheBudget) {
+  const fs::path folder = temp_dir();
+  {
+    std::ofstream out(folder / "results.jsonl");
+    add_row(out, "alchemy", "ao.samples=8", 0.12, 20, 5, "a");
+    add_row(out, "alchemy", "ao.samples=8", 0.10, 24, 5, "b");  // mean 0.11 in 27 ms
+    add_row(out, "alchemy", "ao.samples=32", 0.08, 80, 5, "a");
+    add_row(out, "ue4", "", 0.13, 8, 5, "a");
+  }
+  const CommandResult result = run_cli("recommend --budget-ms 50 " + folder.string());
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(result.output, "within 50 ms: alchemy (ao.samples=8), rmse 0.1100 in 27.00 ms at 1920x1080, r 1 m "
+                           "(the most accurate of 3 settings in " + folder.string() + ")\n");
+  const CommandResult tight = run_cli("recommend --budget-ms 5 " + folder.string());
+  EXPECT_EQ(tight.exit_code, 2);
+  EXPECT_NE(tight.output.find("--budget-ms 5: nothing in " + folder.string() + " fits: the cheapest is ue4, rmse "
+                              "0.1300 in 13.00 ms"),
+            std::string::npos)
+      << tight.output;
+  EXPECT_EQ(run_cli("recommend --budget-ms 5 " + temp_dir().string()).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace aolab::test
