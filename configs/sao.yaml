@@ -1,4 +1,6 @@
 # Scalable AO on the default contact scene: the same pipeline as alchemy.yaml but for the AO pass.
+# The AO pass carries the values `aolab tune` fitted to the ray-traced reference at R 1 m on forge/front
+# (docs/tuning.md; before and after in docs/results.md); configs/bench/study/ keeps the study's Table 3.
 output: {width: 1280, height: 720}
 scene: default
 camera: {eye: [5.5, 3.2, 6.5], target: [0, 0.6, 0], fov_y_deg: 50, near: 0.1, far: 100}
@@ -6,7 +8,7 @@ passes:
   - {name: gbuffer, plugin: gbuffer}
   - name: ao
     plugin: sao
-    params: {radius: 10.0, samples: 8}
+    params: {radius: 1.541, samples: 8, turns: 27, sigma: 2.789, beta: 0.2747, k: 2.17}
     inputs: {depth: gbuffer.depth}
   - name: blur
     plugin: blur

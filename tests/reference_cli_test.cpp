@@ -13,7 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kConfig = std::string(AOLAB_SOURCE_DIR) + "/configs/alchemy.yaml";
+const std::string kConfig = std::string(AOLAB_SOURCE_DIR) + "/configs/bench/study/alchemy.yaml";  // r 1 m
 const std::string kSmall = " --size 64x36 --rays 32";
 
 // Each test gets a cache of its own, which the CLI it starts inherits.

@@ -75,7 +75,7 @@ TEST(ViewCli, EachOutputChoiceShowsADifferentImage) {
 TEST(ViewCli, ShowsTheLevelsMssaoInspects) {
   require_display();
   const std::filesystem::path dir = temp_dir();
-  const std::string mssao = std::string(AOLAB_SOURCE_DIR) + "/configs/mssao.yaml";
+  const std::string mssao = std::string(AOLAB_SOURCE_DIR) + "/configs/bench/study/mssao.yaml";  // the study weights
   std::vector<Image> images;
   for (const char* label : {"ao/level0", "ao/level2"}) {
     const CommandResult result =
