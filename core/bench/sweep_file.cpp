@@ -199,6 +199,9 @@ void read_reference(const ConfigNode& node, ReferenceSpec& reference) {
 Sweep load_sweep(const std::filesystem::path& file) {
   const SourceMap sources(file);
   const ConfigNode root(read_yaml_file(file, sources), sources);
+  if (root.find("passes") && !root.find("series"))
+    root.fail("this is a pipeline (it has 'passes:'), not a sweep file: render it with `aolab run " + file.string() +
+              "`, or name it under a sweep's 'techniques:'");
   root.expect_keys({"name", "frames", "warmup", "reference", "techniques", "series"});
   Sweep sweep;
   sweep.file = file;

@@ -149,6 +149,9 @@ std::vector<PassConfig> read_passes(const ConfigNode& node, const PluginRegistry
 
 PipelineConfig read_pipeline(const ConfigNode& root, const PluginRegistry& plugins,
                              std::span<const std::string> scene_names) {
+  if (root.find("series") && !root.find("passes"))
+    root.fail("this is a sweep file (it has 'series:'), not a pipeline: run it with `aolab bench " +
+              root.location().file + "`");
   root.expect_keys({"output", "scene", "camera", "passes"});
   PipelineConfig config;
   read_output(root.at("output"), config);

@@ -28,9 +28,12 @@ std::string shortest_text(Number value) {
 
 double require_in_range(const ConfigNode& node, double value, const NumberRange& range) {
   if (value >= range.min && value <= range.max) return value;
-  const std::string unit = range.unit.empty() ? "" : " " + std::string(range.unit);
-  node.fail(node.key() + " = " + node.yaml().Scalar() + " is out of range [" + format_number(range.min) + ", " +
-            format_number(range.max) + "]" + unit);
+  // Appended in place: GCC 12 at -O3 reports a false -Wrestrict for `"literal" + std::string`.
+  std::string message = node.key();
+  message.append(" = ").append(node.yaml().Scalar()).append(" is out of range [").append(format_number(range.min));
+  message.append(", ").append(format_number(range.max)).append("]");
+  if (!range.unit.empty()) message.append(" ").append(range.unit);
+  node.fail(message);
 }
 
 }  // namespace
