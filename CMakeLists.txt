@@ -10,7 +10,6 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-option(AOLAB_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
 option(AOLAB_BUILD_TESTS "Build the test suite" ON)
 option(AOLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 option(AOLAB_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; scripts/fuzz.sh)" OFF)
@@ -32,13 +31,6 @@ set(AOLAB_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
 set(AOLAB_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/aolab/plugins)
 set(AOLAB_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/aolab)
 
-function(aolab_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra)
-  if(AOLAB_WARNINGS_AS_ERRORS)
-    target_compile_options(${target} PRIVATE -Werror)
-  endif()
-endfunction()
-
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -47,6 +39,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 include(cmake/Glad.cmake)
+include(cmake/AolabWarnings.cmake)
 include(cmake/AolabPlugin.cmake)
 
 add_subdirectory(core)
@@ -63,6 +56,20 @@ endforeach()
 install(DIRECTORY shaders/ DESTINATION ${AOLAB_DATA_INSTALL_DIR}/shaders)
 install(DIRECTORY configs/ DESTINATION ${AOLAB_DATA_INSTALL_DIR}/configs)
 install(PROGRAMS scripts/report.py DESTINATION ${AOLAB_DATA_INSTALL_DIR}/scripts)
+
+# The SDK: find_package(aolab) and pkg-config --cflags --libs aolab.
+include(CMakePackageConfigHelpers)
+set(AOLAB_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/aolab)
+install(EXPORT aolabTargets NAMESPACE aolab:: DESTINATION ${AOLAB_CMAKE_INSTALL_DIR})
+configure_package_config_file(cmake/aolabConfig.cmake.in ${CMAKE_BINARY_DIR}/aolabConfig.cmake
+  INSTALL_DESTINATION ${AOLAB_CMAKE_INSTALL_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/aolabConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/aolabConfig.cmake ${CMAKE_BINARY_DIR}/aolabConfigVersion.cmake
+              cmake/AolabPlugin.cmake cmake/AolabWarnings.cmake
+        DESTINATION ${AOLAB_CMAKE_INSTALL_DIR})
+file(RELATIVE_PATH PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+configure_file(cmake/aolab.pc.in ${CMAKE_BINARY_DIR}/aolab.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/aolab.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 if(AOLAB_BUILD_TESTS)
   enable_testing()

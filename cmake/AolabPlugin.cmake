@@ -1,7 +1,20 @@
-# aolab_add_plugin(NAME SOURCES...) builds one plugin: a shared library named aolab_<NAME>.so in the
-# build's plugin folder, linked against the SDK (aolab_core). Shaders stay in the plugin's folder
-# and are found there through the host's shader search path.
+# aolab_add_plugin(NAME SOURCES...) builds one plugin, in the aolab tree or in any project that
+# found the installed SDK with find_package(aolab): a shared library aolab_<NAME>.so, linked against
+# aolab::core, with only its entry point visible, in AOLAB_PLUGIN_OUTPUT_DIR (default
+# <build>/plugins). Its shaders are the .vert, .frag and .glsl files beside its first source. The
+# host looks for a plugin's shaders in `shaders/` beside the library, so the build links
+# <output>/shaders/<NAME> to the plugin's source folder (an edited shader needs no rebuild), and
+# `install` puts the library in AOLAB_PLUGIN_INSTALL_DIR (default lib/aolab/plugins: an aolab
+# installed to the same prefix finds it) with the shaders in <that folder>/shaders/<NAME>/.
+include(${CMAKE_CURRENT_LIST_DIR}/AolabWarnings.cmake)
+
 function(aolab_add_plugin name)
+  if(NOT AOLAB_PLUGIN_OUTPUT_DIR)
+    set(AOLAB_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
+  endif()
+  if(NOT AOLAB_PLUGIN_INSTALL_DIR)
+    set(AOLAB_PLUGIN_INSTALL_DIR lib/aolab/plugins)
+  endif()
   set(target aolab_plugin_${name})
   add_library(${target} MODULE ${ARGN})
   target_link_libraries(${target} PRIVATE aolab::core)
@@ -10,15 +23,21 @@ function(aolab_add_plugin name)
     LIBRARY_OUTPUT_DIRECTORY ${AOLAB_PLUGIN_OUTPUT_DIR}
     CXX_VISIBILITY_PRESET hidden)
   aolab_warnings(${target})
-  add_dependencies(aolab ${target})
-  set_property(GLOBAL APPEND PROPERTY AOLAB_PLUGIN_TARGETS ${target})
+  if(TARGET aolab)
+    add_dependencies(aolab ${target})
+  endif()
   install(TARGETS ${target} LIBRARY DESTINATION ${AOLAB_PLUGIN_INSTALL_DIR})
-  file(GLOB shaders ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag
-                    ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl)
-  install(FILES ${shaders} DESTINATION ${AOLAB_DATA_INSTALL_DIR}/plugins/${name})
+
+  list(GET ARGN 0 first_source)
+  get_filename_component(folder ${first_source} ABSOLUTE)
+  get_filename_component(folder ${folder} DIRECTORY)
+  file(MAKE_DIRECTORY ${AOLAB_PLUGIN_OUTPUT_DIR}/shaders)
+  file(CREATE_LINK ${folder} ${AOLAB_PLUGIN_OUTPUT_DIR}/shaders/${name} SYMBOLIC)
+  file(GLOB shaders ${folder}/*.vert ${folder}/*.frag ${folder}/*.glsl)
+  install(FILES ${shaders} DESTINATION ${AOLAB_PLUGIN_INSTALL_DIR}/shaders/${name})
 endfunction()
 
-# A plugin folder without a CMakeLists.txt: every .cpp in it is the plugin.
+# A plugin folder without a CMakeLists.txt: every .cpp in it is the plugin, named after the folder.
 function(aolab_add_plugin_folder dir)
   get_filename_component(name ${dir} NAME)
   file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)

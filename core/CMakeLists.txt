@@ -3,7 +3,8 @@ file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/plugin/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/metrics/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/check/*.cpp)
 
 find_package(TinyGLTF REQUIRED)
 find_package(tinyobjloader REQUIRED)
@@ -19,11 +20,17 @@ target_include_directories(aolab_core
 target_link_libraries(aolab_core
   PUBLIC glm::glm
   PRIVATE yaml-cpp glfw PkgConfig::OSMESA PkgConfig::STB TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader embree Threads::Threads ${CMAKE_DL_LIBS})
+# io/install_layout.cpp: a build-tree library knows its trees; an installed one finds the rest of the
+# install relative to its own folder.
+file(RELATIVE_PATH lib_to_plugins /${CMAKE_INSTALL_LIBDIR} /${AOLAB_PLUGIN_INSTALL_DIR})
+file(RELATIVE_PATH lib_to_data /${CMAKE_INSTALL_LIBDIR} /${AOLAB_DATA_INSTALL_DIR})
 target_compile_definitions(aolab_core PRIVATE
   AOLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  AOLAB_BUILD_CORE_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   AOLAB_BUILD_PLUGIN_DIR="${AOLAB_PLUGIN_OUTPUT_DIR}"
-  AOLAB_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${AOLAB_PLUGIN_INSTALL_DIR}"
-  AOLAB_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${AOLAB_DATA_INSTALL_DIR}")
+  AOLAB_LIB_TO_PLUGINS="${lib_to_plugins}"
+  AOLAB_LIB_TO_DATA="${lib_to_data}")
+target_compile_features(aolab_core PUBLIC cxx_std_20)
 set_target_properties(aolab_core PROPERTIES OUTPUT_NAME aolab_core)
 aolab_warnings(aolab_core)
 
@@ -40,8 +47,12 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(aolab ${cli_sources})
 target_include_directories(aolab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aolab PRIVATE aolab_core aolab_viewer yaml-cpp)
-set_target_properties(aolab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# An installed aolab finds its libaolab_core beside it, wherever the prefix is copied.
+file(RELATIVE_PATH bin_to_lib /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
+set_target_properties(aolab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+  INSTALL_RPATH "$ORIGIN/${bin_to_lib}")
 aolab_warnings(aolab)
 
-install(TARGETS aolab aolab_core)
+install(TARGETS aolab)
+install(TARGETS aolab_core EXPORT aolabTargets)
 install(DIRECTORY include/aolab DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,3 +1,4 @@
+#include "io/install_layout.hpp"
 #include "plugin/plugin_loader.hpp"
 #include "test_support.hpp"
 
@@ -64,6 +65,14 @@ TEST(PluginLoader, ALibraryWithoutTheEntryPointIsReported) {
   load_plugin("libyaml-cpp.so.0.7", registry, report);
   ASSERT_EQ(report.problems.size(), 1u);
   EXPECT_NE(report.problems[0].find("not an aolab plugin (no aolab_plugin_entry symbol)"), std::string::npos);
+}
+
+TEST(InstallLayout, ABuildTreeAolabReadsTheBuildAndSourceTrees) {
+  const InstallLayout& layout = install_layout();
+  EXPECT_EQ(layout.plugin_folder, fs::path(AOLAB_BUILD_PLUGIN_DIR));
+  EXPECT_EQ(layout.source_tree, fs::path(AOLAB_SOURCE_DIR));
+  EXPECT_EQ(layout.data_folder, fs::path(AOLAB_SOURCE_DIR));
+  EXPECT_EQ(layout.core_library.filename(), "libaolab_core.so");
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "bench/machine_info.hpp"
 
+#include "io/install_layout.hpp"
+
 #include <unistd.h>
 
 #include <array>
@@ -25,9 +27,12 @@ std::string cpu_model() {
   return "unknown";
 }
 
-// Read at run time, not built in, so a rebuilt-elsewhere binary still names the tree it ran from.
+// Read at run time, not built in, so a rebuilt-elsewhere binary still names the tree it ran from;
+// an installed one has no tree to ask.
 std::string git_revision() {
-  const std::string command = "git -C '" AOLAB_SOURCE_DIR "' rev-parse --short HEAD 2>/dev/null";
+  const std::optional<std::filesystem::path>& source = install_layout().source_tree;
+  if (!source) return "unknown";
+  const std::string command = "git -C '" + source->string() + "' rev-parse --short HEAD 2>/dev/null";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return "unknown";
   std::array<char, 64> buffer{};

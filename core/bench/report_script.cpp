@@ -1,5 +1,7 @@
 #include "bench/report_script.hpp"
 
+#include "io/install_layout.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,11 +15,9 @@ namespace aolab {
 namespace {
 
 std::filesystem::path report_script() {
-  for (const std::filesystem::path& candidate :
-       {std::filesystem::path(AOLAB_SOURCE_DIR "/scripts/report.py"),
-        std::filesystem::path(AOLAB_INSTALL_DATA_DIR "/scripts/report.py")})
-    if (std::filesystem::is_regular_file(candidate)) return candidate;
-  throw std::runtime_error("scripts/report.py not found in " AOLAB_SOURCE_DIR " or " AOLAB_INSTALL_DATA_DIR);
+  const std::filesystem::path script = install_layout().data_folder / "scripts/report.py";
+  if (!std::filesystem::is_regular_file(script)) throw std::runtime_error(script.string() + " not found");
+  return script;
 }
 
 std::string python() {

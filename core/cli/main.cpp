@@ -62,9 +62,12 @@ commands:
   scenes [--json] | scenes --export SCENE FILE.glb
       Lists the built-in scenes with their triangle counts, bounds, views and camera paths;
       --export writes any scene (a built-in name or a scene, glTF or OBJ file) as binary glTF.
-  plugins [--json | --markdown ID]
+  plugins [--json | --markdown ID | --paths]
       Lists every plugin found with its declared parameters, inputs and outputs; --markdown
-      prints one plugin's parameter table for the docs.
+      prints one plugin's parameter table for the docs; --paths prints where this aolab reads
+      from: its libaolab_core, the plugin folders and shader roots in search order, and each
+      plugin's library. AOLAB_PLUGIN_PATH and AOLAB_SHADER_PATH take ':'-separated folders,
+      searched first.
   compare A.pfm B.pfm [--mask M.pfm] [--depth D.pfm] [--json]
       Compares the estimate B with the reference A over A's geometry pixels (A marks sky -1; with
       --mask, only where M is nonzero as well): RMSE, MAE, bias, p99 absolute error, SSIM and a

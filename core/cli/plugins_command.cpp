@@ -1,7 +1,9 @@
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
+#include "io/install_layout.hpp"
 #include "pipeline/json_writer.hpp"
 #include "plugin/plugin_loader.hpp"
+#include "shader/shader_search_path.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -151,6 +153,17 @@ void print_json(const PluginRegistry& plugins) {
   std::cout << "\n";
 }
 
+// Everything this aolab reads its plugins and shaders from, resolved: what an install is checked by.
+void print_paths(const PluginRegistry& plugins) {
+  std::cout << "core library: " << install_layout().core_library.string() << "\n";
+  for (const std::filesystem::path& folder : plugin_search_path()) std::cout << "plugin folder: " << folder.string() << "\n";
+  const ShaderSearchPath shaders = ShaderSearchPath::standard();
+  for (const std::filesystem::path& root : shaders.roots())
+    std::cout << "shader root: " << root.string() << "\n";
+  for (const PluginRegistry::Entry& entry : plugins.entries())
+    std::cout << "plugin " << entry.descriptor->id << ": " << entry.file.string() << "\n";
+}
+
 }  // namespace
 
 int plugins_command(std::span<const std::string> args) {
@@ -163,12 +176,14 @@ int plugins_command(std::span<const std::string> args) {
     print_text(plugins);
   } else if (args[0] == "--json" && args.size() == 1) {
     print_json(plugins);
+  } else if (args[0] == "--paths" && args.size() == 1) {
+    print_paths(plugins);
   } else if (args[0] == "--markdown" && args.size() == 2) {
     const PluginDescriptor* plugin = plugins.find(args[1]);
     if (!plugin) throw UsageError("unknown plugin '" + args[1] + "'");
     print_markdown(*plugin);
   } else {
-    throw UsageError("usage: aolab plugins [--json | --markdown ID]");
+    throw UsageError("usage: aolab plugins [--json | --markdown ID | --paths]");
   }
   return 0;
 }

@@ -1,5 +1,7 @@
 #include "plugin/plugin_loader.hpp"
 
+#include "io/install_layout.hpp"
+
 #include <dlfcn.h>
 #include <unistd.h>
 
@@ -19,8 +21,7 @@ std::vector<fs::path> plugin_search_path() {
     for (std::string folder; std::getline(list, folder, ':');)
       if (!folder.empty()) folders.push_back(fs::absolute(folder));
   }
-  folders.push_back(AOLAB_BUILD_PLUGIN_DIR);
-  folders.push_back(AOLAB_INSTALL_PLUGIN_DIR);
+  folders.push_back(install_layout().plugin_folder);
   return folders;
 }
 

@@ -1,5 +1,8 @@
 #include "shader/shader_search_path.hpp"
 
+#include "io/install_layout.hpp"
+#include "plugin/plugin_loader.hpp"
+
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -27,12 +30,8 @@ void add_if_folder(std::vector<std::filesystem::path>& roots, const std::filesys
 ShaderSearchPath ShaderSearchPath::standard() {
   const char* from_environment = std::getenv("AOLAB_SHADER_PATH");
   std::vector<std::filesystem::path> roots = split_path_list(from_environment ? from_environment : "");
-  const std::filesystem::path source_tree = AOLAB_SOURCE_DIR;
-  add_if_folder(roots, source_tree / "shaders");
-  add_if_folder(roots, source_tree / "plugins");
-  const std::filesystem::path installed = AOLAB_INSTALL_DATA_DIR;
-  roots.push_back(installed / "shaders");
-  roots.push_back(installed / "plugins");
+  for (const std::filesystem::path& root : install_layout().shader_roots) add_if_folder(roots, root);
+  for (const std::filesystem::path& folder : plugin_search_path()) add_if_folder(roots, folder / "shaders");
   return ShaderSearchPath(std::move(roots));
 }
 

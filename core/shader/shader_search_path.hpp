@@ -13,8 +13,10 @@ class ShaderSearchPath {
   ShaderSearchPath() = default;
   explicit ShaderSearchPath(std::vector<std::filesystem::path> roots) : roots_(std::move(roots)) {}
 
-  // AOLAB_SHADER_PATH (colon-separated) first, then the source tree's shaders/ and plugins/ (so an
-  // edited shader needs no rebuild), then the installed ones.
+  // AOLAB_SHADER_PATH (colon-separated) first, then the shared shaders (the source tree's
+  // shaders/ and plugins/ for a build-tree aolab, so an edited shader needs no rebuild;
+  // <prefix>/share/aolab/shaders for an installed one), then `shaders/` in each plugin folder
+  // (plugin_search_path), where a plugin's own shaders are installed as shaders/<plugin>/.
   static ShaderSearchPath standard();
 
   // The first existing root/relative, absolute and normalised.
