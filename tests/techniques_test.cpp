@@ -1,5 +1,8 @@
-// What every AO technique must do, checked on the smallest scenes that show it.
+// What every AO technique must do: the conformance suite over every base technique built, and
+// how each estimator's radius acts, checked on the smallest scenes that show it.
 #include "test_support.hpp"
+
+#include "check/conformance.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +16,6 @@ struct Technique {
   std::string name;
   std::string ao_pass;        // YAML of the AO pass, with {R} for its radius
   std::string radius_key;     // the --set key of that radius
-  std::string intensity_key;  // and of its intensity
   double radius;              // for the crease tests
   bool radius_falloff;        // the estimator fades occluders out at the radius, so more radius darkens
   std::vector<double> radii = {0.25, 0.75, 1.5};  // for that sweep: reaching past a 1 m box plateaus
@@ -24,34 +26,34 @@ std::ostream& operator<<(std::ostream& out, const Technique& technique) { return
 const std::string kGeometry = "inputs: {depth: gbuffer.depth, normal: gbuffer.normal}";
 
 const Technique kTechniques[] = {
-    {"alchemy", "{name: ao, plugin: alchemy, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", "ao.sigma", 1.0,
+    {"alchemy", "{name: ao, plugin: alchemy, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", 1.0,
      false},
-    {"sao", "{name: ao, plugin: sao, params: {radius: {R}}, inputs: {depth: gbuffer.depth}}", "ao.radius", "ao.sigma",
+    {"sao", "{name: ao, plugin: sao, params: {radius: {R}}, inputs: {depth: gbuffer.depth}}", "ao.radius",
      1.0, true},
     {"mssao_alchemy", "{name: ao, plugin: mssao, base: {plugin: alchemy, params: {radius: {R}}}, " + kGeometry + "}",
-     "ao.base.radius", "ao.base.sigma", 1.0, false},
+     "ao.base.radius", 1.0, false},
     {"mssao_sao", "{name: ao, plugin: mssao, base: {plugin: sao, params: {radius: {R}}}, inputs: {depth: gbuffer.depth}}",
-     "ao.base.radius", "ao.base.sigma", 1.0, true},
-    {"ue4", "{name: ao, plugin: ue4, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", "ao.intensity", 0.5, true,
+     "ao.base.radius", 1.0, true},
+    {"ue4", "{name: ao, plugin: ue4, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", 0.5, true,
      {0.25, 0.5, 1.0}},
     {"mssao_ue4", "{name: ao, plugin: mssao, base: {plugin: ue4, params: {radius: {R}}}, " + kGeometry + "}",
-     "ao.base.radius", "ao.base.intensity", 0.5, true, {0.25, 0.5, 1.0}},
-    {"gtao", "{name: ao, plugin: gtao, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", "ao.intensity", 0.5, true,
+     "ao.base.radius", 0.5, true, {0.25, 0.5, 1.0}},
+    {"gtao", "{name: ao, plugin: gtao, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", 0.5, true,
      {0.25, 0.5, 1.0}},
     {"mssao_gtao", "{name: ao, plugin: mssao, base: {plugin: gtao, params: {radius: {R}}}, " + kGeometry + "}",
-     "ao.base.radius", "ao.base.intensity", 0.5, true, {0.25, 0.5, 1.0}},
-    {"hbao", "{name: ao, plugin: hbao, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", "ao.intensity", 0.5, true,
+     "ao.base.radius", 0.5, true, {0.25, 0.5, 1.0}},
+    {"hbao", "{name: ao, plugin: hbao, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", 0.5, true,
      {0.25, 1.0, 2.0}},
     {"mssao_hbao", "{name: ao, plugin: mssao, base: {plugin: hbao, params: {radius: {R}}}, " + kGeometry + "}",
-     "ao.base.radius", "ao.base.intensity", 0.5, true, {0.25, 1.0, 2.0}},
-    {"ssao", "{name: ao, plugin: ssao, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", "ao.intensity", 1.0, true,
+     "ao.base.radius", 0.5, true, {0.25, 1.0, 2.0}},
+    {"ssao", "{name: ao, plugin: ssao, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", 1.0, true,
      {0.25, 1.0, 2.0}},
     {"mssao_ssao", "{name: ao, plugin: mssao, base: {plugin: ssao, params: {radius: {R}}}, " + kGeometry + "}",
-     "ao.base.radius", "ao.base.intensity", 1.0, true, {0.25, 1.0, 2.0}},
+     "ao.base.radius", 1.0, true, {0.25, 1.0, 2.0}},
     {"temporal_gtao",
      "{name: raw, plugin: gtao, params: {radius: {R}}, " + kGeometry +
          "}\n  - {name: ao, plugin: temporal, inputs: {ao: raw.ao, depth: gbuffer.depth}}",
-     "raw.radius", "raw.intensity", 0.5, true, {0.25, 0.5, 1.0}},
+     "raw.radius", 0.5, true, {0.25, 0.5, 1.0}},
 };
 
 std::string pipeline(const Technique& technique, const std::string& scene, const std::string& camera) {
@@ -61,38 +63,10 @@ std::string pipeline(const Technique& technique, const std::string& scene, const
          "\npasses:\n  - {name: gbuffer, plugin: gbuffer}\n  - " + ao + "\n";
 }
 
-const std::string kTopDown = "{eye: [0, 6, 0], target: [0, 0, 0], up: [0, 0, -1], fov_y_deg: 60}";
-const std::string kOblique = "{eye: [0, 3, 8], target: [0, 0, 2], fov_y_deg: 60}";
 const std::string kBoxView = "{eye: [0, 2.5, 4], target: [0, 0.3, 0], fov_y_deg: 50}";
 const std::string kWithSky = "{eye: [5.5, 1.5, 6.5], target: [0, 1.5, 0], fov_y_deg: 60}";
 
 class EveryTechnique : public ::testing::TestWithParam<Technique> {};
-
-TEST_P(EveryTechnique, KeepsAFlatPlaneUnoccluded) {
-  for (const std::string& camera : {kTopDown, kOblique}) {
-    auto run = make_run(pipeline(GetParam(), "plane", camera));
-    run->render(1);
-    EXPECT_GE(channel_stats(run->read("ao", "ao")).min, 0.98f) << camera;
-  }
-}
-
-TEST_P(EveryTechnique, DarkensAContactCrease) {
-  auto run = make_run(pipeline(GetParam(), "box", kBoxView));
-  run->render(1);
-  const Image ao = run->read("ao", "ao");
-  const glm::ivec2 crease = project(*run, {0.0f, 0.02f, 0.53f});     // the unit box's front face is at z = 0.5
-  const glm::ivec2 open_floor = project(*run, {0.0f, 0.0f, 2.2f});   // 1.7 m from it
-  EXPECT_LT(ao.at(crease.x, crease.y), 0.8f);
-  EXPECT_GT(ao.at(open_floor.x, open_floor.y), 0.95f);
-}
-
-// Mean visibility over a 5x5 window: single pixels carry the per-pixel rotation's noise.
-float window_mean(const Image& image, glm::ivec2 centre) {
-  float sum = 0;
-  for (int dy = -2; dy <= 2; ++dy)
-    for (int dx = -2; dx <= 2; ++dx) sum += image.at(centre.x + dx, centre.y + dy);
-  return sum / 25.0f;
-}
 
 // Visibility around `point` on the box scene for each value of `key`.
 std::vector<float> sweep(const Technique& technique, const std::string& key, const std::vector<double>& values,
@@ -104,12 +78,6 @@ std::vector<float> sweep(const Technique& technique, const std::string& key, con
     result.push_back(window_mean(run->read("ao", "ao"), project(*run, point)));
   }
   return result;
-}
-
-TEST_P(EveryTechnique, DarkensWithIntensity) {
-  const std::vector<float> crease = sweep(GetParam(), GetParam().intensity_key, {0.1, 0.3, 0.6}, {0.0f, 0.02f, 0.55f});
-  EXPECT_GT(crease[0], crease[1] + 0.02f);
-  EXPECT_GT(crease[1], crease[2] + 0.02f);
 }
 
 TEST_P(EveryTechnique, RadiusActsAsTheEstimatorSays) {
@@ -128,20 +96,29 @@ TEST_P(EveryTechnique, RadiusActsAsTheEstimatorSays) {
   }
 }
 
-TEST_P(EveryTechnique, StaysInUnitRangeWithSkyAndWritesOneOnSky) {
-  auto run = make_run(pipeline(GetParam(), "default", kWithSky));
-  run->render(1);
-  const Image ao = run->read("ao", "ao");
-  for (float value : ao.pixels) {
-    ASSERT_FALSE(std::isnan(value));
-    ASSERT_GE(value, 0.0f);
-    ASSERT_LE(value, 1.0f);
-  }
-  EXPECT_EQ(ao.at(ao.width / 2, ao.height - 1), 1.0f);
-}
-
 INSTANTIATE_TEST_SUITE_P(Techniques, EveryTechnique, ::testing::ValuesIn(kTechniques),
                          [](const auto& info) { return info.param.name; });
+
+// Every base technique the build made, whatever the folder it came from: `aolab check`'s suite.
+std::vector<std::string> built_base_techniques() {
+  std::vector<std::string> ids;
+  for (const PluginRegistry::Entry& entry : plugins().entries())
+    if (entry.descriptor->base_technique && entry.file.parent_path() == AOLAB_BUILD_PLUGIN_DIR)
+      ids.emplace_back(entry.descriptor->id);
+  return ids;
+}
+
+class BaseTechnique : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BaseTechnique, PassesTheConformanceChecks) {
+  ensure_gl_context();
+  const std::vector<CheckResult> results = check_technique(plugins(), *plugins().find(GetParam()));
+  EXPECT_GE(results.size(), 9u);
+  for (const CheckResult& result : results) EXPECT_TRUE(result.passed) << result.name << ": " << result.measured;
+}
+
+INSTANTIATE_TEST_SUITE_P(Built, BaseTechnique, ::testing::ValuesIn(built_base_techniques()),
+                         [](const auto& info) { return info.param; });
 
 TEST(Sao, AllocatesNoNormalTarget) {
   auto run = make_run(pipeline(kTechniques[1], "box", kBoxView));

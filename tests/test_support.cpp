@@ -1,5 +1,6 @@
 #include "test_support.hpp"
 
+#include "check/conformance.hpp"
 #include "gl/context.hpp"
 #include <glad/gl.h>
 #include "pipeline/pipeline_config.hpp"
@@ -94,13 +95,7 @@ std::unique_ptr<PipelineRun> make_run(const std::string& yaml, const std::vector
   return std::make_unique<PipelineRun>(plugins(), std::move(config));
 }
 
-glm::ivec2 project(const PipelineRun& run, glm::vec3 world) {
-  const Camera& camera = run.renderer().camera();
-  const glm::vec4 clip = camera.projection * camera.view * glm::vec4(world, 1.0f);
-  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-  const glm::vec2 size(run.config().width, run.config().height);
-  return glm::ivec2((ndc * 0.5f + 0.5f) * size);
-}
+glm::ivec2 project(const PipelineRun& run, glm::vec3 world) { return pixel_of(run, world); }
 
 glm::vec3 unproject(const PipelineRun& run, glm::ivec2 pixel, float depth) {
   const Camera& camera = run.renderer().camera();

@@ -15,7 +15,7 @@ constexpr const char* kUsage = R"(usage: aolab <command> [options]
 
 commands:
   run CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--frames N]
-             [--warmup N] [--dump] [--watch]
+             [--warmup N] [--dump] [--watch] [--strict]
              [--reference [--rays N] [--radius R] [--falloff F] [--no-cache] [--limit [--thickness T]]]
       Renders the pipeline headless (OSMesa) and writes DIR/final.png and DIR/timings.json; --dump
       also writes every pass output as DIR/<pass>.<slot>.pfm and .png, and DIR/camera.json.
@@ -26,7 +26,10 @@ commands:
       at 1280x720) and every image's error against it. --frames N renders N measured
       frames after the warm-up ones; the outputs are the last frame's. --watch keeps running: whenever the config, a shader it reads or a plugin
       library changes, it re-renders and rewrites the outputs (an error keeps the last good
-      pipeline) until Ctrl-C; it cannot be combined with --reference.
+      pipeline) until Ctrl-C; it cannot be combined with --reference. Warnings for plugin authors
+      (run, view and bench): a parameter no shader declares as u_<id> and the plugin never reads,
+      a u_* uniform nothing sets; run also reports NaN/Inf pixels in any pass output every frame
+      and under the --reference errors. --strict makes them errors (exit code 1).
   view CONFIG [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--out DIR]
               [--show IMAGE] [--frames N --screenshot FILE]
       Renders the pipeline live in a window (GLFW), with panels for every pass's timings, the
@@ -68,6 +71,14 @@ commands:
       from: its libaolab_core, the plugin folders and shader roots in search order, and each
       plugin's library. AOLAB_PLUGIN_PATH and AOLAB_SHADER_PATH take ':'-separated folders,
       searched first.
+  check PLUGIN...
+      The conformance suite for techniques found on the plugin search path, at 96x64 with the
+      radius at 0.5 m: a flat plane stays unoccluded (min >= 0.98) from above and obliquely, a
+      contact crease darkens (< 0.8) while open floor stays bright (> 0.95), darkening grows with
+      the declared intensity parameter, values are finite and in [0, 1] with 1 on sky, every
+      parameter reaches a shader or the plugin's code and every u_* uniform is set, and a base
+      technique does the same under mssao. One line per check with its measured value; exit
+      code 1 when one fails.
   compare A.pfm B.pfm [--mask M.pfm] [--depth D.pfm] [--json]
       Compares the estimate B with the reference A over A's geometry pixels (A marks sky -1; with
       --mask, only where M is nonzero as well): RMSE, MAE, bias, p99 absolute error, SSIM and a
@@ -114,7 +125,8 @@ int main(int argc, char** argv) {
     if (command == "compare") return aolab::compare_command(rest);
     if (command == "bench") return aolab::bench_command(rest);
     if (command == "report") return aolab::report_command(rest);
-    throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, plugins, scenes)");
+    if (command == "check") return aolab::check_command(rest);
+    throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, plugins, scenes, check)");
   } catch (const aolab::ConfigError& error) {
     std::cerr << aolab::one_line(error.what()) << "\n";
     return 2;

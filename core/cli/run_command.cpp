@@ -6,12 +6,14 @@
 #include "cli/watch_loop.hpp"
 #include "gl/context.hpp"
 #include "pipeline/live_pipeline.hpp"
+#include "pipeline/non_finite.hpp"
 #include "pipeline/run_report.hpp"
 #include "reference/run_accuracy.hpp"
 
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 
 namespace aolab {
 
@@ -27,6 +29,7 @@ struct RunArgs {
   int warmup = 3;
   bool dump = false;
   bool watch = false;
+  bool strict = false;  // the plugin-author warnings fail the run
 };
 
 RunArgs parse_run_args(std::span<const std::string> args) {
@@ -40,6 +43,7 @@ RunArgs parse_run_args(std::span<const std::string> args) {
     else if (arg == "--warmup") parsed.warmup = parse_count(arg, reader.value_of(arg), 0, kMaxFrames);
     else if (arg == "--dump") parsed.dump = true;
     else if (arg == "--watch") parsed.watch = true;
+    else if (arg == "--strict") parsed.strict = true;
     else if (arg == "--reference") parsed.with_reference = true;
     else if (arg == "--limit") parsed.with_limit = true;
     else if (parsed.reference.parse(arg, reader)) reference_option_given = true;
@@ -54,10 +58,25 @@ RunArgs parse_run_args(std::span<const std::string> args) {
   return parsed;
 }
 
-void render(PipelineRun& run, const RunArgs& args) {
+// Renders, reporting every measured frame's NaN/Inf outputs; returns how many warnings there were
+// (the uniform audit's too).
+int render(PipelineRun& run, const RunArgs& args) {
   std::cerr << "aolab: rendering " << args.warmup << " warm-up + " << args.frames << " frames at "
             << run.config().width << "x" << run.config().height << "\n";
-  run.render(args.frames, args.warmup);
+  int warnings = 0;
+  run.render(args.frames, args.warmup, [&](int frame) {
+    for (const NonFiniteOutput& found : non_finite_outputs(run)) {
+      std::cerr << "aolab: warning: frame " << frame << ": " << found.output << " has " << found.pixels
+                << " NaN/Inf pixels\n";
+      ++warnings;
+    }
+  });
+  return warnings + static_cast<int>(run.renderer().warnings().size());
+}
+
+void fail_if_strict(const RunArgs& args, int warnings) {
+  if (args.strict && warnings > 0)
+    throw std::runtime_error(std::to_string(warnings) + " warning(s) above, and --strict makes them errors");
 }
 
 // final.png, timings.json and, with --dump, every pass output; then the table.
@@ -83,7 +102,7 @@ int run_once(const RunArgs& args) {
   std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
   PipelineRun run(plugins, std::move(config));
   const RunSummary summary{context->renderer(), args.warmup};
-  render(run, args);
+  fail_if_strict(args, render(run, args));
 
   std::optional<RunAccuracy> accuracy;
   if (args.with_reference) {
@@ -91,6 +110,9 @@ int run_once(const RunArgs& args) {
     std::optional<RunReference> limit;
     if (args.with_limit) limit = trace_with_progress(run, args.reference, Occluders::ScreenSpace);
     accuracy = measure_accuracy(run, reference, limit ? &*limit : nullptr);
+    for (const NonFiniteOutput& found : non_finite_outputs(run))
+      std::cerr << "aolab: warning: the errors below are over " << found.output << ", which has " << found.pixels
+                << " NaN/Inf pixels\n";
     if (args.dump) write_reference_files(args.out, reference);
   }
   write_outputs(run, args, summary, accuracy ? &*accuracy : nullptr);
@@ -104,7 +126,7 @@ int run_watching(const RunArgs& args) {
                     [&](const PluginRegistry& plugins) { return args.pipeline.load("run", plugins); });
   const RunSummary summary{context->renderer(), args.warmup};
   const auto render_and_write = [&] {
-    render(live.run(), args);
+    render(live.run(), args);  // --strict ends a one-off run; a watched one keeps going
     write_outputs(live.run(), args, summary, nullptr);
   };
   render_and_write();

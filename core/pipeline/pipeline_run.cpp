@@ -23,10 +23,13 @@ void PipelineRun::reconfigure(const PluginRegistry& plugins, PipelineConfig conf
   if (next_scene) scene_ = std::move(*next_scene);
 }
 
-void PipelineRun::render(int frames, int warmup_frames) {
+void PipelineRun::render(int frames, int warmup_frames, const std::function<void(int)>& after_frame) {
   for (int i = 0; i < warmup_frames; ++i) renderer_->render_frame();
   renderer_->timings().clear();
-  for (int i = 0; i < frames; ++i) renderer_->render_frame();
+  for (int i = 0; i < frames; ++i) {
+    renderer_->render_frame();
+    if (after_frame) after_frame(i);
+  }
 }
 
 void PipelineRun::set_camera(const CameraConfig& camera) {

@@ -10,6 +10,7 @@
 #include "shader/program_cache.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -27,8 +28,9 @@ class PipelineRun {
   // current GL context: builds the scene's buffers, the programs and the targets.
   PipelineRun(const PluginRegistry& plugins, PipelineConfig config);
 
-  // Warm-up frames are rendered and their timings dropped; then `frames` measured frames.
-  void render(int frames, int warmup_frames = 0);  // each at most kMaxFrames
+  // Warm-up frames are rendered and their timings dropped; then `frames` measured frames, each
+  // followed by `after_frame(i)` (outside the timings).
+  void render(int frames, int warmup_frames = 0, const std::function<void(int)>& after_frame = {});  // each at most kMaxFrames
 
   // Replaces the config and the renderer, keeping the program cache and, when `config` names the
   // same scene, the loaded scene. Throws like the constructor, and then leaves the run as it was.

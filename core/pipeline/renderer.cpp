@@ -146,7 +146,10 @@ void Renderer::create_live_passes(const PassGraph& graph) {
     }
     glCreateQueries(GL_TIME_ELAPSED, 1, &live->timer_query);
     timing_pass_ = &timings_.passes.emplace_back(PassTimings{pass_config.name, pass_config.plugin, {}, {}, {}});
-    live->pass = live->plugin->create(*this, live->setup);
+    {
+      const ParamReadScope reads(audit_.param_reads());
+      live->pass = live->plugin->create(*this, live->setup);
+    }
     live->pass->resize(config_.width, config_.height);
     passes_.push_back(std::move(live));
   }
@@ -176,7 +179,12 @@ void Renderer::render_frame() {
     timing_pass_ = &timings_.passes[i];
     const Clock::time_point pass_start = Clock::now();
     glBeginQuery(GL_TIME_ELAPSED, live.timer_query);
-    live.pass->execute(live.frame);
+    if (frame_index_ == 0) {
+      const ParamReadScope reads(audit_.param_reads());
+      live.pass->execute(live.frame);
+    } else {
+      live.pass->execute(live.frame);
+    }
     glEndQuery(GL_TIME_ELAPSED);
     report_gl_error(live);
     glFinish();
@@ -187,6 +195,11 @@ void Renderer::render_frame() {
   ++frame_index_;
   inspectable_ = std::exchange(offered_, {});
   timing_pass_ = nullptr;
+  if (frame_index_ == 1)
+    for (const std::string& problem : audit_.problems(programs_)) {
+      log(LogLevel::Warning, problem);
+      warnings_.push_back(problem);
+    }
   for (std::size_t i = 0; i < passes_.size(); ++i) {
     GLuint64 nanoseconds = 0;
     glGetQueryObjectui64v(passes_[i]->timer_query, GL_QUERY_RESULT, &nanoseconds);
@@ -236,7 +249,8 @@ GLuint Renderer::bind_targets(const Frame& frame, const std::vector<Texture>& ex
   return framebuffer;
 }
 
-void Renderer::set_standard_uniforms(ProgramId program, const Frame& frame, int target_width, int target_height) {
+std::vector<std::string> Renderer::set_standard_uniforms(ProgramId program, const Frame& frame, int target_width,
+                                                         int target_height) {
   const Camera& camera = *frame.camera;
   const float proj_scale = static_cast<float>(target_height) / (2.0f * std::tan(camera.fov_y_rad * 0.5f));
   const Uniform standard[] = {
@@ -252,12 +266,17 @@ void Renderer::set_standard_uniforms(ProgramId program, const Frame& frame, int 
       {"u_prev_view_projection", previous_camera_.projection * previous_camera_.view},
       {"u_frame", accumulates_frames_ ? frame_index_ : 0},
   };
-  for (const Uniform& uniform : standard) set_uniform(programs_.uniform_location(program, uniform.name), uniform.value);
+  std::vector<std::string> names;
+  for (const Uniform& uniform : standard) {
+    set_uniform(programs_.uniform_location(program, uniform.name), uniform.value);
+    names.push_back(uniform.name);
+  }
 
   const ParamValues& params = *frame.params;
   for (std::uint32_t i = 0; i < params.plugin->param_count; ++i) {
     const ParamInfo& info = params.plugin->params[i];
-    const GLint location = programs_.uniform_location(program, std::string("u_") + info.id);
+    names.push_back(std::string("u_") + info.id);
+    const GLint location = programs_.uniform_location(program, names.back());
     if (location < 0) continue;
     const std::vector<double>& value = params.values[i];
     if (info.type == ParamType::Float) {
@@ -269,6 +288,13 @@ void Renderer::set_standard_uniforms(ProgramId program, const Frame& frame, int 
       glUniform1i(location, static_cast<int>(value.front()));
     }
   }
+  return names;
+}
+
+void Renderer::record_draw(const Frame& frame, ProgramId program, std::vector<std::string> names) {
+  if (frame_index_ > 0) return;
+  for (const NamedTexture& input : frame.inputs) names.push_back("u_" + input.name);
+  audit_.record_draw(timing_pass_ ? timing_pass_->name : "?", *frame.params->plugin, program, names);
 }
 
 void Renderer::fullscreen(const Frame& frame, ProgramId program, const DrawArgs& args) {
@@ -276,7 +302,7 @@ void Renderer::fullscreen(const Frame& frame, ProgramId program, const DrawArgs&
   GLint viewport[4];
   glGetIntegerv(GL_VIEWPORT, viewport);
   glUseProgram(programs_.gl_program(program));
-  set_standard_uniforms(program, frame, viewport[2], viewport[3]);
+  std::vector<std::string> names = set_standard_uniforms(program, frame, viewport[2], viewport[3]);
 
   GLint unit = 0;
   auto bind_texture = [&](const NamedTexture& texture) {
@@ -288,6 +314,9 @@ void Renderer::fullscreen(const Frame& frame, ProgramId program, const DrawArgs&
   for (const NamedTexture& input : frame.inputs) bind_texture(input);
   for (const NamedTexture& extra : args.textures) bind_texture(extra);
   for (const Uniform& uniform : args.uniforms) set_uniform(programs_.uniform_location(program, uniform.name), uniform.value);
+  for (const NamedTexture& extra : args.textures) names.push_back("u_" + extra.name);
+  for (const Uniform& uniform : args.uniforms) names.push_back(uniform.name);
+  record_draw(frame, program, std::move(names));
 
   glDisable(GL_DEPTH_TEST);
   glBindVertexArray(empty_vertex_array_);
@@ -308,7 +337,9 @@ void Renderer::draw_scene(const Frame& frame, ProgramId program, std::span<const
   GLint viewport[4];
   glGetIntegerv(GL_VIEWPORT, viewport);
   glUseProgram(programs_.gl_program(program));
-  set_standard_uniforms(program, frame, viewport[2], viewport[3]);
+  std::vector<std::string> names = set_standard_uniforms(program, frame, viewport[2], viewport[3]);
+  names.push_back("u_albedo");
+  record_draw(frame, program, std::move(names));
   scene_.draw(programs_.uniform_location(program, "u_albedo"));
   glDisable(GL_DEPTH_TEST);
 }

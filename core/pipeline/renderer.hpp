@@ -7,6 +7,7 @@
 #include "pipeline/pass_timings.hpp"
 #include "pipeline/pipeline_config.hpp"
 #include "pipeline/target_pool.hpp"
+#include "pipeline/uniform_audit.hpp"
 #include "scene/camera.hpp"
 #include "plugin/plugin_registry.hpp"
 #include "scene/gpu_scene.hpp"
@@ -47,6 +48,8 @@ class Renderer final : public Host {
   // one, made from the next frame on once asked for (empty until then).
   const std::vector<std::string>& inspectable() const { return inspectable_; }
   Texture inspected(const std::string& label);
+  // What the first frame's uniform audit found (each line was also logged as a warning).
+  const std::vector<std::string>& warnings() const { return warnings_; }
   std::size_t target_bytes() const { return pool_.bytes_allocated() + framebuffers_.depth_bytes(); }
 
   // Host services
@@ -74,7 +77,10 @@ class Renderer final : public Host {
   void create_live_passes(const PassGraph& graph);
   void report_gl_error(LivePass& live);
   GLuint bind_targets(const Frame& frame, const std::vector<Texture>& explicit_targets, bool depth_test);
-  void set_standard_uniforms(ProgramId program, const Frame& frame, int target_width, int target_height);
+  // Returns the names of the uniforms it sets (whether the program uses them or not).
+  std::vector<std::string> set_standard_uniforms(ProgramId program, const Frame& frame, int target_width,
+                                                 int target_height);
+  void record_draw(const Frame& frame, ProgramId program, std::vector<std::string> names);
 
   const PipelineConfig& config_;
   const PluginRegistry& plugins_;
@@ -94,6 +100,8 @@ class Renderer final : public Host {
   std::vector<std::string> inspectable_, offered_;  // the last frame's, and this frame's so far
   std::map<std::string, Texture> inspected_;         // copies of the images someone looks at
   std::map<std::string, Texture> histories_;         // "<pass>/<name>", kept from frame to frame
+  UniformAudit audit_;                               // of the first frame's draws
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace aolab

@@ -1,5 +1,7 @@
 #include <aolab/host.hpp>
 
+#include "pipeline/uniform_audit.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -22,6 +24,7 @@ int ParamValues::index_of(std::string_view id) const {
   const int index = find_param(*plugin, id);
   if (index < 0)
     throw std::out_of_range("plugin '" + std::string(plugin->id) + "' has no parameter '" + std::string(id) + "'");
+  note_param_read(*plugin, id);
   return index;
 }
 

@@ -79,7 +79,8 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = true,
-    .create = create_pass<Gtao>, .destroy = destroy_pass};
+    .create = create_pass<Gtao>, .destroy = destroy_pass,
+    .intensity_param = "intensity"};
 
 }  // namespace
 

@@ -12,7 +12,7 @@
 namespace aolab {
 
 // Bump on any change to this header or to host.hpp that alters layout or behaviour.
-inline constexpr std::uint32_t kAbiVersion = 3;
+inline constexpr std::uint32_t kAbiVersion = 4;
 
 enum class ParamType : std::uint32_t { Float, Int, Bool, Enum, FloatList };
 
@@ -69,6 +69,9 @@ struct PluginDescriptor {
   // Reuses earlier frames (temporal accumulation): in a pipeline with such a pass the host sets
   // u_frame to the frame index, so the techniques before it vary their noise from frame to frame.
   bool accumulates_frames = false;
+  // The id of the parameter whose increase darkens the AO (a strength or intensity), or null;
+  // `aolab check` tests that darkening is monotone in it.
+  const char* intensity_param = nullptr;
 };
 
 using PluginEntryFn = const PluginDescriptor* (*)();
