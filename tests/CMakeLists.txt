@@ -36,3 +36,7 @@ target_compile_definitions(aolab_tests PRIVATE
 add_dependencies(aolab_tests aolab ${test_plugin_targets})
 aolab_warnings(aolab_tests)
 gtest_discover_tests(aolab_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# An install copied away from the build renders, and a plugin skeleton builds against it.
+add_test(NAME InstallStandsAlone COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(InstallStandsAlone PROPERTIES TIMEOUT 180)

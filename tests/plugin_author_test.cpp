@@ -1,4 +1,5 @@
-// What a plugin author is told: the uniform audit, NaN/Inf reports, `aolab check`.
+// What a plugin author is told: the uniform audit, NaN/Inf reports, `aolab check` and
+// `aolab new-plugin`.
 #include "pipeline/non_finite.hpp"
 #include "test_support.hpp"
 
@@ -95,6 +96,23 @@ TEST(CheckCommand, AFailingPluginExitsWithOne) {
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_EQ(unknown.output,
             "aolab: unknown plugin 'no_such_plugin' (`aolab plugins --paths` shows where plugins are looked for)\n");
+}
+
+TEST(NewPluginCommand, WritesTheSkeletonOnce) {
+  const fs::path folder = temp_dir() / "my_ao";
+  const CommandResult made = run_cli("new-plugin my_ao --kind multipass --dir " + folder.string());
+  EXPECT_EQ(made.exit_code, 0) << made.output;
+  for (const char* file : {"CMakeLists.txt", "my_ao.cpp", "my_ao.frag", "my_ao_blur.frag", "my_ao.yaml", "README.md"})
+    EXPECT_TRUE(fs::is_regular_file(folder / file)) << file;
+  EXPECT_TRUE(contains(read_text(folder / "CMakeLists.txt"), "aolab_add_plugin(my_ao my_ao.cpp)"));
+  EXPECT_TRUE(contains(read_text(folder / "my_ao.cpp"), "create_pass<Technique>"));
+  const CommandResult again = run_cli("new-plugin my_ao --dir " + folder.string());
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_EQ(again.output, "aolab: " + folder.string() + ": already exists and is not an empty folder; choose another --dir\n");
+  const CommandResult bad = run_cli("new-plugin My-AO");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.output,
+            "aolab: plugin name 'My-AO': expected lower-case letters, digits and '_', starting with a letter\n");
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ int compare_command(std::span<const std::string> args);
 int reference_command(std::span<const std::string> args);
 int bench_command(std::span<const std::string> args);  // also `bench merge`
 int report_command(std::span<const std::string> args);
+int new_plugin_command(std::span<const std::string> args);
 int check_command(std::span<const std::string> args);
 
 }  // namespace aolab

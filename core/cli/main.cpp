@@ -71,6 +71,11 @@ commands:
       from: its libaolab_core, the plugin folders and shader roots in search order, and each
       plugin's library. AOLAB_PLUGIN_PATH and AOLAB_SHADER_PATH take ':'-separated folders,
       searched first.
+  new-plugin NAME [--dir DIR] [--kind fullscreen|multipass]
+      Writes a technique to build outside the aolab tree into DIR (default ./NAME): CMakeLists.txt
+      (find_package(aolab), aolab_add_plugin), NAME.cpp, its shader (multipass: an estimate and a
+      depth-aware blur), NAME.yaml and a README with the build-check-render loop. Built unchanged
+      against an install, it passes `aolab check` and renders.
   check PLUGIN...
       The conformance suite for techniques found on the plugin search path, at 96x64 with the
       radius at 0.5 m: a flat plane stays unoccluded (min >= 0.98) from above and obliquely, a
@@ -125,8 +130,9 @@ int main(int argc, char** argv) {
     if (command == "compare") return aolab::compare_command(rest);
     if (command == "bench") return aolab::bench_command(rest);
     if (command == "report") return aolab::report_command(rest);
+    if (command == "new-plugin") return aolab::new_plugin_command(rest);
     if (command == "check") return aolab::check_command(rest);
-    throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, plugins, scenes, check)");
+    throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, plugins, scenes, new-plugin, check)");
   } catch (const aolab::ConfigError& error) {
     std::cerr << aolab::one_line(error.what()) << "\n";
     return 2;
