@@ -31,7 +31,7 @@ target_compile_definitions(aolab_core PRIVATE
   AOLAB_LIB_TO_PLUGINS="${lib_to_plugins}"
   AOLAB_LIB_TO_DATA="${lib_to_data}")
 target_compile_features(aolab_core PUBLIC cxx_std_20)
-set_target_properties(aolab_core PROPERTIES OUTPUT_NAME aolab_core)
+set_target_properties(aolab_core PROPERTIES OUTPUT_NAME aolab_core EXPORT_NAME core)  # aolab::core, installed too
 aolab_warnings(aolab_core)
 
 # The viewer: the window, Dear ImGui and its panels. Only the aolab command (and the tests) link it,
