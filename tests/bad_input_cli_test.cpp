@@ -218,11 +218,11 @@ TEST(WrongCommand, ASweepGivenToRunAndAPipelineGivenToBenchSayWhatTheyAre) {
   const std::string sweep = AOLAB_SOURCE_DIR "/configs/bench/quick.yaml";
   const CommandResult run = run_cli("run " + sweep);
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_EQ(run.output, sweep + ":1:1: error: this is a sweep file (it has 'series:'), not a pipeline: run it with "
+  EXPECT_EQ(run.output, sweep + ":3:1: error: this is a sweep file (it has 'series:'), not a pipeline: run it with "
                         "`aolab bench " + sweep + "`\n");
   const CommandResult bench = run_cli("bench " + kConfig);
   EXPECT_EQ(bench.exit_code, 2);
-  EXPECT_EQ(bench.output, kConfig + ":1:1: error: this is a pipeline (it has 'passes:'), not a sweep file: render it "
+  EXPECT_EQ(bench.output, kConfig + ":2:1: error: this is a pipeline (it has 'passes:'), not a sweep file: render it "
                           "with `aolab run " + kConfig + "`, or name it under a sweep's 'techniques:'\n");
 }
 

@@ -27,10 +27,12 @@ std::string read_text(const fs::path& file) {
   return text.str();
 }
 
-// A copy of alchemy's shader, edited by `edit`, first on AOLAB_SHADER_PATH; the folder it is in.
+// A copy of alchemy's shader with every `from` replaced by `to`, in a folder to put first on
+// AOLAB_SHADER_PATH; that folder.
 fs::path edited_alchemy_shader(const std::string& from, const std::string& to) {
   std::string shader = read_text(AOLAB_SOURCE_DIR "/plugins/alchemy/alchemy.frag");
-  shader.replace(shader.find(from), from.size(), to);
+  for (std::size_t at = shader.find(from); at != std::string::npos; at = shader.find(from, at + to.size()))
+    shader.replace(at, from.size(), to);
   const fs::path shaders = temp_dir();
   write_file(shaders / "alchemy/alchemy.frag", shader);
   return shaders;
@@ -56,7 +58,7 @@ TEST(UniformAudit, BuiltInPluginsAreClean) {
 }
 
 TEST(UniformAudit, AMisspelledUniformIsReportedBothWays) {
-  const fs::path shaders = edited_alchemy_shader("uniform float u_radius;", "uniform float u_raduis;");
+  const fs::path shaders = edited_alchemy_shader("u_radius", "u_raduis");
   auto run = run_with_shaders(shaders, kAlchemyRun);
   const std::vector<std::string> expected = {
       "pass 'ao': uniform u_raduis in " + (shaders / "alchemy/alchemy.frag").string() +

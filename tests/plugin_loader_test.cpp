@@ -45,11 +45,12 @@ TEST(PluginLoader, ADuplicateIdKeepsTheFirst) {
   EXPECT_NE(report.problems[0].find("already loaded from"), std::string::npos);
 }
 
-TEST(PluginLoader, SearchPathIsEnvironmentBuildAndPrefixButNeverTheWorkingDirectory) {
+// A build-tree aolab never reads an install prefix, nor an installed one the build (install_test.sh).
+TEST(PluginLoader, SearchPathIsEnvironmentThenBuildButNeverTheWorkingDirectory) {
   setenv("AOLAB_PLUGIN_PATH", "/opt/aolab-a:/opt/aolab-b", 1);
   const std::vector<fs::path> folders = plugin_search_path();
   unsetenv("AOLAB_PLUGIN_PATH");
-  ASSERT_EQ(folders.size(), 4u);
+  ASSERT_EQ(folders.size(), 3u);
   EXPECT_EQ(folders[0], "/opt/aolab-a");
   EXPECT_EQ(folders[1], "/opt/aolab-b");
   EXPECT_EQ(folders[2], AOLAB_BUILD_PLUGIN_DIR);

@@ -26,7 +26,7 @@ glm::ivec2 pixel_of(const PipelineRun& run, glm::vec3 world);
 float window_mean(const Image& image, glm::ivec2 centre);
 
 // Runs every check on `plugin` (any plugin whose first output is visibility, its inputs taken from
-// the G-buffer's outputs of the same names, its `radius` set to 0.5 m where it has one) on the
+// the G-buffer's outputs of the same names, its `radius` set to 1 m where it has one) on the
 // current GL context, at 96x64: a flat plane stays unoccluded from above and obliquely, a contact crease
 // darkens while open floor stays bright, darkening grows with the declared intensity parameter,
 // values stay in [0, 1] and finite with 1 on sky, every parameter reaches a shader (u_<id>) or the

@@ -78,7 +78,7 @@ commands:
       against an install, it passes `aolab check` and renders.
   check PLUGIN...
       The conformance suite for techniques found on the plugin search path, at 96x64 with the
-      radius at 0.5 m: a flat plane stays unoccluded (min >= 0.98) from above and obliquely, a
+      radius at 1 m: a flat plane stays unoccluded (min >= 0.98) from above and obliquely, a
       contact crease darkens (< 0.8) while open floor stays bright (> 0.95), darkening grows with
       the declared intensity parameter, values are finite and in [0, 1] with 1 on sky, every
       parameter reaches a shader or the plugin's code and every u_* uniform is set, and a base
