@@ -1,3 +1,4 @@
+#include "io/install_layout.hpp"
 #include "plugin/plugin_loader.hpp"
 #include "test_support.hpp"
 
@@ -44,11 +45,12 @@ TEST(PluginLoader, ADuplicateIdKeepsTheFirst) {
   EXPECT_NE(report.problems[0].find("already loaded from"), std::string::npos);
 }
 
-TEST(PluginLoader, SearchPathIsEnvironmentBuildAndPrefixButNeverTheWorkingDirectory) {
+// A build-tree aolab never reads an install prefix, nor an installed one the build (install_test.sh).
+TEST(PluginLoader, SearchPathIsEnvironmentThenBuildButNeverTheWorkingDirectory) {
   setenv("AOLAB_PLUGIN_PATH", "/opt/aolab-a:/opt/aolab-b", 1);
   const std::vector<fs::path> folders = plugin_search_path();
   unsetenv("AOLAB_PLUGIN_PATH");
-  ASSERT_EQ(folders.size(), 4u);
+  ASSERT_EQ(folders.size(), 3u);
   EXPECT_EQ(folders[0], "/opt/aolab-a");
   EXPECT_EQ(folders[1], "/opt/aolab-b");
   EXPECT_EQ(folders[2], AOLAB_BUILD_PLUGIN_DIR);
@@ -64,6 +66,14 @@ TEST(PluginLoader, ALibraryWithoutTheEntryPointIsReported) {
   load_plugin("libyaml-cpp.so.0.7", registry, report);
   ASSERT_EQ(report.problems.size(), 1u);
   EXPECT_NE(report.problems[0].find("not an aolab plugin (no aolab_plugin_entry symbol)"), std::string::npos);
+}
+
+TEST(InstallLayout, ABuildTreeAolabReadsTheBuildAndSourceTrees) {
+  const InstallLayout& layout = install_layout();
+  EXPECT_EQ(layout.plugin_folder, fs::path(AOLAB_BUILD_PLUGIN_DIR));
+  EXPECT_EQ(layout.source_tree, fs::path(AOLAB_SOURCE_DIR));
+  EXPECT_EQ(layout.data_folder, fs::path(AOLAB_SOURCE_DIR));
+  EXPECT_EQ(layout.core_library.filename(), "libaolab_core.so");
 }
 
 }  // namespace

@@ -16,5 +16,7 @@ int bench_command(std::span<const std::string> args);  // also `bench merge`
 int report_command(std::span<const std::string> args);
 int tune_command(std::span<const std::string> args);
 int recommend_command(std::span<const std::string> args);
+int new_plugin_command(std::span<const std::string> args);
+int check_command(std::span<const std::string> args);
 
 }  // namespace aolab

@@ -15,7 +15,7 @@ constexpr const char* kUsage = R"(usage: aolab <command> [options]
 
 commands:
   run CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--frames N]
-             [--warmup N] [--dump] [--watch]
+             [--warmup N] [--dump] [--watch] [--strict]
              [--reference [--rays N] [--radius R] [--falloff F] [--no-cache] [--limit [--thickness T]]]
       Renders the pipeline headless (OSMesa) and writes DIR/final.png and DIR/timings.json; --dump
       also writes every pass output as DIR/<pass>.<slot>.pfm and .png, and DIR/camera.json.
@@ -29,6 +29,9 @@ commands:
       pipeline) until Ctrl-C; it cannot be combined with --reference. --set output.guard_band=F
       (0 to 0.5) renders F of the width and height beyond each side, so the passes see what is just
       off screen; every image, metric and reference is of the visible frame, the timings of all.
+      Warnings for plugin authors (run, view and bench): a parameter no shader declares as u_<id>
+      and the plugin never reads, a u_* uniform nothing sets; run also reports NaN/Inf pixels in any pass output every frame
+      and under the --reference errors. --strict makes them errors (exit code 1).
   view CONFIG [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--out DIR]
               [--show IMAGE] [--frames N --screenshot FILE]
       Renders the pipeline live in a window (GLFW), with panels for every pass's timings, the
@@ -82,9 +85,25 @@ commands:
   scenes [--json] | scenes --export SCENE FILE.glb
       Lists the built-in scenes with their triangle counts, bounds, views and camera paths;
       --export writes any scene (a built-in name or a scene, glTF or OBJ file) as binary glTF.
-  plugins [--json | --markdown ID]
+  plugins [--json | --markdown ID | --paths]
       Lists every plugin found with its declared parameters, inputs and outputs; --markdown
-      prints one plugin's parameter table for the docs.
+      prints one plugin's parameter table for the docs; --paths prints where this aolab reads
+      from: its libaolab_core, the plugin folders and shader roots in search order, and each
+      plugin's library. AOLAB_PLUGIN_PATH and AOLAB_SHADER_PATH take ':'-separated folders,
+      searched first.
+  new-plugin NAME [--dir DIR] [--kind fullscreen|multipass]
+      Writes a technique to build outside the aolab tree into DIR (default ./NAME): CMakeLists.txt
+      (find_package(aolab), aolab_add_plugin), NAME.cpp, its shader (multipass: an estimate and a
+      depth-aware blur), NAME.yaml and a README with the build-check-render loop. Built unchanged
+      against an install, it passes `aolab check` and renders.
+  check PLUGIN...
+      The conformance suite for techniques found on the plugin search path, at 96x64 with the
+      radius at 1 m: a flat plane stays unoccluded (min >= 0.98) from above and obliquely, a
+      contact crease darkens (< 0.8) while open floor stays bright (> 0.95), darkening grows with
+      the declared intensity parameter, values are finite and in [0, 1] with 1 on sky, every
+      parameter reaches a shader or the plugin's code and every u_* uniform is set, and a base
+      technique does the same under mssao. One line per check with its measured value; exit
+      code 1 when one fails.
   compare A.pfm B.pfm [--mask M.pfm] [--depth D.pfm] [--json]
       Compares the estimate B with the reference A over A's geometry pixels (A marks sky -1; with
       --mask, only where M is nonzero as well): RMSE, MAE, bias, p99 absolute error, SSIM and a
@@ -133,7 +152,9 @@ int main(int argc, char** argv) {
     if (command == "report") return aolab::report_command(rest);
     if (command == "tune") return aolab::tune_command(rest);
     if (command == "recommend") return aolab::recommend_command(rest);
-    throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, tune, recommend, plugins, scenes)");
+    if (command == "new-plugin") return aolab::new_plugin_command(rest);
+    if (command == "check") return aolab::check_command(rest);
+    throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, tune, recommend, plugins, scenes, new-plugin, check)");
   } catch (const aolab::ConfigError& error) {
     std::cerr << aolab::one_line(error.what()) << "\n";
     return 2;
