@@ -308,6 +308,15 @@ TEST_F(ConfigTest, OverrideCameraFields) {
   EXPECT_FLOAT_EQ(camera.fov_y_deg, 35.0f);
 }
 
+TEST_F(ConfigTest, OverrideCameraJitter) {
+  EXPECT_EQ(load(kValid).camera.jitter_px, glm::vec2(0, 0));
+  EXPECT_EQ(load(kValid, {"camera.jitter_px=[0.25,-0.5]"}).camera.jitter_px, glm::vec2(0.25f, -0.5f));
+  EXPECT_EQ(error(kValid, {"camera.jitter_px=[1.5,0]"}),
+            "--set camera.jitter_px=[1.5,0]: error: camera.jitter_px[0] = 1.5 is out of range [-1, 1] px");
+  EXPECT_EQ(error(kValid, {"camera.jitter_px=0.5"}),
+            "--set camera.jitter_px=0.5: error: camera.jitter_px must be a list of 2 numbers, got '0.5'");
+}
+
 TEST_F(ConfigTest, OverrideScene) { EXPECT_EQ(load(kValid, {"scene=cornell_box"}).scene, "cornell_box"); }
 
 TEST_F(ConfigTest, OverridePluginSwapsTheTechnique) {

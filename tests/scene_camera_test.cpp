@@ -43,6 +43,22 @@ TEST(Viewpoint, CornerFrontViewMatrices) {
   EXPECT_EQ(camera.projection[2][3], -1.0f);
 }
 
+TEST(Camera, JitterShiftsTheImageWithoutParallax) {
+  CameraConfig pose = view_of(builtin_scene("corner"), "front").pose.camera();
+  const Camera still = make_camera(pose, 160, 90);
+  pose.jitter_px = {0.25f, -0.5f};
+  const Camera jittered = make_camera(pose, 160, 90);
+  EXPECT_EQ(jittered.view, still.view);
+  // Points near and far move by the same fraction of a pixel: (0.25, -0.5) px of a 160x90 image.
+  for (const glm::vec4 point : {glm::vec4(0.3f, 0.8f, -2, 1), glm::vec4(-4, 2, -40, 1)}) {
+    const glm::vec4 a = still.projection * point, b = jittered.projection * point;
+    const glm::vec2 shift = (glm::vec2(b) / b.w - glm::vec2(a) / a.w) * 0.5f * glm::vec2(160, 90);
+    EXPECT_NEAR(shift.x, 0.25f, 1e-4f);
+    EXPECT_NEAR(shift.y, -0.5f, 1e-4f);
+    EXPECT_NEAR(b.z / b.w, a.z / a.w, 1e-6f);  // depth is unchanged
+  }
+}
+
 TEST(CameraPath, OrbitCirclesItsCentre) {
   // sphere_on_plane's orbit: centre (0, 0.5, 0), radius 5, 1.5 m above, 120 frames, from +z.
   const Scene scene = builtin_scene("sphere_on_plane");

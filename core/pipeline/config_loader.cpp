@@ -20,6 +20,7 @@ namespace aolab {
 namespace {
 
 constexpr NumberRange kImageSize{1, 16384, ""};
+constexpr NumberRange kJitter{-1, 1, "px"};
 
 void read_output(const ConfigNode& output, PipelineConfig& config) {
   output.expect_keys({"width", "height"});
@@ -106,6 +107,7 @@ CameraConfig read_camera_keys(const ConfigNode& node, const std::optional<Pose>&
   camera.target = camera_value(node, "target", view, &Pose::target, read_vec3);
   if (const std::optional<ConfigNode> up = node.find("up")) camera.up = read_vec3(*up);
   camera.fov_y_deg = camera_value(node, "fov_y_deg", view, &Pose::fov_y_deg, read_fov);
+  if (const std::optional<ConfigNode> jitter = node.find("jitter_px")) camera.jitter_px = read_vec2(*jitter, kJitter);
   read_depth_range(node, camera);
   check_view_direction(node, camera);
   return camera;
@@ -121,7 +123,7 @@ CameraConfig read_camera(const ConfigNode& root, const std::string& scene) {
     if (views.empty()) root.at("camera");  // fails: without a view the camera is required
     return views.front().pose.camera();
   }
-  node->expect_keys({"view", "eye", "target", "up", "fov_y_deg", "near", "far"});
+  node->expect_keys({"view", "eye", "target", "up", "fov_y_deg", "near", "far", "jitter_px"});
   std::optional<Pose> pose;
   if (!views.empty()) pose = views.front().pose;
   if (const std::optional<ConfigNode> view = node->find("view")) pose = find_view(*view, views, scene).pose;

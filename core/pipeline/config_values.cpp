@@ -66,10 +66,25 @@ bool read_bool(const ConfigNode& node) {
   return text == "true";
 }
 
-glm::vec3 read_vec3(const ConfigNode& node) {
+namespace {
+
+std::vector<ConfigNode> list_of(const ConfigNode& node, std::size_t count) {
   const std::vector<ConfigNode> elements = node.yaml().IsSequence() ? node.elements() : std::vector<ConfigNode>{};
-  if (elements.size() != 3) node.fail(node.key() + " must be a list of 3 numbers, got " + node.describe());
+  if (elements.size() != count)
+    node.fail(node.key() + " must be a list of " + std::to_string(count) + " numbers, got " + node.describe());
+  return elements;
+}
+
+}  // namespace
+
+glm::vec3 read_vec3(const ConfigNode& node) {
+  const std::vector<ConfigNode> elements = list_of(node, 3);
   return {read_number(elements[0]), read_number(elements[1]), read_number(elements[2])};
+}
+
+glm::vec2 read_vec2(const ConfigNode& node, const NumberRange& range) {
+  const std::vector<ConfigNode> elements = list_of(node, 2);
+  return {read_number(elements[0], range), read_number(elements[1], range)};
 }
 
 }  // namespace aolab

@@ -3,6 +3,7 @@
 
 #include "pipeline/config_node.hpp"
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <string>
@@ -26,5 +27,6 @@ double read_number(const ConfigNode& node, const NumberRange& range);
 double read_integer(const ConfigNode& node, const NumberRange& range);  // a number with no fraction
 bool read_bool(const ConfigNode& node);                                 // true or false
 glm::vec3 read_vec3(const ConfigNode& node);                            // a list of 3 numbers
+glm::vec2 read_vec2(const ConfigNode& node, const NumberRange& range);  // a list of 2, each in range
 
 }  // namespace aolab

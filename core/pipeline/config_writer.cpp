@@ -78,8 +78,11 @@ std::string pipeline_yaml(const PipelineConfig& config) {
   out << YAML::Key << "camera" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "eye" << YAML::Value
       << camera.eye << YAML::Key << "target" << YAML::Value << camera.target << YAML::Key << "up" << YAML::Value
       << camera.up << YAML::Key << "fov_y_deg" << YAML::Value << format_number(camera.fov_y_deg) << YAML::Key << "near"
-      << YAML::Value << format_number(camera.near) << YAML::Key << "far" << YAML::Value << format_number(camera.far)
-      << YAML::EndMap;
+      << YAML::Value << format_number(camera.near) << YAML::Key << "far" << YAML::Value << format_number(camera.far);
+  if (camera.jitter_px != glm::vec2(0.0f))
+    out << YAML::Key << "jitter_px" << YAML::Value << YAML::Flow << YAML::BeginSeq << format_number(camera.jitter_px.x)
+        << format_number(camera.jitter_px.y) << YAML::EndSeq;
+  out << YAML::EndMap;
   out << YAML::Key << "passes" << YAML::Value << YAML::BeginSeq;
   for (const PassConfig& pass : config.passes) write_pass(out, pass);
   out << YAML::EndSeq << YAML::EndMap;

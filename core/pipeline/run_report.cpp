@@ -86,6 +86,7 @@ void write_camera_json(const std::filesystem::path& file, const PipelineRun& run
   json.key("eye").numbers(glm::value_ptr(config.camera.eye), 3);
   json.key("target").numbers(glm::value_ptr(config.camera.target), 3);
   json.key("up").numbers(glm::value_ptr(config.camera.up), 3);
+  json.key("jitter_px").numbers(glm::value_ptr(config.camera.jitter_px), 2);
   json.field("fov_y_deg", static_cast<double>(config.camera.fov_y_deg))
       .field("near", static_cast<double>(camera.near))
       .field("far", static_cast<double>(camera.far));

@@ -11,7 +11,9 @@ Camera make_camera(const CameraConfig& pose, int width, int height) {
   camera.far = pose.far;
   camera.view = glm::lookAt(pose.eye, pose.target, pose.up);
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
-  camera.projection = glm::perspective(camera.fov_y_rad, aspect, pose.near, pose.far);
+  const glm::vec2 jitter_ndc = 2.0f * pose.jitter_px / glm::vec2(width, height);
+  camera.projection = glm::translate(glm::mat4(1.0f), glm::vec3(jitter_ndc, 0.0f)) *
+                      glm::perspective(camera.fov_y_rad, aspect, pose.near, pose.far);
   return camera;
 }
 
