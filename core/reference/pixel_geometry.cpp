@@ -10,12 +10,16 @@ PixelGeometry::PixelGeometry(const Camera& camera, int width, int height)
       width_(static_cast<float>(width)),
       height_(static_cast<float>(height)) {}
 
-SurfacePoint PixelGeometry::point(const RayScene& rays, int x, int y, float depth) const {
+glm::vec3 PixelGeometry::position(int x, int y, float depth) const {
   const glm::vec2 ndc{(x + 0.5f) / width_ * 2.0f - 1.0f, (y + 0.5f) / height_ * 2.0f - 1.0f};
   const glm::vec4 far_point = inverse_projection_ * glm::vec4(ndc, 1.0f, 1.0f);
   const glm::vec3 view_direction = glm::vec3(far_point) / far_point.w;
   const glm::vec3 view_position = view_direction * (depth / -view_direction.z);
-  const glm::vec3 position = glm::vec3(inverse_view_ * glm::vec4(view_position, 1.0f));
+  return glm::vec3(inverse_view_ * glm::vec4(view_position, 1.0f));
+}
+
+SurfacePoint PixelGeometry::point(const RayScene& rays, int x, int y, float depth) const {
+  const glm::vec3 position = this->position(x, y, depth);
   const glm::vec3 direction = glm::normalize(position - eye());
   glm::vec3 normal = -direction;  // when the ray misses the rasterized triangle by a rounding error
   if (const auto hit = rays.hit_normal(eye(), direction, 2.0f * glm::length(position - eye()))) normal = *hit;

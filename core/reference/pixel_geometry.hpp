@@ -26,6 +26,8 @@ class PixelGeometry {
   PixelGeometry(const Camera& camera, int width, int height);
 
   glm::vec3 eye() const { return glm::vec3(inverse_view_[3]); }
+  // The world-space point at linear view depth `depth` on the eye ray through the centre of (x, y).
+  glm::vec3 position(int x, int y, float depth) const;
   SurfacePoint point(const RayScene& rays, int x, int y, float depth) const;
 
  private:
