@@ -63,6 +63,7 @@ endforeach()
 install(DIRECTORY shaders/ DESTINATION ${AOLAB_DATA_INSTALL_DIR}/shaders)
 install(DIRECTORY configs/ DESTINATION ${AOLAB_DATA_INSTALL_DIR}/configs)
 install(PROGRAMS scripts/report.py DESTINATION ${AOLAB_DATA_INSTALL_DIR}/scripts)
+install(FILES scripts/stability_charts.py DESTINATION ${AOLAB_DATA_INSTALL_DIR}/scripts)
 
 if(AOLAB_BUILD_TESTS)
   enable_testing()

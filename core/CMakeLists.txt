@@ -3,7 +3,8 @@ file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/plugin/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/metrics/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp)
 
 find_package(TinyGLTF REQUIRED)
 find_package(tinyobjloader REQUIRED)

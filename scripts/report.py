@@ -3,7 +3,8 @@
 
 Usage: report.py DIR
 Reads DIR/results.csv (and DIR/sweep.json), writes DIR/charts/*.png and DIR/report.html, which
-opens from disk with no server. Needs python3-matplotlib (Debian's; `aolab` runs /usr/bin/python3).
+opens from disk with no server. A folder of `aolab stability` (DIR/stability.json, no results.csv)
+gets its charts, DIR/charts/stability-*.png, from stability_charts.py. Needs python3-matplotlib (Debian's; `aolab` runs /usr/bin/python3).
 """
 import collections
 import csv
@@ -281,6 +282,10 @@ def front_list(fronts):
 
 def main():
     folder = pathlib.Path(sys.argv[1])
+    if (folder / "stability.json").exists() and not (folder / "results.csv").exists():
+        import stability_charts
+        stability_charts.stability_report(folder)
+        return
     with open(folder / "results.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     sweep = json.loads((folder / "sweep.json").read_text()) if (folder / "sweep.json").exists() else {}
@@ -315,6 +320,9 @@ def main():
         parameters.append("<img src='charts/time-vs-resolution.png'>")
     if level_chart(rows, folder / "charts/mssao-levels.png"):
         parameters.append("<img src='charts/mssao-levels.png'>")
+    import stability_charts
+    if stability_charts.flicker_time_chart(rows, folder / "charts/flicker-vs-time.png"):
+        parameters.append("<img src='charts/flicker-vs-time.png'>")
     timing = "<h2>Time against parameters</h2>" + "".join(parameters)
 
     image_sets = collections.defaultdict(list)

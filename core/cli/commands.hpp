@@ -14,5 +14,6 @@ int compare_command(std::span<const std::string> args);
 int reference_command(std::span<const std::string> args);
 int bench_command(std::span<const std::string> args);  // also `bench merge`
 int report_command(std::span<const std::string> args);
+int stability_command(std::span<const std::string> args);
 
 }  // namespace aolab

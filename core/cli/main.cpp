@@ -54,6 +54,16 @@ commands:
       out/bench/<sweep name>) as it finishes, so a rerun skips finished rows. --shard I/N runs
       every Nth combination from the Ith; --quick runs it at 1/8 size, 1 frame, 16 rays. Then
       writes the charts and DIR/report.html (see report).
+  stability CONFIG... [--out DIR] [--size WxH] [--scene SCENE --view NAME] [--set KEY=VALUE]...
+                      [--frames N] [--rays N] [--radii R,R,...] [--no-report]
+      Measures each technique's stability against the ray-traced reference (traced for every
+      frame, cached): jitter (N frames, default 16, at Halton(2,3) sub-pixel offsets) and orbit (N
+      frames turned 0.25 degrees each about the view's target) at SCENE/NAME (default forge/front),
+      and the failure cases at their own scenes: halo, screen_edge, thin, grazing_floor, radius
+      (forge/front at each R, default 0.1,0.3,1,3,10,30,100 m), banding and sky. Default size
+      320x180, 256 reference rays. Writes DIR/stability.json, DIR/stability.csv, DIR/images/ (the
+      worst frame of each measure beside its reference) and DIR/charts/stability-*.png (default
+      DIR: out/stability); see docs/stability.md.
   bench merge DIR... --out DIR [--no-report]
       Joins shard folders of one sweep into one, checking they come from the same sweep and do
       not overlap.
@@ -111,7 +121,8 @@ int main(int argc, char** argv) {
     if (command == "compare") return aolab::compare_command(rest);
     if (command == "bench") return aolab::bench_command(rest);
     if (command == "report") return aolab::report_command(rest);
-    throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, plugins, scenes)");
+    if (command == "stability") return aolab::stability_command(rest);
+    throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, stability, plugins, scenes)");
   } catch (const aolab::ConfigError& error) {
     std::cerr << aolab::one_line(error.what()) << "\n";
     return 2;
