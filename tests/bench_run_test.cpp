@@ -117,6 +117,25 @@ TEST(BenchResults, ARowAppendedTwiceIsKeptOnce) {
   EXPECT_EQ(read_text(folder / "results.csv"), "key,ms\na,1\nb,2\n");
 }
 
+TEST(BenchStability, RowsCarryTheFlickerTheSweepAsksFor) {
+  setenv("AOLAB_CACHE_DIR", temp_dir().c_str(), 1);
+  const fs::path sweep = write_file(temp_dir() / "steady.yaml",
+                                    "frames: 1\nwarmup: 0\nreference: {rays: 4}\nstability: {measures: [jitter, orbit], frames: 2}\n" +
+                                        kTechniques + "series: [{name: a, techniques: [sao], scenes: {forge: [front]}, sizes: [48x27]}]\n");
+  const fs::path out = temp_dir() / "steady";
+  const CommandResult result = run_cli("bench " + sweep.string() + " --no-report --out " + out.string());
+  unsetenv("AOLAB_CACHE_DIR");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const ResultsStore store(out);
+  ASSERT_EQ(store.rows().size(), 1u);
+  for (const char* column : {"stability.jitter.flicker", "stability.jitter.reference_flicker", "stability.orbit.flicker",
+                             "stability.orbit.error_flicker"}) {
+    const ResultCell* cell = store.rows()[0].find(column);
+    ASSERT_NE(cell, nullptr) << column;
+    EXPECT_TRUE(cell->number && std::isfinite(std::stod(cell->text))) << column << " = " << cell->text;
+  }
+}
+
 TEST_F(BenchRun, ARerunAfterATornWriteEndsWithTheSameRows) {
   const std::vector<StableRow> whole = uninterrupted();
   ASSERT_EQ(whole.size(), 4u);

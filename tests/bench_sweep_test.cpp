@@ -109,6 +109,20 @@ TEST(BenchSweep, QuickShrinksSizesFramesAndRays) {
   EXPECT_EQ(p.configs[0].height, 135);
 }
 
+TEST(BenchSweep, ReadsTheStabilityMeasures) {
+  const std::string series = "series: [{name: a, scenes: {forge: [front]}, sizes: [64x36]}]\n";
+  const Sweep listed = load_sweep(sweep_file(kTechniques + "stability: [jitter, orbit]\n" + series));
+  EXPECT_EQ(listed.stability.measures, (std::vector<std::string>{"jitter", "orbit"}));
+  EXPECT_EQ(listed.stability.frames, 16);
+  const Sweep framed = load_sweep(sweep_file(kTechniques + "stability: {measures: [orbit], frames: 4}\n" + series));
+  EXPECT_EQ(framed.stability.frames, 4);
+  EXPECT_EQ(error_of(kTechniques + "stability: [jiter]\n" + series),
+            "sweep.yaml:2:13: error: unknown stability measure 'jiter' (did you mean 'jitter'?); the measures are "
+            "jitter, orbit");
+  EXPECT_EQ(error_of(kTechniques + "stability: {measures: [jitter], frames: 1}\n" + series),
+            "sweep.yaml:2:41: error: stability.frames = 1 is out of range [2, 1000]");
+}
+
 TEST(BenchSweep, EachMistakeIsOneLocatedLine) {
   const std::string series = "series: [{name: a, scenes: {forge: [front]}, sizes: [64x36]}]\n";
   EXPECT_EQ(error_of("frame: 3\n" + kTechniques + series),

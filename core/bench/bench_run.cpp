@@ -12,6 +12,7 @@
 #include "pipeline/pipeline_run.hpp"
 #include "reference/run_reference.hpp"
 #include "scene/builtin_scenes.hpp"
+#include "stability/stability_cases.hpp"
 
 #include <algorithm>
 
@@ -21,6 +22,7 @@ namespace {
 constexpr int kQuickDivisor = 8;
 constexpr int kQuickMinSide = 8;
 constexpr int kQuickRays = 16;
+constexpr int kQuickStabilityFrames = 4;
 
 // --quick: the same sweep at an eighth of each side, one frame and few rays, to try a sweep out.
 // One warm-up frame stays: the first frame compiles the programs.
@@ -29,11 +31,23 @@ void make_quick(Sweep& sweep) {
   sweep.frames = 1;
   sweep.warmup = std::min(sweep.warmup, 1);
   sweep.reference.rays = std::min(sweep.reference.rays, kQuickRays);
+  sweep.stability.frames = std::min(sweep.stability.frames, kQuickStabilityFrames);
   for (SweepSeries& series : sweep.series)
     for (SweepSize& size : series.sizes) {
       size.width = std::max(size.width / kQuickDivisor, kQuickMinSide);
       size.height = std::max(size.height / kQuickDivisor, kQuickMinSide);
     }
+}
+
+// After the timed frames, which the measures' camera moves must not disturb.
+void add_stability_cells(ResultRow& row, PipelineRun& run, const Sweep& sweep) {
+  if (sweep.stability.measures.empty() || !ao_radius(run.config())) return;
+  const StabilitySettings settings{sweep.stability.frames, sweep.reference.rays, StabilitySettings{}.orbit_step_deg,
+                                   reference_cache_dir()};
+  for (const std::string& measure : sweep.stability.measures) {
+    const SequenceResult result = measure == "jitter" ? measure_jitter(run, settings) : measure_orbit(run, settings);
+    for (const auto& [name, value] : flicker_numbers(result.flicker)) row.set("stability." + measure + "." + name, value);
+  }
 }
 
 ResultRow measure(const BenchPlan& plan, const Combination& combination, const PluginRegistry& plugins,
@@ -49,6 +63,7 @@ ResultRow measure(const BenchPlan& plan, const Combination& combination, const P
   add_accuracy_cells(row, run, combination, plan.sweep.reference, folder, [&](int done, int total) {
     if (progress.reference) progress.reference(what, done, total);
   });
+  add_stability_cells(row, run, plan.sweep);
   add_machine_cells(row, machine, renderer);
   return row;
 }

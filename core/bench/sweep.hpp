@@ -63,12 +63,20 @@ struct ReferenceSpec {
   bool screen_space_limit = false;  // also the error against the limit: minutes per view at 720p
 };
 
+// The stability measures a sweep asks for of every combination ("jitter", "orbit"), over
+// `frames` frames each, as `aolab stability` makes them.
+struct StabilitySpec {
+  std::vector<std::string> measures;
+  int frames = 16;
+};
+
 struct Sweep {
   std::filesystem::path file;
   std::string name;
   int frames = 10;
   int warmup = 3;
   ReferenceSpec reference;
+  StabilitySpec stability;
   std::vector<SweepTechnique> techniques;
   std::vector<SweepSeries> series;
 

@@ -20,6 +20,7 @@ namespace {
 constexpr NumberRange kFrames{1, kMaxFrames, ""};
 constexpr NumberRange kWarmup{0, kMaxFrames, ""};
 constexpr NumberRange kRays{1, kMaxReferenceRays, ""};
+constexpr NumberRange kStabilityFrames{2, 1000, ""};
 constexpr int kMaxSize = 16384;
 constexpr int kMaxRangeValues = 1000;
 constexpr double kMaxSeriesCombinations = 10000;  // expanding and checking more would take minutes
@@ -194,12 +195,30 @@ void read_reference(const ConfigNode& node, ReferenceSpec& reference) {
     }
 }
 
+// `stability: [jitter, orbit]`, or `stability: {measures: [jitter], frames: 8}`.
+void read_stability(const ConfigNode& node, StabilitySpec& stability) {
+  if (node.yaml().IsMap()) {
+    node.expect_keys({"measures", "frames"});
+    if (std::optional<ConfigNode> frames = node.find("frames"))
+      stability.frames = static_cast<int>(read_integer(*frames, kStabilityFrames));
+  }
+  const ConfigNode measures = node.yaml().IsMap() ? node.at("measures") : node;
+  const std::vector<std::string_view> known{"jitter", "orbit"};
+  for (const ConfigNode& element : measures.elements()) {
+    const std::string name = read_name(element);
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      element.fail("unknown stability measure '" + name + "'" + did_you_mean(name, known) + "; the measures are " +
+                   list_names(known));
+    stability.measures.push_back(name);
+  }
+}
+
 }  // namespace
 
 Sweep load_sweep(const std::filesystem::path& file) {
   const SourceMap sources(file);
   const ConfigNode root(read_yaml_file(file, sources), sources);
-  root.expect_keys({"name", "frames", "warmup", "reference", "techniques", "series"});
+  root.expect_keys({"name", "frames", "warmup", "reference", "stability", "techniques", "series"});
   Sweep sweep;
   sweep.file = file;
   std::optional<ConfigNode> name = root.find("name");
@@ -207,6 +226,7 @@ Sweep load_sweep(const std::filesystem::path& file) {
   if (std::optional<ConfigNode> frames = root.find("frames")) sweep.frames = static_cast<int>(read_integer(*frames, kFrames));
   if (std::optional<ConfigNode> warmup = root.find("warmup")) sweep.warmup = static_cast<int>(read_integer(*warmup, kWarmup));
   if (std::optional<ConfigNode> reference = root.find("reference")) read_reference(*reference, sweep.reference);
+  if (std::optional<ConfigNode> stability = root.find("stability")) read_stability(*stability, sweep.stability);
   for (const ConfigNode::Entry& entry : root.at("techniques").entries())
     sweep.techniques.push_back(read_technique(entry, file.parent_path()));
   for (const ConfigNode& node : root.at("series").elements()) {
