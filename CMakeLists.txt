@@ -56,6 +56,7 @@ endforeach()
 install(DIRECTORY shaders/ DESTINATION ${AOLAB_DATA_INSTALL_DIR}/shaders)
 install(DIRECTORY configs/ DESTINATION ${AOLAB_DATA_INSTALL_DIR}/configs)
 install(PROGRAMS scripts/report.py scripts/tune_chart.py DESTINATION ${AOLAB_DATA_INSTALL_DIR}/scripts)
+install(FILES scripts/stability_charts.py DESTINATION ${AOLAB_DATA_INSTALL_DIR}/scripts)
 
 # The SDK: find_package(aolab) and pkg-config --cflags --libs aolab.
 include(CMakePackageConfigHelpers)

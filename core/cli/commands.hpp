@@ -18,5 +18,6 @@ int tune_command(std::span<const std::string> args);
 int recommend_command(std::span<const std::string> args);
 int new_plugin_command(std::span<const std::string> args);
 int check_command(std::span<const std::string> args);
+int stability_command(std::span<const std::string> args);
 
 }  // namespace aolab
