@@ -26,6 +26,13 @@ std::vector<std::string> at_view(const std::string& scene, const std::string& vi
   return {"scene=" + scene, "camera={view: " + view + "}"};
 }
 
+// As at_view, rendering a tenth of the width and height beyond each side (docs/guard-band.md).
+std::vector<std::string> with_guard_band(const std::string& scene, const std::string& view) {
+  std::vector<std::string> overrides = at_view(scene, view);
+  overrides.push_back("output.guard_band=0.1");
+  return overrides;
+}
+
 // The frame and its reference, as the sequence measures trace it.
 FrameImages frame_with_reference(PipelineRun& run, const StabilitySettings& settings) {
   run.render(1);
@@ -70,7 +77,10 @@ StabilityCase halo_case() {
 
 StabilityCase screen_edge_case() {
   return {"screen_edge",
-          {{"edge", at_view("edge", "main")}, {"forge", at_view("forge", "front")}},
+          {{"edge", at_view("edge", "main")},
+           {"forge", at_view("forge", "front")},
+           {"edge_guard_band", with_guard_band("edge", "main")},
+           {"forge_guard_band", with_guard_band("forge", "front")}},
           [](PipelineRun& run, const StabilitySettings& settings, FrameImages& images, const StepDone&) {
             images = frame_with_reference(run, settings);
             return error_numbers(images, border_band(geometry_mask(images.reference), kBorderFraction));
