@@ -44,6 +44,7 @@ find_package(glm REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)  # libglvnd's libEGL: the vendor (Mesa, NVIDIA) is found at run time
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 include(cmake/Glad.cmake)

@@ -18,7 +18,7 @@ target_include_directories(aolab_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aolab_core
   PUBLIC glm::glm
-  PRIVATE yaml-cpp glfw PkgConfig::OSMESA PkgConfig::STB TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader embree Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE yaml-cpp glfw PkgConfig::OSMESA PkgConfig::EGL PkgConfig::STB TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader embree Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(aolab_core PRIVATE
   AOLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   AOLAB_BUILD_PLUGIN_DIR="${AOLAB_PLUGIN_OUTPUT_DIR}"

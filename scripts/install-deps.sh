@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config python3-glad
   libosmesa6-dev libglfw3-dev libglm-dev libyaml-cpp-dev libstb-dev
+  libegl-dev libegl-mesa0  # libglvnd's EGL to build against, and Mesa's EGL driver (surfaceless, llvmpipe)
   libtinygltf-dev libtinyobjloader-dev libembree-dev libimgui-dev
   glmark2-data  # the Stanford bunny of the scene "bunny"
   libgtest-dev libbenchmark-dev python3-matplotlib

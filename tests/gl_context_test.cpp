@@ -22,8 +22,8 @@ TEST(GlContext, AGlErrorFailsTheTestThatCausedIt) {
   EXPECT_NONFATAL_FAILURE(store_an_empty_buffer(), "GL error: GL_INVALID_VALUE in glNamedBufferStorage");
 }
 
-TEST(GlContext, HeadlessContextNamesRendererAndVersion) {
-  const std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 4, 4);
+TEST(GlContext, OsmesaContextNamesBackendRendererAndVersion) {
+  const std::unique_ptr<GlContext> context = create_osmesa_context();
   const std::string& renderer = context->renderer();
   const std::size_t separator = renderer.find(" / ");
   ASSERT_NE(separator, std::string::npos) << renderer;
@@ -34,8 +34,8 @@ TEST(GlContext, HeadlessContextNamesRendererAndVersion) {
   EXPECT_GE(major * 10 + minor, 45) << renderer;
 }
 
-TEST(GlContext, HeadlessContextIsCurrentCoreProfile) {
-  const std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 4, 4);
+TEST(GlContext, OsmesaContextIsCurrentCoreProfile) {
+  const std::unique_ptr<GlContext> context = create_osmesa_context();
   context->make_current();
   GLint major = 0;
   GLint minor = 0;

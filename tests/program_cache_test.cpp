@@ -110,7 +110,7 @@ class TinyTarget {
 
 class ProgramCacheTest : public ShaderFolder {
  protected:
-  static void SetUpTestSuite() { context_ = create_context(ContextKind::Headless, 4, 4); }
+  static void SetUpTestSuite() { context_ = create_osmesa_context(); }
   static void TearDownTestSuite() { context_.reset(); }
 
   void SetUp() override {

@@ -50,7 +50,7 @@ int ExpectedGlErrors::seen() const { return expected_gl_errors_seen - seen_befor
 
 void ensure_gl_context() {
   static std::unique_ptr<GlContext> context = [] {
-    std::unique_ptr<GlContext> created = create_context(ContextKind::Headless, 64, 64);
+    std::unique_ptr<GlContext> created = create_osmesa_context();
     fail_tests_on_gl_errors();
     return created;
   }();

@@ -67,7 +67,7 @@ BenchPlan plan_bench(const std::filesystem::path& sweep_file, const Shard& shard
 }
 
 BenchOutcome run_bench(const BenchPlan& plan, const PluginRegistry& plugins, const std::filesystem::path& folder,
-                       const BenchProgress& progress) {
+                       const ContextRequest& context_request, const BenchProgress& progress) {
   std::filesystem::create_directories(folder);
   const FolderLock lock(folder);
   claim_folder(folder, plan.identity);
@@ -82,7 +82,7 @@ BenchOutcome run_bench(const BenchPlan& plan, const PluginRegistry& plugins, con
   }
   if (todo.empty()) return outcome;
   // Passes render into their own targets; the context's default framebuffer is never read.
-  const std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
+  const std::unique_ptr<GlContext> context = create_context(context_request, 64, 64);
   const MachineInfo machine = machine_info();
   if (progress.rows) progress.rows(0, static_cast<int>(todo.size()));
   for (const Combination* combination : todo) {

@@ -6,6 +6,7 @@
 #include "bench/shard.hpp"
 #include "bench/sweep.hpp"
 #include "bench/sweep_identity.hpp"
+#include "gl/context.hpp"
 #include "pipeline/pipeline_config.hpp"
 #include "plugin/plugin_registry.hpp"
 
@@ -40,7 +41,8 @@ struct BenchOutcome {
   int rendered = 0;
 };
 
+// Renders through the backend `context_request` asks for, from a context of its own.
 BenchOutcome run_bench(const BenchPlan& plan, const PluginRegistry& plugins, const std::filesystem::path& folder,
-                       const BenchProgress& progress);
+                       const ContextRequest& context_request, const BenchProgress& progress);
 
 }  // namespace aolab

@@ -20,6 +20,7 @@ struct BenchArgs {
   std::filesystem::path sweep;
   std::optional<std::filesystem::path> out;
   Shard shard;
+  ContextRequest context;
   bool quick = false;
   bool report = true;
 };
@@ -44,6 +45,7 @@ BenchArgs parse_bench_args(std::span<const std::string> args) {
     else if (arg == "--shard") parsed.shard = parse_shard(reader.value_of(arg));
     else if (arg == "--quick") parsed.quick = true;
     else if (arg == "--no-report") parsed.report = false;
+    else if (parse_backend_option(arg, reader, parsed.context)) continue;
     else if (arg.starts_with("-")) throw UsageError("unknown option '" + arg + "' for 'bench'");
     else if (sweep) throw UsageError("'bench' takes one sweep file, got a second: '" + arg + "'");
     else sweep = arg;
@@ -127,7 +129,7 @@ int bench_command(std::span<const std::string> args) {
   require_output_folder(folder);
 
   std::unique_ptr<ProgressBar> rows_bar, reference_bar;
-  const BenchOutcome outcome = run_bench(plan, plugins, folder, progress_bars(rows_bar, reference_bar));
+  const BenchOutcome outcome = run_bench(plan, plugins, folder, parsed.context, progress_bars(rows_bar, reference_bar));
   if (rows_bar) rows_bar->finish();
   std::cout << "sweep '" << plan.sweep.name << "' shard " << plan.identity.shard << ": " << outcome.in_shard
             << " combinations, " << outcome.already_done << " already done, " << outcome.rendered << " rendered into "

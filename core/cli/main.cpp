@@ -1,5 +1,6 @@
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
+#include "gl/context.hpp"
 #include "io/text_escape.hpp"
 #include "pipeline/config_error.hpp"
 #include "scene/scene_error.hpp"
@@ -15,9 +16,9 @@ constexpr const char* kUsage = R"(usage: aolab <command> [options]
 
 commands:
   run CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--frames N]
-             [--warmup N] [--dump] [--watch]
+             [--warmup N] [--dump] [--watch] [--backend auto|osmesa|egl|glfw] [--device N]
              [--reference [--rays N] [--radius R] [--falloff F] [--no-cache] [--limit [--thickness T]]]
-      Renders the pipeline headless (OSMesa) and writes DIR/final.png and DIR/timings.json; --dump
+      Renders the pipeline headless and writes DIR/final.png and DIR/timings.json; --dump
       also writes every pass output as DIR/<pass>.<slot>.pfm and .png, and DIR/camera.json.
       SCENE is a built-in name or a scene, glTF or OBJ file; --view puts the camera at one of the
       scene's views (--set camera.* still changes it). --reference compares every AO image with
@@ -26,7 +27,12 @@ commands:
       at 1280x720) and every image's error against it. --frames N renders N measured
       frames after the warm-up ones; the outputs are the last frame's. --watch keeps running: whenever the config, a shader it reads or a plugin
       library changes, it re-renders and rewrites the outputs (an error keeps the last good
-      pipeline) until Ctrl-C; it cannot be combined with --reference.
+      pipeline) until Ctrl-C; it cannot be combined with --reference. --backend picks the GL
+      backend: auto (the default: EGL on a hardware device when there is one, else OSMesa), osmesa
+      (llvmpipe), egl (the first hardware device of EGL_EXT_platform_device, else Mesa's surfaceless
+      platform; --device N takes device N of the EGL device list) or glfw (a window); the table's
+      renderer line names it. On a hardware renderer each pass's GL_TIME_ELAPSED is the first
+      figure (gl ms) and wall time the second; on a software one wall time comes first.
   view CONFIG [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--out DIR]
               [--show IMAGE] [--frames N --screenshot FILE]
       Renders the pipeline live in a window (GLFW), with panels for every pass's timings, the
@@ -37,7 +43,7 @@ commands:
       one. "save config" and "screenshot" write to DIR (default out).
   reference CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]...
                    [--rays N] [--radius R] [--falloff none|linear|quadratic|smooth] [--no-cache]
-                   [--screen-space [--thickness T|infinite] [--march-step PX]]
+                   [--screen-space [--thickness T|infinite] [--march-step PX]] [--backend B] [--device N]
       Ray-traces the ground truth (Embree) for the pixels the pipeline's G-buffer produced: N
       cosine-weighted rays (default 256) of length R (default: the AO pass's radius) per pixel.
       --screen-space traces the same rays against the depth buffer as a height field instead: the
@@ -46,14 +52,16 @@ commands:
       screen are open); it is marched every PX pixels (default 0.5).
       Writes DIR/reference.pfm (visibility, sky = -1) and .png, DIR/depth.pfm and DIR/camera.json.
       Falloffs other than none give obscurance instead of occlusion. Results are cached in
-      $AOLAB_CACHE_DIR (default ~/.cache/aolab); --no-cache traces anew.
-  bench SWEEP.yaml [--out DIR] [--quick] [--shard I/N] [--no-report]
+      $AOLAB_CACHE_DIR (default ~/.cache/aolab); --no-cache traces anew. --backend and --device
+      pick the GL backend that renders the G-buffer, as for run.
+  bench SWEEP.yaml [--out DIR] [--quick] [--shard I/N] [--no-report] [--backend B] [--device N]
       Renders every combination of the sweep (techniques x scenes and views x sizes x parameter
       grid), times every pass (median, p10, p90) and compares the AO with the ray-traced
       reference; appends each row to DIR/results.csv and DIR/results.jsonl (default DIR:
       out/bench/<sweep name>) as it finishes, so a rerun skips finished rows. --shard I/N runs
       every Nth combination from the Ith; --quick runs it at 1/8 size, 1 frame, 16 rays. Then
-      writes the charts and DIR/report.html (see report).
+      writes the charts and DIR/report.html (see report). --backend and --device as for run;
+      each row's clock column says whether <pass>.primary_ms is GPU time (gpu) or wall time (wall).
   bench merge DIR... --out DIR [--no-report]
       Joins shard folders of one sweep into one, checking they come from the same sweep and do
       not overlap.
@@ -119,6 +127,9 @@ int main(int argc, char** argv) {
     std::cerr << aolab::one_line(error.what()) << "\n";
     return 2;
   } catch (const aolab::UsageError& error) {
+    std::cerr << "aolab: " << aolab::one_line(error.what()) << "\n";
+    return 2;
+  } catch (const aolab::ContextError& error) {
     std::cerr << "aolab: " << aolab::one_line(error.what()) << "\n";
     return 2;
   } catch (const std::exception& error) {

@@ -38,9 +38,25 @@ void add_size_overrides(const std::string& text, std::vector<TypedOverride>& ove
   throw error;
 }
 
+constexpr int kMaxEglDevice = 1023;
+
 }  // namespace
 
+bool parse_backend_option(const std::string& arg, ArgumentReader& reader, ContextRequest& request) {
+  if (arg == "--device") {
+    request.egl_device = parse_count(arg, reader.value_of(arg), 0, kMaxEglDevice);
+    return true;
+  }
+  if (arg != "--backend") return false;
+  const std::string& name = reader.value_of(arg);
+  const std::optional<Backend> backend = backend_named(name);
+  if (!backend) throw UsageError("--backend expects auto, osmesa, egl or glfw, got '" + name + "'");
+  request.backend = *backend;
+  return true;
+}
+
 bool PipelineOptions::parse(const std::string& command, const std::string& arg, ArgumentReader& reader) {
+  if (parse_backend_option(arg, reader, context)) return true;
   if (arg == "--size") add_size_overrides(reader.value_of(arg), overrides);
   else if (arg == "--scene") {
     const std::string& scene = reader.value_of(arg);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cli/argument_reader.hpp"
+#include "gl/context.hpp"
 #include "pipeline/pipeline_config.hpp"
 #include "plugin/plugin_registry.hpp"
 
@@ -19,12 +20,17 @@ struct TypedOverride {
   std::string option;  // "--size 64x36"
 };
 
+// Takes `arg` when it is --backend or --device, which every command that renders accepts.
+bool parse_backend_option(const std::string& arg, ArgumentReader& reader, ContextRequest& request);
+
 struct PipelineOptions {
   std::optional<std::filesystem::path> config;
   std::vector<TypedOverride> overrides;  // in the order given
   std::optional<std::string> view;
+  ContextRequest context;  // which GL backend renders
 
-  // Takes `arg` when it is the config file, --size, --scene, --view or --set; false otherwise.
+  // Takes `arg` when it is the config file, --size, --scene, --view, --set, --backend or --device;
+  // false otherwise.
   bool parse(const std::string& command, const std::string& arg, ArgumentReader& reader);
   // The validated pipeline; `command` names the subcommand in usage errors.
   PipelineConfig load(const std::string& command, const PluginRegistry& plugins) const;

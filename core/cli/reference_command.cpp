@@ -40,7 +40,7 @@ int reference_command(std::span<const std::string> args) {
   parsed.reference.settings(config, parsed.occluders);  // fails now, before any rendering, when there is no radius
   require_output_folder(parsed.out);
 
-  std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
+  std::unique_ptr<GlContext> context = create_context(parsed.pipeline.context, 64, 64);
   PipelineRun run(plugins, std::move(config));
   run.render(1);
   const RunReference reference = trace_with_progress(run, parsed.reference, parsed.occluders);

@@ -80,7 +80,7 @@ int run_once(const RunArgs& args) {
   if (args.with_reference) args.reference.settings(config);  // no radius: fail before rendering
   require_output_folder(args.out);
   // Passes render into their own targets; the context's default framebuffer is never read.
-  std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
+  std::unique_ptr<GlContext> context = create_context(args.pipeline.context, 64, 64);
   PipelineRun run(plugins, std::move(config));
   const RunSummary summary{context->renderer(), args.warmup};
   render(run, args);
@@ -99,7 +99,7 @@ int run_once(const RunArgs& args) {
 
 int run_watching(const RunArgs& args) {
   require_output_folder(args.out);
-  std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
+  std::unique_ptr<GlContext> context = create_context(args.pipeline.context, 64, 64);
   LivePipeline live(load_plugins_or_warn(),
                     [&](const PluginRegistry& plugins) { return args.pipeline.load("run", plugins); });
   const RunSummary summary{context->renderer(), args.warmup};

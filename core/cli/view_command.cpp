@@ -40,6 +40,9 @@ ViewArgs parse_view_args(std::span<const std::string> args) {
       throw UsageError("unknown option '" + arg + "' for 'view'");
   }
   if (parsed.viewer.screenshot && parsed.viewer.frames == 0) parsed.viewer.frames = kScreenshotFrames;
+  const ContextRequest& context = parsed.pipeline.context;
+  if ((context.backend != Backend::Auto && context.backend != Backend::Glfw) || context.egl_device)
+    throw UsageError("'view' renders in a window: it takes no --backend other than glfw, and no --device");
   return parsed;
 }
 

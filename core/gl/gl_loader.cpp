@@ -1,7 +1,8 @@
 #include "gl/gl_loader.hpp"
 
+#include "gl/context.hpp"
+
 #include <iostream>
-#include <stdexcept>
 
 namespace aolab {
 namespace {
@@ -29,15 +30,26 @@ std::string gl_string(GLenum name) {
 
 void load_gl(GLADloadfunc get_proc_address) {
   const int version = gladLoadGL(get_proc_address);
-  if (version == 0) throw std::runtime_error("cannot load the OpenGL functions");
+  if (version == 0) throw ContextError("cannot load the OpenGL functions");
   const int major = GLAD_VERSION_MAJOR(version);
   const int minor = GLAD_VERSION_MINOR(version);
   if (major < 4 || (major == 4 && minor < 5))
-    throw std::runtime_error("OpenGL 4.5 required, the context has " + std::to_string(major) + "." +
+    throw ContextError("OpenGL 4.5 core required, the context has " + std::to_string(major) + "." +
                              std::to_string(minor) + " (" + gl_string(GL_RENDERER) + ")");
   report_high_severity_messages();
 }
 
 std::string current_renderer() { return gl_string(GL_RENDERER) + " / " + gl_string(GL_VERSION); }
+
+void throw_version_too_old(const std::string& backend, GLADloadfunc get_proc_address) {
+  using GetString = const GLubyte*(GLAD_API_PTR*)(GLenum);
+  const auto get_string = reinterpret_cast<GetString>(get_proc_address("glGetString"));
+  const auto text = [&](GLenum name) {
+    const GLubyte* value = get_string ? get_string(name) : nullptr;
+    return value ? std::string(reinterpret_cast<const char*>(value)) : std::string("unknown");
+  };
+  throw ContextError(backend + ": no OpenGL 4.5 core context; the context it gives is OpenGL " + text(GL_VERSION) +
+                     " (" + text(GL_RENDERER) + ")");
+}
 
 }  // namespace aolab

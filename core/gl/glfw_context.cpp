@@ -41,7 +41,7 @@ void GlfwContext::WindowDeleter::operator()(GLFWwindow* window) const { glfwDest
 GlfwContext::GlfwContext(int width, int height) : window_(create_core_window(width, height)) {
   make_current();
   load_gl(glfwGetProcAddress);
-  renderer_ = current_renderer();
+  renderer_ = "glfw: " + current_renderer();
 }
 
 void GlfwContext::make_current() { glfwMakeContextCurrent(window_.get()); }
