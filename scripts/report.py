@@ -31,8 +31,21 @@ def number(row, column):
     return value if math.isfinite(value) else None
 
 
+def pass_ms(row, name, stat="median"):
+    """A pass's first figure (GPU time on a hardware renderer, see the clock column); rows from
+    before the clock was chosen have wall time only."""
+    column = f"{name}.primary_ms.{stat}"
+    return number(row, column if column in row else f"{name}.wall_ms.{stat}")
+
+
+def clock_text(row):
+    if row.get("clock") == "gpu":
+        return "GPU time, GL_TIME_ELAPSED"
+    return "wall clock around glFinish"
+
+
 def ao_ms(row):
-    return number(row, row["ao_pass"] + ".wall_ms.median")
+    return pass_ms(row, row["ao_pass"])
 
 
 def error(row, stat, image="final"):
@@ -101,7 +114,7 @@ def speed_accuracy_chart(rows, colours, out, title):
                     label="Pareto front")
             for ms, value, row in front:
                 ax.annotate(label(row), (ms, value), textcoords="offset points", xytext=(4, 4), fontsize=7)
-        ax.set_xlabel("AO pass, median wall ms")
+        ax.set_xlabel("AO pass, median ms")
         ax.set_ylabel(f"{name} of the final AO against the reference ({'higher' if better_high else 'lower'} is better)")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
@@ -129,7 +142,7 @@ def parameter_chart(rows, colours, x_param, line_param, out):
                     label=f"{line_param} {value:g}" if value is not None else None)
         ax.set_title(technique, color=colours[technique])
         ax.set_xlabel(x_param)
-        ax.set_ylabel("AO pass, median wall ms")
+        ax.set_ylabel("AO pass, median ms")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     finish(fig, out, f"Time against {x_param}: {setting(rows[0])}")
@@ -153,7 +166,7 @@ def resolution_chart(rows, colours, out):
         for x, r in zip(pixels, mine):
             ax.annotate(size(r), (x, ao_ms(r)), textcoords="offset points", xytext=(3, -10), fontsize=6)
     ax.set_xlabel("megapixels")
-    ax.set_ylabel("AO pass, median wall ms")
+    ax.set_ylabel("AO pass, median ms")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
     finish(fig, out, "Time against resolution")
@@ -234,8 +247,8 @@ def rows_table(rows):
         final = row.get("final_ao", "")
         texts = (row["technique"], row["params"] or "defaults", row["scene"], row["view"], size(row))
         cells = "".join(f'<td data-v="{html.escape(t)}">{html.escape(t)}</td>' for t in texts)
-        cells += cell(ao_ms(row), 2) + cell(number(row, ao + ".wall_ms.p10"), 2) + cell(number(row, ao + ".wall_ms.p90"), 2)
-        cells += cell(number(row, final + ".wall_ms.median") if final != ao else None, 2)
+        cells += cell(ao_ms(row), 2) + cell(pass_ms(row, ao, "p10"), 2) + cell(pass_ms(row, ao, "p90"), 2)
+        cells += cell(pass_ms(row, final) if final != ao else None, 2)
         cells += cell(number(row, "frame.wall_ms.median"), 2)
         cells += cell(error(row, "rmse", "ao"), 4) + cell(error(row, "rmse"), 4)
         cells += cell(error(row, "ssim", "ao"), 4) + cell(error(row, "ssim"), 4) + cell(error(row, "bias"), 4)
@@ -333,7 +346,7 @@ def main():
             f"sweep hash {html.escape(sweep.get('hash', '?'))}.<br>Renderer {html.escape(first.get('renderer', '?'))}; "
             f"{html.escape(first.get('cpu', '?'))}, {first.get('cores', '?')} cores, host "
             f"{html.escape(first.get('host', '?'))}; git {html.escape(first.get('git', '?'))}.<br>"
-            "Times are medians of the measured frames (wall clock around glFinish); accuracy compares the "
+            f"Times are medians of the measured frames ({html.escape(clock_text(first))}); accuracy compares the "
             "technique's raw output (AO) and the blurred output (final) with ray-traced AO at the same radius, "
             "over geometry pixels. The percent of pixels different (ignoring less, as the study's Resemble.js) "
             "compares the final image with the image without AO, and with the image darkened by the reference. "

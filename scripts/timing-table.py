@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Runs `aolab run` for each (label, config, extra arguments) and prints a Markdown table of the
-per-pass median wall milliseconds, as docs/results.md quotes them.
+per-pass median milliseconds, as docs/results.md quotes them: GL_TIME_ELAPSED on a hardware
+renderer, wall clock on a software one (the clock line says which).
 
 Usage: timing-table.py AOLAB LABEL=CONFIG[@ARG,ARG...] ...
 e.g.   timing-table.py build/aolab "alchemy 1080p=configs/alchemy.yaml@--size,1920x1080"
@@ -18,19 +19,27 @@ def measure(aolab, config, extra):
         return json.loads((pathlib.Path(out) / "timings.json").read_text())
 
 
+def pass_ms(timing):
+    """The pass's first figure; files from before the clock was chosen have wall time only."""
+    value = timing.get("primary_ms_median", timing["wall_ms_median"])
+    return float("nan") if value is None else value
+
+
 def main():
     aolab, runs = sys.argv[1], sys.argv[2:]
-    rows, renderer = [], ""
+    rows, renderer, clocks = [], "", set()
     for run in runs:
         label, spec = run.split("=", 1)
         config, _, extra = spec.partition("@")
         timings = measure(aolab, config, [a for a in extra.split(",") if a])
         renderer = timings["renderer"]
-        passes = " / ".join(f"{p['name']} {p['wall_ms_median']:.1f}" for p in timings["passes"])
+        clocks.add(timings.get("clock", "wall"))
+        passes = " / ".join(f"{p['name']} {pass_ms(p):.1f}" for p in timings["passes"])
         rows.append(f"| {label} | {timings['width']}x{timings['height']} | {passes} | {timings['frame_wall_ms_median']:.1f} |")
         print(f"measured {label}", file=sys.stderr)
-    print(f"Renderer: {renderer}\n")
-    print("| run | size | per-pass median wall ms | frame ms |\n|---|---|---|---|")
+    clock = " and ".join(sorted(clocks))
+    print(f"Renderer: {renderer}\nClock: {clock} (gpu: GL_TIME_ELAPSED; wall: around glFinish)\n")
+    print(f"| run | size | per-pass median {clock} ms | frame wall ms |\n|---|---|---|---|")
     print("\n".join(rows))
 
 

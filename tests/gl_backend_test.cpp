@@ -1,12 +1,16 @@
-// The GL backends without a GPU: the hardware decision from strings, the backend names, and EGL on
-// Mesa's surfaceless platform against OSMesa.
+// The GL backends without a GPU: the hardware decision from strings, the backend names, the timer
+// ring, which clock comes first, and EGL on Mesa's surfaceless platform against OSMesa.
+#include "bench/result_row.hpp"
+#include "bench/row_cells.hpp"
 #include "gl/context.hpp"
 #include "gl/hardware.hpp"
+#include "pipeline/timer_ring.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 namespace aolab::test {
 namespace {
@@ -47,6 +51,63 @@ TEST(GlBackend, BackendNamesRoundTrip) {
   for (Backend backend : {Backend::Auto, Backend::Osmesa, Backend::Egl, Backend::Glfw})
     EXPECT_EQ(backend_named(backend_name(backend)), backend);
   EXPECT_EQ(backend_named("vulkan"), std::nullopt);
+}
+
+// Ten frames through a ring of four, read at once, later, or only when a slot comes round again:
+// every frame's time arrives once, in order.
+TEST(TimerRing, EveryFrameIsReadOnceWhenEverItIsCollected) {
+  ensure_gl_context();
+  for (int collect_every : {1, 3, 100}) {
+    TimerRing ring;
+    std::vector<double> gl_ms;
+    for (int frame = 0; frame < 10; ++frame) {
+      ring.begin(gl_ms);
+      glClearColor(0, 0, 0, 1);
+      ring.end();
+      ring.set_wall_ms(1e9);
+      if ((frame + 1) % collect_every == 0) ring.collect(gl_ms, false);
+    }
+    ring.collect(gl_ms, true);
+    EXPECT_EQ(gl_ms.size(), 10u) << "collected every " << collect_every << " frames";
+    for (double ms : gl_ms) EXPECT_GE(ms, 0.0);
+  }
+}
+
+TEST(TimerRing, AGlTimeLongerThanTheWallClockIsDropped) {
+  ensure_gl_context();
+  TimerRing ring;
+  std::vector<double> gl_ms;
+  ring.begin(gl_ms);
+  ring.end();
+  ring.set_wall_ms(-10.0);  // no GL time fits
+  ring.collect(gl_ms, true);
+  EXPECT_TRUE(gl_ms.empty());
+}
+
+TEST(TimingClock, GpuTimeComesFirstInTheBenchRowOnAGpu) {
+  FrameTimings timings;
+  timings.frame_ms = {10.0};
+  timings.passes.push_back({"ao", "alchemy", {8.0, 9.0, 10.0}, {2.0, 3.0, 4.0}, {}});
+  for (TimingClock clock : {TimingClock::Gpu, TimingClock::Wall}) {
+    timings.clock = clock;
+    ResultRow row;
+    add_timing_cells(row, timings);
+    EXPECT_EQ(row.text("clock"), clock == TimingClock::Gpu ? "gpu" : "wall");
+    EXPECT_EQ(row.text("ao.primary_ms.median"), clock == TimingClock::Gpu ? "3" : "9");
+    EXPECT_EQ(row.text("ao.wall_ms.median"), "9");
+    EXPECT_EQ(row.text("ao.gl_ms.median"), "3");
+  }
+}
+
+TEST(TimingClock, LlvmpipeRunsAreTimedByTheWallClock) {
+  const fs::path out = temp_dir();
+  const CommandResult result = run_cli("run " + kConfig + kTinyRun + " --backend osmesa --out " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(contains(result.output, "renderer: osmesa: llvmpipe")) << result.output;
+  EXPECT_TRUE(contains(result.output, "wall ms        gl ms")) << result.output;
+  std::ifstream json(out / "timings.json");
+  const std::string text{std::istreambuf_iterator<char>(json), std::istreambuf_iterator<char>()};
+  EXPECT_TRUE(contains(text, "\"clock\": \"wall\"")) << text;
 }
 
 double largest_difference(const Image& a, const Image& b) {

@@ -87,7 +87,9 @@ void add_identity_cells(ResultRow& row, const SweepIdentity& sweep, const Combin
 
 void add_timing_cells(ResultRow& row, const FrameTimings& timings) {
   double sum_of_passes = 0;
+  row.set("clock", std::string(clock_name(timings.clock)));
   for (const PassTimings& pass : timings.passes) {
+    add_spread(row, pass.name + ".primary_ms", pass.samples(timings.clock));
     add_spread(row, pass.name + ".wall_ms", pass.wall_ms);
     add_spread(row, pass.name + ".gl_ms", pass.gl_ms);
     for (const auto& [section, samples] : pass.sections_ms)

@@ -22,8 +22,9 @@ int technique_pass(const PipelineConfig& config);
 void add_identity_cells(ResultRow& row, const SweepIdentity& sweep, const Combination& combination,
                         const PipelineConfig& config, int frames, int warmup);
 
-// <pass>.wall_ms.{median,p10,p90}, <pass>.gl_ms.{...}, <pass>.<section>.wall_ms.median,
-// frame.wall_ms.{...} and host_overhead_ms.
+// clock ("gpu" or "wall": which one <pass>.primary_ms is),
+// <pass>.primary_ms.{median,p10,p90}, <pass>.wall_ms.{...},
+// <pass>.gl_ms.{...}, <pass>.<section>.wall_ms.median, frame.wall_ms.{...} and host_overhead_ms.
 void add_timing_cells(ResultRow& row, const FrameTimings& timings);
 
 // renderer, host, cpu, cores, git, time (UTC, ISO 8601).

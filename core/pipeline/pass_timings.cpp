@@ -4,6 +4,8 @@
 
 namespace aolab {
 
+std::string_view clock_name(TimingClock clock) { return clock == TimingClock::Gpu ? "gpu" : "wall"; }
+
 void FrameTimings::clear() {
   frame_ms.clear();
   for (PassTimings& pass : passes) {

@@ -25,8 +25,10 @@ void PipelineRun::reconfigure(const PluginRegistry& plugins, PipelineConfig conf
 
 void PipelineRun::render(int frames, int warmup_frames) {
   for (int i = 0; i < warmup_frames; ++i) renderer_->render_frame();
+  renderer_->wait_for_timers();
   renderer_->timings().clear();
   for (int i = 0; i < frames; ++i) renderer_->render_frame();
+  renderer_->wait_for_timers();
 }
 
 void PipelineRun::set_camera(const CameraConfig& camera) {

@@ -1,5 +1,7 @@
 #include "pipeline/renderer.hpp"
 
+#include "gl/hardware.hpp"
+#include "pipeline/timer_ring.hpp"
 #include "scene/camera.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -66,12 +68,11 @@ struct Renderer::LivePass {
   PassSetup setup;
   Frame frame;
   Pass* pass = nullptr;
-  GLuint timer_query = 0;
+  TimerRing timer;
   bool gl_error_reported = false;  // once per pass, not once per frame
 
   ~LivePass() {
     if (pass) plugin->destroy(pass);
-    glDeleteQueries(1, &timer_query);
   }
 };
 
@@ -115,6 +116,7 @@ Renderer::Renderer(const PipelineConfig& config, const PluginRegistry& plugins, 
     : config_(config), plugins_(plugins), programs_(programs), scene_(scene),
       camera_(make_camera(config.camera, config.width, config.height)), previous_camera_(camera_),
       accumulates_frames_(any_accumulates_frames(config)) {
+  timings_.clock = current_renderer_is_hardware() ? TimingClock::Gpu : TimingClock::Wall;
   glCreateVertexArrays(1, &empty_vertex_array_);
   create_live_passes(build_pass_graph(config));
 }
@@ -144,7 +146,6 @@ void Renderer::create_live_passes(const PassGraph& graph) {
       const LivePass& producer = *passes_[graph.position_of(input.producer)];
       live->frame.inputs.push_back({input.slot, producer.frame.output(input.output)});
     }
-    glCreateQueries(GL_TIME_ELAPSED, 1, &live->timer_query);
     timing_pass_ = &timings_.passes.emplace_back(PassTimings{pass_config.name, pass_config.plugin, {}, {}, {}});
     live->pass = live->plugin->create(*this, live->setup);
     live->pass->resize(config_.width, config_.height);
@@ -175,24 +176,24 @@ void Renderer::render_frame() {
     LivePass& live = *passes_[i];
     timing_pass_ = &timings_.passes[i];
     const Clock::time_point pass_start = Clock::now();
-    glBeginQuery(GL_TIME_ELAPSED, live.timer_query);
+    live.timer.begin(timing_pass_->gl_ms);
     live.pass->execute(live.frame);
-    glEndQuery(GL_TIME_ELAPSED);
+    live.timer.end();
     report_gl_error(live);
     glFinish();
     timing_pass_->wall_ms.push_back(milliseconds_since(pass_start));
+    live.timer.set_wall_ms(timing_pass_->wall_ms.back());
   }
   timings_.frame_ms.push_back(milliseconds_since(frame_start));
   previous_camera_ = camera_;
   ++frame_index_;
   inspectable_ = std::exchange(offered_, {});
   timing_pass_ = nullptr;
-  for (std::size_t i = 0; i < passes_.size(); ++i) {
-    GLuint64 nanoseconds = 0;
-    glGetQueryObjectui64v(passes_[i]->timer_query, GL_QUERY_RESULT, &nanoseconds);
-    PassTimings& pass = timings_.passes[i];
-    if (const std::optional<double> gl_ms = plausible_gl_ms(nanoseconds, pass.wall_ms.back())) pass.gl_ms.push_back(*gl_ms);
-  }
+  for (std::size_t i = 0; i < passes_.size(); ++i) passes_[i]->timer.collect(timings_.passes[i].gl_ms, false);
+}
+
+void Renderer::wait_for_timers() {
+  for (std::size_t i = 0; i < passes_.size(); ++i) passes_[i]->timer.collect(timings_.passes[i].gl_ms, true);
 }
 
 void Renderer::report_gl_error(LivePass& live) {

@@ -34,6 +34,8 @@ class Renderer final : public Host {
   ~Renderer();
 
   void render_frame();
+  // Reads back every pass's GL times still in flight, waiting for them: before the samples are used.
+  void wait_for_timers();
   FrameTimings& timings() { return timings_; }
   const Camera& camera() const { return camera_; }
   // Every pass sees the new camera from the next frame on.

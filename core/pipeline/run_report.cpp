@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <string>
 #include <stdexcept>
 
 namespace aolab {
@@ -21,6 +22,20 @@ std::ofstream open_for_writing(const std::filesystem::path& file) {
   if (!out) throw std::runtime_error(file.string() + ": cannot write file");
   return out;
 }
+
+// The median, or nothing (null in JSON, "-" in the table) without a sample: no plausible GL time.
+double median_or_nan(const std::vector<double>& samples) { return samples.empty() ? NAN : median(samples); }
+
+std::string median_text(const std::vector<double>& samples) {
+  if (samples.empty()) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", median(samples));
+  return text;
+}
+
+TimingClock other_clock(TimingClock clock) { return clock == TimingClock::Gpu ? TimingClock::Wall : TimingClock::Gpu; }
+
+const char* column_title(TimingClock clock) { return clock == TimingClock::Gpu ? "gl ms" : "wall ms"; }
 
 double sum_of_pass_medians(FrameTimings& timings) {
   double sum = 0;
@@ -57,6 +72,7 @@ void write_timings_json(const std::filesystem::path& file, PipelineRun& run, con
       .field("width", run.config().width)
       .field("height", run.config().height)
       .field("warmup_frames", summary.warmup_frames)
+      .field("clock", clock_name(timings.clock))
       .field("frames", timings.frame_ms.size())
       .field("frame_wall_ms_median", frame)
       .field("host_overhead_ms", frame - sum_of_pass_medians(timings))
@@ -66,8 +82,9 @@ void write_timings_json(const std::filesystem::path& file, PipelineRun& run, con
     json.begin_object()
         .field("name", pass.name)
         .field("plugin", pass.plugin)
+        .field("primary_ms_median", median_or_nan(pass.samples(timings.clock)))
         .field("wall_ms_median", median(pass.wall_ms))
-        .field("gl_ms_median", pass.gl_ms.empty() ? NAN : median(pass.gl_ms));  // null: no plausible sample
+        .field("gl_ms_median", median_or_nan(pass.gl_ms));
     json.key("sections").begin_object();
     for (const auto& [name, samples] : pass.sections_ms) json.field(name, median(samples));
     json.end_object().end_object();
@@ -101,13 +118,14 @@ void print_timing_table(std::ostream& out, PipelineRun& run, const RunSummary& s
   std::snprintf(line, sizeof line, "%d x %d, %zu measured frames after %d warm-up\n", run.config().width,
                 run.config().height, timings.frame_ms.size(), summary.warmup_frames);
   out << line;
-  std::snprintf(line, sizeof line, "%-16s %-12s %12s %12s\n", "pass", "plugin", "wall ms", "gl ms");
+  const TimingClock first = timings.clock;
+  const TimingClock second = other_clock(first);
+  std::snprintf(line, sizeof line, "%-16s %-12s %12s %12s\n", "pass", "plugin", column_title(first),
+                column_title(second));
   out << line;
   for (const PassTimings& pass : timings.passes) {
-    char gl[32] = "-";  // no plausible GL time
-    if (!pass.gl_ms.empty()) std::snprintf(gl, sizeof gl, "%.3f", median(pass.gl_ms));
-    std::snprintf(line, sizeof line, "%-16s %-12s %12.3f %12s\n", pass.name.c_str(), pass.plugin.c_str(),
-                  median(pass.wall_ms), gl);
+    std::snprintf(line, sizeof line, "%-16s %-12s %12s %12s\n", pass.name.c_str(), pass.plugin.c_str(),
+                  median_text(pass.samples(first)).c_str(), median_text(pass.samples(second)).c_str());
     out << line;
     for (const auto& [name, samples] : pass.sections_ms) {
       std::snprintf(line, sizeof line, "  %-27s %12.3f\n", name.c_str(), median(samples));
