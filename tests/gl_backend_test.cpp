@@ -177,6 +177,9 @@ TEST(EglBackend, BackendOptionsThatCannotWorkAreUsageErrors) {
   const CommandResult device = run_cli(run + " --backend osmesa --device 0");
   EXPECT_EQ(device.exit_code, 2);
   EXPECT_EQ(device.output, "aolab: --device picks an EGL device: it goes with --backend egl, not osmesa\n");
+  const CommandResult no_display = run_cli_with("env -u DISPLAY -u WAYLAND_DISPLAY ", run + " --backend glfw");
+  EXPECT_EQ(no_display.exit_code, 2);
+  EXPECT_TRUE(no_display.output.starts_with("aolab: GLFW: cannot initialise: ")) << no_display.output;
   const CommandResult view = run_cli("view " + kConfig + " --backend egl");
   EXPECT_EQ(view.exit_code, 2);
   EXPECT_EQ(view.output, "aolab: 'view' renders in a window: it takes no --backend other than glfw, and no --device\n");

@@ -4,7 +4,6 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include <stdexcept>
 #include <string>
 
 namespace aolab {
@@ -24,14 +23,14 @@ GLFWwindow* create_core_window(int width, int height) {
   glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
   GLFWwindow* window = glfwCreateWindow(width, height, "aolab", nullptr, nullptr);
   if (!window)
-    throw std::runtime_error("GLFW: cannot create a window with an OpenGL 4.5 core context: " + last_glfw_error());
+    throw ContextError("GLFW: cannot create a window with an OpenGL 4.5 core context: " + last_glfw_error());
   return window;
 }
 
 }  // namespace
 
 GlfwLibrary::GlfwLibrary() {
-  if (!glfwInit()) throw std::runtime_error("GLFW: cannot initialise: " + last_glfw_error());
+  if (!glfwInit()) throw ContextError("GLFW: cannot initialise: " + last_glfw_error());
 }
 
 GlfwLibrary::~GlfwLibrary() { glfwTerminate(); }
