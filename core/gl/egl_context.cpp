@@ -19,20 +19,16 @@ bool has_extension(EGLDisplay display, std::string_view extension) {
   return extensions && std::string_view(extensions).find(extension) != std::string_view::npos;
 }
 
-// Terminated when the context is gone, or when making one fails half way.
+// Never terminated: an EGL display belongs to the whole process, and eglTerminate unloads Mesa's
+// driver, leaving its remaining allocations in a library LeakSanitizer can no longer name.
 class InitializedDisplay {
  public:
   explicit InitializedDisplay(EGLDisplay display) : display_(display) {
     if (display_ == EGL_NO_DISPLAY) throw_egl_failure("eglGetPlatformDisplay");
     if (!eglInitialize(display_, nullptr, nullptr)) throw_egl_failure("eglInitialize");
-    if (!has_extension(display_, "EGL_KHR_surfaceless_context")) {
-      eglTerminate(display_);
+    if (!has_extension(display_, "EGL_KHR_surfaceless_context"))
       throw EglFailure("the display lacks EGL_KHR_surfaceless_context");
-    }
   }
-  ~InitializedDisplay() { eglTerminate(display_); }
-  InitializedDisplay(const InitializedDisplay&) = delete;
-  InitializedDisplay& operator=(const InitializedDisplay&) = delete;
   EGLDisplay get() const { return display_; }
 
  private:
