@@ -21,7 +21,7 @@ target_include_directories(aolab_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aolab_core
   PUBLIC glm::glm
-  PRIVATE yaml-cpp glfw PkgConfig::OSMESA PkgConfig::STB TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader embree PkgConfig::NLOPT Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE yaml-cpp glfw PkgConfig::OSMESA PkgConfig::EGL PkgConfig::STB TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader embree PkgConfig::NLOPT Threads::Threads ${CMAKE_DL_LIBS})
 # io/install_layout.cpp: a build-tree library knows its trees; an installed one finds the rest of the
 # install relative to its own folder.
 file(RELATIVE_PATH lib_to_plugins /${CMAKE_INSTALL_LIBDIR} /${AOLAB_PLUGIN_INSTALL_DIR})

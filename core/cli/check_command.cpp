@@ -18,7 +18,7 @@ int check_command(std::span<const std::string> args) {
     if (!plugin) throw UsageError("unknown plugin '" + id + "' (`aolab plugins --paths` shows where plugins are looked for)");
     checked.push_back(plugin);
   }
-  std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
+  std::unique_ptr<GlContext> context = create_context(ContextRequest{}, 64, 64);
   int failures = 0;
   for (const PluginDescriptor* plugin : checked) {
     for (const CheckResult& result : check_technique(plugins, *plugin)) {

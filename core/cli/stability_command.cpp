@@ -124,7 +124,7 @@ int stability_command(std::span<const std::string> args) {
   require_output_folder(parsed.out);
   parsed.settings.cache_dir = ReferenceOptions{}.cache_dir();
 
-  const std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
+  const std::unique_ptr<GlContext> context = create_context(parsed.pipeline.context, 64, 64);
   long total = 0;
   for (const PipelineConfig& technique : techniques) {
     require_geometry(plugins, technique);

@@ -121,11 +121,15 @@ TuneArgs parse_tune_args(std::span<const std::string> args) {
   return parsed;
 }
 
-PipelineConfig load_config(const std::vector<std::string>& args, const PluginRegistry& plugins) {
+PipelineOptions pipeline_options(const std::vector<std::string>& args) {
   PipelineOptions options;
   ArgumentReader reader(args);
   while (!reader.done()) options.parse("tune", reader.next(), reader);
-  return options.load("tune", plugins);
+  return options;
+}
+
+PipelineConfig load_config(const std::vector<std::string>& args, const PluginRegistry& plugins) {
+  return pipeline_options(args).load("tune", plugins);
 }
 
 // The config with `technique` (when given) running as its AO pass, as the viewer switches it.
@@ -162,6 +166,7 @@ TunePlan plan_tune(const TuneArgs& parsed, const PluginDescriptor* technique, co
   std::vector<std::string> texts = option_texts(parsed);
   if (technique) texts.push_back(std::string("technique ") + technique->id);
   plan.identity_hash = tune_identity_hash(plan, texts);
+  plan.context = pipeline_options(parsed.plain_args).context;
   return plan;
 }
 

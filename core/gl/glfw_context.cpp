@@ -4,7 +4,6 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include <stdexcept>
 #include <string>
 
 namespace aolab {
@@ -24,14 +23,14 @@ GLFWwindow* create_core_window(int width, int height) {
   glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
   GLFWwindow* window = glfwCreateWindow(width, height, "aolab", nullptr, nullptr);
   if (!window)
-    throw std::runtime_error("GLFW: cannot create a window with an OpenGL 4.5 core context: " + last_glfw_error());
+    throw ContextError("GLFW: cannot create a window with an OpenGL 4.5 core context: " + last_glfw_error());
   return window;
 }
 
 }  // namespace
 
 GlfwLibrary::GlfwLibrary() {
-  if (!glfwInit()) throw std::runtime_error("GLFW: cannot initialise: " + last_glfw_error());
+  if (!glfwInit()) throw ContextError("GLFW: cannot initialise: " + last_glfw_error());
 }
 
 GlfwLibrary::~GlfwLibrary() { glfwTerminate(); }
@@ -41,7 +40,7 @@ void GlfwContext::WindowDeleter::operator()(GLFWwindow* window) const { glfwDest
 GlfwContext::GlfwContext(int width, int height) : window_(create_core_window(width, height)) {
   make_current();
   load_gl(glfwGetProcAddress);
-  renderer_ = current_renderer();
+  renderer_ = "glfw: " + current_renderer();
 }
 
 void GlfwContext::make_current() { glfwMakeContextCurrent(window_.get()); }

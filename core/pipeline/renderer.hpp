@@ -37,6 +37,8 @@ class Renderer final : public Host {
   ~Renderer();
 
   void render_frame();
+  // Reads back every pass's GL times still in flight, waiting for them: before the samples are used.
+  void wait_for_timers();
   FrameTimings& timings() { return timings_; }
   // The camera of the visible frame; the passes render through it widened by the guard band.
   const Camera& camera() const { return visible_camera_; }

@@ -137,7 +137,7 @@ TuneOutcome run_tune(const TunePlan& plan, const PluginRegistry& plugins, const 
   claim_folder(folder, {"tune " + plan.config.file.stem().string(), plan.identity_hash, plan.config.file.string(), 0,
                         "all"});
   ResultsStore store(folder, "evaluations");
-  const std::unique_ptr<GlContext> context = create_context(ContextKind::Headless, 64, 64);
+  const std::unique_ptr<GlContext> context = create_context(plan.context, 64, 64);
   const auto traced = [&](const std::string& what) {
     return [&progress, what](int done, int total) {
       if (progress.reference) progress.reference(what, done, total);

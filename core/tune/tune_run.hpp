@@ -3,6 +3,7 @@
 // interrupted tune continues where it stopped.
 #pragma once
 
+#include "gl/context.hpp"
 #include "tune/search_space.hpp"
 #include "tune/tune_objective.hpp"
 #include "tune/tune_search.hpp"
@@ -23,6 +24,7 @@ struct TunePlan {
   TuneMetric metric = TuneMetric::Rmse;
   SearchSettings search;
   std::string identity_hash;  // of everything that decides the evaluations (see tune_identity_hash)
+  ContextRequest context;     // the GL backend that renders the evaluations
 };
 
 // FNV-1a over the config file's text, the option texts that change it (--set, --size, views),
