@@ -25,6 +25,14 @@ std::map<std::string, std::filesystem::path> declared_uniforms(const std::vector
   return names;
 }
 
+// Whether some program of the pass uses `name`: a declaration that the preprocessor or the
+// optimiser removed (a header included under a define the pass does not set) needs no value.
+bool used_by_any(ProgramCache& programs, const std::set<ProgramId>& ids, const std::string& name) {
+  for (ProgramId program : ids)
+    if (programs.uniform_location(program, name) >= 0) return true;
+  return false;
+}
+
 }  // namespace
 
 void UniformAudit::record_draw(const std::string& pass, const PluginDescriptor& plugin, ProgramId program,
@@ -34,14 +42,14 @@ void UniformAudit::record_draw(const std::string& pass, const PluginDescriptor& 
   use.set_names.insert(names.begin(), names.end());
 }
 
-std::vector<std::string> UniformAudit::problems(const ProgramCache& programs) const {
+std::vector<std::string> UniformAudit::problems(ProgramCache& programs) const {
   std::vector<std::string> lines;
   for (const auto& [key, use] : passes_) {
     const auto& [pass, plugin] = key;
     std::map<std::string, std::filesystem::path> declared_by_pass;
     for (ProgramId program : use.programs) declared_by_pass.merge(declared_uniforms(programs.files(program)));
     for (const auto& [name, file] : declared_by_pass)
-      if (!use.set_names.count(name))
+      if (!use.set_names.count(name) && used_by_any(programs, use.programs, name))
         lines.push_back("pass '" + pass + "': uniform " + name + " in " + file.string() +
                         " is set by no parameter, input or host value of plugin " + plugin->id);
     for (std::uint32_t i = 0; i < plugin->param_count; ++i) {

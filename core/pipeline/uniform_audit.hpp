@@ -27,7 +27,7 @@ class UniformAudit {
   std::set<std::pair<const PluginDescriptor*, std::string>>& param_reads() { return param_reads_; }
 
   // One line per problem found in the draws recorded so far.
-  std::vector<std::string> problems(const ProgramCache& programs) const;
+  std::vector<std::string> problems(ProgramCache& programs) const;
 
  private:
   // Per pass rather than per program: variants of one shader (a define that enables a branch) declare
