@@ -100,9 +100,12 @@ void main() {
   vec3 normal = texelFetch(u_normal, pixel, 0).xyz;
   float disk_pixels = u_proj_scale * u_radius / depth;
   float rotation = rotation_angle(pixel);
+  vec2 direction = vec2(cos(rotation), sin(rotation));
   float sum = 0.0;
   for (int i = 0; i < kTaps; ++i) {
-    ivec2 tap = clamp(ivec2(gl_FragCoord.xy + disk_pixels * vogel_disk(i, kTaps, rotation)), ivec2(0), ivec2(size) - 1);
+    vec2 offset = disk_pixels * vogel_radius(i, kTaps) * direction;  // Vogel's spiral, tap by tap
+    direction = kGoldenAngleStep * direction;
+    ivec2 tap = clamp(ivec2(gl_FragCoord.xy + offset), ivec2(0), ivec2(size) - 1);
     vec3 v = view_position(vec2(tap) + 0.5, texelFetch(u_depth, tap, 0).r, size) - center;
     sum += max(0.0, dot(v, normal) - 1e-4 * depth) / (dot(v, v) + 1e-4);
   }
