@@ -222,7 +222,7 @@ TEST(WrongCommand, ASweepGivenToRunAndAPipelineGivenToBenchSayWhatTheyAre) {
                         "`aolab bench " + sweep + "`\n");
   const CommandResult bench = run_cli("bench " + kConfig);
   EXPECT_EQ(bench.exit_code, 2);
-  EXPECT_EQ(bench.output, kConfig + ":2:1: error: this is a pipeline (it has 'passes:'), not a sweep file: render it "
+  EXPECT_EQ(bench.output, kConfig + ":5:1: error: this is a pipeline (it has 'passes:'), not a sweep file: render it "
                           "with `aolab run " + kConfig + "`, or name it under a sweep's 'techniques:'\n");
 }
 

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace aolab::test {
 namespace {
@@ -31,6 +32,7 @@ std::string read_text(const fs::path& file) {
 // AOLAB_SHADER_PATH; that folder.
 fs::path edited_alchemy_shader(const std::string& from, const std::string& to) {
   std::string shader = read_text(AOLAB_SOURCE_DIR "/plugins/alchemy/alchemy.frag");
+  if (shader.find(from) == std::string::npos) throw std::runtime_error("alchemy.frag has no '" + from + "' to edit");
   for (std::size_t at = shader.find(from); at != std::string::npos; at = shader.find(from, at + to.size()))
     shader.replace(at, from.size(), to);
   const fs::path shaders = temp_dir();
@@ -69,7 +71,7 @@ TEST(UniformAudit, AMisspelledUniformIsReportedBothWays) {
 }
 
 TEST(NonFinite, ANanOutputIsCountedPerPass) {
-  const fs::path shaders = edited_alchemy_shader("o_ao = pow(visibility, u_k);", "o_ao = log(-1.0 - visibility);");
+  const fs::path shaders = edited_alchemy_shader("o_ao = pow(visibility, K);", "o_ao = log(-1.0 - visibility);");
   auto run = run_with_shaders(shaders, kAlchemyRun);
   const std::vector<NonFiniteOutput> found = non_finite_outputs(*run);
   ASSERT_EQ(found.size(), 1u);

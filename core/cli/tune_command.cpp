@@ -158,7 +158,7 @@ std::vector<std::string> option_texts(const TuneArgs& parsed) {
 TunePlan plan_tune(const TuneArgs& parsed, const PluginDescriptor* technique, const PluginRegistry& plugins) {
   PipelineConfig config = running(load_config(parsed.plain_args, plugins), technique, plugins);
   SearchSpace space(config, parsed.params, "--params");
-  TunePlan plan{std::move(config), {}, {}, std::move(space), {}, parsed.metric, parsed.search, {}};
+  TunePlan plan{std::move(config), {}, {}, std::move(space), {}, parsed.metric, parsed.search, {}, {}};
   for (const ViewChoice& view : parsed.views) plan.views.push_back(load_view(parsed, view, technique, plugins));
   for (const ViewChoice& view : parsed.validation)
     plan.validation.push_back(load_view(parsed, view, technique, plugins));
