@@ -5,7 +5,9 @@
 // pyramid level clamp(floor(log2 h_i) - 3, 0, levels - 1), so far taps touch few cache lines.
 // Per tap, with v = P - C:   f = max(0, 1 - v.v / r^2) * max(0, (v.n - beta) / sqrt(v.v + eps))
 // (a cosine, scale-free, fading to zero at the radius: the falloff that softens sharp corners),
-// and A = max(0, 1 - (2 sigma / s) * sum f)^k, Alchemy's normalisation.
+// and A = max(0, 1 - (2 sigma / s') * sum f)^k, Alchemy's normalisation, over the s' taps that
+// land inside the rendered frame: what lies beyond it is unknown, so it neither occludes nor
+// counts (repeating the edge pixel there would invent an occluder at every border).
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
 #include "common/depth_pyramid.glsl"
@@ -41,15 +43,18 @@ void main() {
   mat2 step_rotation = mat2(cos(step_angle), sin(step_angle), -sin(step_angle), cos(step_angle));
   float first_angle = kTwoPi * 0.5 * float(TURNS) / float(SAMPLES) + rotation_angle(pixel);
   vec2 direction = vec2(cos(first_angle), sin(first_angle));
-  float sum = 0.0;
+  float sum = 0.0, inside = 0.0;
   for (int i = 0; i < SAMPLES; ++i) {
     float alpha = (float(i) + 0.5) / float(SAMPLES);
     float offset_pixels = max(alpha * disk_pixels, 0.75);
-    ivec2 tap = clamp(ivec2(gl_FragCoord.xy + offset_pixels * direction), ivec2(0), last);
+    ivec2 unclamped = ivec2(gl_FragCoord.xy + offset_pixels * direction);
+    ivec2 tap = clamp(unclamped, ivec2(0), last);
     direction = step_rotation * direction;
+    float on_frame = float(tap == unclamped);
     vec3 v = view_position(vec2(tap) + 0.5, pyramid_depth(tap, offset_pixels), size) - center;
     float vv = dot(v, v);
-    sum += max(0.0, 1.0 - vv * inverse_radius_squared) * max(0.0, (dot(v, normal) - u_beta) * inversesqrt(vv + kEpsilon));
+    sum += on_frame * max(0.0, 1.0 - vv * inverse_radius_squared) * max(0.0, (dot(v, normal) - u_beta) * inversesqrt(vv + kEpsilon));
+    inside += on_frame;
   }
-  o_ao = pow(max(0.0, 1.0 - 2.0 * u_sigma / float(SAMPLES) * sum), u_k);
+  o_ao = pow(max(0.0, 1.0 - 2.0 * u_sigma / max(inside, 1.0) * sum), u_k);
 }
