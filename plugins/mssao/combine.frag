@@ -15,6 +15,7 @@ uniform sampler2D u_coarse_carry;
 uniform int u_levels;
 uniform float u_weight;
 uniform float u_depth_tolerance;
+uniform float u_far;
 
 layout(location = 0) out vec4 o_result;  // carry: (M, S); final: visibility
 
@@ -75,7 +76,8 @@ void main() {
 #else
   float combined = sum;
 #endif
-  o_result = vec4(clamp(1.0 - combined, 0.0, 1.0));
+  // Sky stays unoccluded even where the upsampling reaches it from geometry beside it.
+  o_result = vec4(depth >= u_far ? 1.0 : clamp(1.0 - combined, 0.0, 1.0));
 #else
   o_result = vec4(max_occlusion, sum, 0.0, 0.0);
 #endif
