@@ -41,10 +41,16 @@ int interleaved_4x4(ivec2 pixel) {
   return ((fine << 2) | coarse) ^ (bitfieldReverse(u_frame & 15) >> 28 & 15);
 }
 
-// Two values in (0, 1) for a 4x4 index: index i's (i + 0.5) / 16 and its 4-bit radical inverse
-// (plus half a stratum). Over the 16 indices the pairs are a Hammersley set: every cell of a 4x4
-// grid over the unit square holds one pair, so a rotation and a jitter are never both repeated.
+// Where frame f puts a pair inside its stratum: the middle at frame 0, then the R2 sequence
+// (Roberts 2018), so frames accumulated over a 4x4 block see new rotations and jitters rather
+// than the same 16 pairs permuted.
+vec2 stratum_offset() { return fract(0.5 + float(u_frame) * vec2(0.7548776662, 0.5698402910)); }
+
+// Two values in (0, 1) for a 4x4 index: index i's (i + o.x) / 16 and its 4-bit radical inverse
+// (plus o.y), o the frame's stratum_offset. Over the 16 indices the pairs are a Hammersley set:
+// every cell of a 4x4 grid over the unit square holds one pair, so a rotation and a jitter are
+// never both repeated.
 vec2 interleaved_4x4_pair(int index) {
   int reversed = bitfieldReverse(index) >> 28 & 15;
-  return (vec2(index, reversed) + 0.5) / 16.0;
+  return (vec2(index, reversed) + stratum_offset()) / 16.0;
 }
