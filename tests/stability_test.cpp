@@ -95,6 +95,7 @@ TEST_P(StabilityOfEveryTechnique, RunsThroughEveryCaseWithFiniteNumbers) {
                                             "grazing_floor-30deg", "radius-1", "banding-plane",
                                             "sky-plane"}));
   EXPECT_EQ(technique["cases"]["sky"]["plane"]["nonfinite"].as<double>(), 0.0);
+  EXPECT_EQ(technique["cases"]["sky"]["plane"]["sky_not_one"].as<double>(), 0.0);
   EXPECT_TRUE(fs::exists(out / "stability.csv"));
   EXPECT_TRUE(fs::exists(out / "images" / GetParam() / "halo-edge.reference.png"));
 }

@@ -10,6 +10,9 @@
 // neighbour's v seen from the left, v - dFdxFine(v) the left one's seen from the right. Half the
 // texel reads of a plain loop; reads are what a pass costs on a CPU rasterizer.
 //
+// The mean is taken of occlusion (1 - AO), so where every tap is unoccluded (sky, open floor) the
+// sum is exactly 0 and the output exactly 1, whatever the rounding of the weights.
+//
 // The horizontal pass reads the AO and the depth and writes (blurred AO, depth) (KEYED off); the
 // vertical pass reads that one texture (KEYED), so each of its taps is one read.
 uniform sampler2D u_ao;
@@ -70,12 +73,12 @@ void main() {
     vec2 relative = (vec2(own[k].y, neighbour.y) - center_depth) * inverse_tolerance;
     weight *= max(vec2(0.0), 1.0 - relative * relative);
 #endif
-    sum += dot(weight, vec2(own[k].x, neighbour.x));
+    sum += dot(weight, 1.0 - vec2(own[k].x, neighbour.x));
     weight_sum += weight.x + weight.y;
   }
 #ifdef KEYED
-  o_ao = sum / weight_sum;
+  o_ao = 1.0 - sum / weight_sum;
 #else
-  o_ao_depth = vec2(sum / weight_sum, center_depth);
+  o_ao_depth = vec2(1.0 - sum / weight_sum, center_depth);
 #endif
 }
