@@ -26,6 +26,7 @@ function(aolab_add_plugin name)
   if(TARGET aolab)
     add_dependencies(aolab ${target})
   endif()
+  set_property(GLOBAL APPEND PROPERTY AOLAB_PLUGIN_TARGETS ${target})  # what the fuzz targets load
   install(TARGETS ${target} LIBRARY DESTINATION ${AOLAB_PLUGIN_INSTALL_DIR})
 
   list(GET ARGN 0 first_source)

@@ -77,7 +77,8 @@ void write_stability_csv(const std::filesystem::path& file, const std::vector<Te
     for (const std::string& column : columns) {
       const auto found = std::find_if(outcome.numbers.begin(), outcome.numbers.end(),
                                       [&](const auto& number) { return number.first == column; });
-      body += "," + (found == outcome.numbers.end() ? std::string() : csv_number(found->second));
+      body += ',';
+      if (found != outcome.numbers.end()) body += csv_number(found->second);
     }
     body += "\n";
   };
@@ -92,7 +93,10 @@ void write_stability_csv(const std::filesystem::path& file, const std::vector<Te
           pass == 0 ? add_columns(outcome.numbers) : add_row(technique, measured.name, outcome);
     }
   std::string header = "config,plugin,case,run";
-  for (const std::string& column : columns) header += "," + csv_cell(column);
+  for (const std::string& column : columns) {
+    header += ',';
+    header += csv_cell(column);
+  }
   replace_durably(file, header + "\n" + body);
 }
 
