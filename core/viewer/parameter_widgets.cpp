@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 namespace aolab {
@@ -62,7 +63,9 @@ bool list_widget(const ParamInfo& info, std::vector<double>& list) {
   for (std::size_t i = 0; i < list.size(); ++i) {
     auto element = static_cast<float>(list[i]);
     ImGui::PushID(static_cast<int>(i));
-    if (ImGui::SliderFloat(("[" + std::to_string(i) + "]").c_str(), &element, static_cast<float>(info.min),
+    char label[24];
+    std::snprintf(label, sizeof label, "[%zu]", i);
+    if (ImGui::SliderFloat(label, &element, static_cast<float>(info.min),
                            static_cast<float>(info.max), number_format(info, "%.3g").c_str(), slider_flags(info))) {
       list[i] = element;
       changed = true;
