@@ -18,8 +18,6 @@ const std::string kConfig = AOLAB_SOURCE_DIR "/configs/alchemy.yaml";
 const std::string kSmallRun = " --size 32x18 --frames 1 --warmup 0";
 const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 std::string read_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

@@ -42,8 +42,6 @@ Files write_pair(const fs::path& dir) {
   return {write_image(dir / "reference.pfm", reference_image()), write_image(dir / "estimate.pfm", estimate_image())};
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 TEST(CompareCli, PrintsATableOfAllPixelsAndEachRegion) {
   const Files files = write_pair(temp_dir());
   const CommandResult result = run_cli("compare " + files.reference.string() + " " + files.estimate.string());

@@ -26,8 +26,6 @@ CommandResult run_cli_with(const std::string& environment, const std::string& ar
   return run_command(environment + AOLAB_CLI + " " + arguments + " 2>&1");
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 TEST(GlBackend, SoftwareRasterizersAreNotHardware) {
   EXPECT_FALSE(is_hardware_renderer("llvmpipe (LLVM 15.0.6, 256 bits)"));
   EXPECT_FALSE(is_hardware_renderer("softpipe"));

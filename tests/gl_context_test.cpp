@@ -20,6 +20,9 @@ void store_an_empty_buffer() {
 TEST(GlContext, AGlErrorFailsTheTestThatCausedIt) {
   test::ensure_gl_context();
   EXPECT_NONFATAL_FAILURE(store_an_empty_buffer(), "GL error: GL_INVALID_VALUE in glNamedBufferStorage");
+  // The error flag stays set after the callback; cleared here, it cannot reach the next test.
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
 TEST(GlContext, OsmesaContextNamesBackendRendererAndVersion) {

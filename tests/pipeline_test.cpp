@@ -217,6 +217,16 @@ TEST(Pipeline, TimingsHaveOneSamplePerMeasuredFrame) {
     passes += pass.wall_ms.front();
   }
   EXPECT_LE(passes, timings.frame_ms.front());
+  EXPECT_GE(timings.host_overhead_ms(), 0.0);
+}
+
+// Medians do not add: the frame median minus the pass medians would be 10 - (2 + 9) = -1 here.
+TEST(Pipeline, HostOverheadIsTheMedianOfEachFramesTimeOutsideThePasses) {
+  FrameTimings timings;
+  timings.frame_ms = {10.0, 12.0, 9.5};
+  timings.passes.push_back({"gbuffer", "gbuffer", {2.0, 9.0, 1.0}, {}, {}});
+  timings.passes.push_back({"ao", "alchemy", {7.5, 2.0, 8.0}, {}, {}});
+  EXPECT_DOUBLE_EQ(timings.host_overhead_ms(), 0.5);
 }
 
 // A uniform declared with another type than the host sets (int u_near, a float) fails in the draw.

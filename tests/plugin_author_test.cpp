@@ -20,8 +20,6 @@ const std::string kAlchemyRun =
     "output: {width: 64, height: 36}\nscene: box\npasses:\n  - {name: gbuffer, plugin: gbuffer}\n"
     "  - {name: ao, plugin: alchemy, inputs: {depth: gbuffer.depth, normal: gbuffer.normal}}\n";
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 std::string read_text(const fs::path& file) {
   std::stringstream text;
   text << std::ifstream(file).rdbuf();

@@ -54,4 +54,6 @@ struct CommandResult {
 CommandResult run_cli(const std::string& arguments);  // the aolab command, stderr into the output
 CommandResult run_command(const std::string& shell_command);
 
+inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
 }  // namespace aolab::test

@@ -86,7 +86,6 @@ void add_identity_cells(ResultRow& row, const SweepIdentity& sweep, const Combin
 }
 
 void add_timing_cells(ResultRow& row, const FrameTimings& timings) {
-  double sum_of_passes = 0;
   row.set("clock", std::string(clock_name(timings.clock)));
   for (const PassTimings& pass : timings.passes) {
     add_spread(row, pass.name + ".primary_ms", pass.samples(timings.clock));
@@ -94,10 +93,9 @@ void add_timing_cells(ResultRow& row, const FrameTimings& timings) {
     add_spread(row, pass.name + ".gl_ms", pass.gl_ms);
     for (const auto& [section, samples] : pass.sections_ms)
       row.set(pass.name + "." + column_word(section) + ".wall_ms.median", median(samples));
-    sum_of_passes += median(pass.wall_ms);
   }
   add_spread(row, "frame.wall_ms", timings.frame_ms);
-  row.set("host_overhead_ms", median(timings.frame_ms) - sum_of_passes);
+  row.set("host_overhead_ms", timings.host_overhead_ms());
 }
 
 void add_machine_cells(ResultRow& row, const MachineInfo& machine, const std::string& renderer) {

@@ -1,6 +1,7 @@
 #include "pipeline/pass_timings.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace aolab {
 
@@ -13,6 +14,14 @@ void FrameTimings::clear() {
     pass.gl_ms.clear();
     pass.sections_ms.clear();
   }
+}
+
+double FrameTimings::host_overhead_ms() const {
+  std::vector<double> overheads(frame_ms);
+  for (const PassTimings& pass : passes)
+    for (std::size_t frame = 0; frame < overheads.size() && frame < pass.wall_ms.size(); ++frame)
+      overheads[frame] -= pass.wall_ms[frame];
+  return median(std::move(overheads));
 }
 
 double median(std::vector<double> samples) {

@@ -31,6 +31,10 @@ struct FrameTimings {
   std::vector<PassTimings> passes;
 
   void clear();  // drops the samples, keeps the passes (after warm-up frames)
+
+  // The median over frames of the frame's time not spent inside a pass. Per frame, so it cannot
+  // come out negative as the frame's median minus the passes' medians can.
+  double host_overhead_ms() const;
 };
 
 double median(std::vector<double> samples);  // 0 without samples

@@ -36,12 +36,6 @@ TimingClock other_clock(TimingClock clock) { return clock == TimingClock::Gpu ? 
 
 const char* column_title(TimingClock clock) { return clock == TimingClock::Gpu ? "gl ms" : "wall ms"; }
 
-double sum_of_pass_medians(FrameTimings& timings) {
-  double sum = 0;
-  for (const PassTimings& pass : timings.passes) sum += median(pass.wall_ms);
-  return sum;
-}
-
 // Maps an output to [0, 1] for viewing: depth by the farthest geometry, signed data (normals)
 // from [-1, 1]; everything else is shown as is.
 Image for_display(Image image, Format format, float far) {
@@ -77,7 +71,7 @@ void write_timings_json(const std::filesystem::path& file, PipelineRun& run, con
       .field("clock", clock_name(timings.clock))
       .field("frames", timings.frame_ms.size())
       .field("frame_wall_ms_median", frame)
-      .field("host_overhead_ms", frame - sum_of_pass_medians(timings))
+      .field("host_overhead_ms", timings.host_overhead_ms())
       .field("render_target_bytes", run.renderer().target_bytes());
   json.key("passes").begin_array();
   for (const PassTimings& pass : timings.passes) {
@@ -141,7 +135,7 @@ void print_timing_table(std::ostream& out, PipelineRun& run, const RunSummary& s
     }
   }
   const double frame = median(timings.frame_ms);
-  const double overhead = frame - sum_of_pass_medians(timings);
+  const double overhead = timings.host_overhead_ms();
   std::snprintf(line, sizeof line, "%-29s %12.3f\n%-29s %12.3f (%.1f %%)\n%-29s %12.1f MiB\n", "frame (median)", frame,
                 "host overhead", overhead, frame > 0 ? 100.0 * overhead / frame : 0.0, "render targets",
                 static_cast<double>(run.renderer().target_bytes()) / (1024.0 * 1024.0));
