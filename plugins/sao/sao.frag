@@ -47,7 +47,7 @@ void main() {
   for (int i = 0; i < SAMPLES; ++i) {
     float alpha = (float(i) + 0.5) / float(SAMPLES);
     float offset_pixels = max(alpha * disk_pixels, 0.75);
-    ivec2 unclamped = ivec2(gl_FragCoord.xy + offset_pixels * direction);
+    ivec2 unclamped = ivec2(floor(gl_FragCoord.xy + offset_pixels * direction));
     ivec2 tap = clamp(unclamped, ivec2(0), last);
     direction = step_rotation * direction;
     float on_frame = float(tap == unclamped);
