@@ -158,6 +158,19 @@ TEST(BenchSweep, ValuesAreValidatedThroughTheTechniquesConfig) {
   EXPECT_EQ(wrong_scene.substr(0, 58), "sweep.yaml:2:29: error: technique 'alchemy': unknown scene") << wrong_scene;
 }
 
+// The sweeps the project ships plan without an error, so that a renamed parameter or config fails
+// here rather than at the start of a long run.
+TEST(BenchSweep, TheShippedSweepsPlan) {
+  for (const fs::directory_entry& entry : fs::directory_iterator(AOLAB_SOURCE_DIR "/configs/bench")) {
+    if (entry.path().extension() == ".yaml") {
+      EXPECT_NO_THROW(plan_bench(entry.path(), {}, false, plugins())) << entry.path();
+    }
+  }
+  const BenchPlan stability = plan_bench(AOLAB_SOURCE_DIR "/configs/bench/stability.yaml", {}, false, plugins());
+  EXPECT_EQ(stability.sweep.stability.measures, (std::vector<std::string>{"jitter", "orbit"}));
+  EXPECT_EQ(stability.combinations.size(), 24u);
+}
+
 TEST(BenchSweep, TheCommandExitsWithCode2AndOneLine) {
   const fs::path file = sweep_file("frame: 3\n" + kTechniques);
   const fs::path out = temp_dir() / "out";
