@@ -8,7 +8,7 @@ passes:
   - {name: gbuffer, plugin: gbuffer}
   - name: ao
     plugin: sao
-    params: {radius: 1.541, samples: 8, turns: 27, sigma: 2.789, beta: 0.2747, k: 2.17}
+    params: {radius: 1.223, samples: 8, turns: 23, sigma: 3.792, beta: 0.1474, k: 1.944}
     inputs: {depth: gbuffer.depth}
   - name: blur
     plugin: blur
