@@ -121,6 +121,19 @@ TEST(TuneSearch, FindsTheMinimumOfASmoothFunctionWithinTheEvaluations) {
   EXPECT_LT(best, 0.01 + 1e-3);  // the constrained minimum: (0.2, 0.7), error 0.01
 }
 
+TEST(TuneSearch, WithoutABudgetFollowsACurvedValley) {
+  SearchFunctions functions;
+  functions.key = [](std::span<const double> unit) { return std::to_string(unit[0]) + "," + std::to_string(unit[1]); };
+  functions.evaluate = [](std::span<const double> unit, const std::string& key) {
+    const double along = 0.7 - unit[0], across = unit[1] - unit[0] * unit[0];  // Rosenbrock's, minimum at (0.7, 0.49)
+    return SearchPoint{{}, key, along * along + 10 * across * across, 1};
+  };
+  const std::vector<SearchPoint> points = run_search(std::vector<double>{0.1, 0.9}, {60, std::nullopt, 1}, functions);
+  double best = 1e9;
+  for (const SearchPoint& point : points) best = std::min(best, point.error);
+  EXPECT_LT(best, 1e-4);
+}
+
 class TuneRun : public ::testing::Test {
  protected:
   void SetUp() override {

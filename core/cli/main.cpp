@@ -91,7 +91,8 @@ commands:
       Searches the AO pass's declared parameters (and its base's; others as PASS.ID in --params,
       e.g. blur.radius) for the lowest error of the final AO against the ray-traced reference of
       radius R, averaged over the views (each --view of the latest --scene), with the AO passes
-      within B ms: a Latin hypercube, then NLopt's COBYLA, N distinct evaluations (default 100).
+      within B ms: a Latin hypercube, then NLopt's BOBYQA (COBYLA with a budget), N distinct
+      evaluations (default 100).
       Each evaluation is appended to DIR/evaluations.jsonl (default DIR: out/tune/<config name>),
       so a rerun continues. Writes DIR/tuned.yaml (the config with the tuned values), DIR/tune.json
       (before and after, every metric and view), DIR/search.png (the search's chart, unless

@@ -15,7 +15,7 @@
 namespace aolab {
 namespace {
 
-constexpr double kInitialStep = 0.1;     // of the unit cube: COBYLA's first simplex
+constexpr double kInitialStep = 0.1;     // of the unit cube: the local search's first steps
 constexpr double kUnitTolerance = 1e-3;  // finer than any parameter's rounding matters
 constexpr int kRepeatsPerEvaluation = 20;  // points the optimiser may revisit (free) per new one
 
@@ -116,7 +116,9 @@ double Search::over_budget_at(unsigned n, const double* x, double*, void* data) 
 
 void Search::local_search(std::vector<double> start) {
   const unsigned n = static_cast<unsigned>(start.size());
-  nlopt_opt optimizer = nlopt_create(NLOPT_LN_COBYLA, n);
+  // BOBYQA's quadratic model walks a valley that COBYLA's ever-shrinking steps creep along, but it
+  // takes bounds only: a budget needs COBYLA's inequality constraint.
+  nlopt_opt optimizer = nlopt_create(settings_.budget_ms ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA, n);
   Call call{this, optimizer, nullptr};
   nlopt_set_lower_bounds1(optimizer, 0);
   nlopt_set_upper_bounds1(optimizer, 1);

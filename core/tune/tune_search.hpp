@@ -1,7 +1,9 @@
 // The search of `aolab tune` over the unit cube of a search space: the start point, a Latin
-// hypercube of 3 points per dimension spread over the whole space, then NLopt's COBYLA (derivative-free, with
-// the time budget as an inequality constraint) from the best points found, until the number of
-// distinct evaluations is reached. Deterministic for a seed, given the same evaluations.
+// hypercube of 3 points per dimension spread over the whole space, then a derivative-free local
+// search of NLopt from the best points found: BOBYQA (a quadratic model of the error within the
+// bounds), or COBYLA with the time budget as an inequality constraint when there is one, until the
+// number of distinct evaluations is reached.
+// Deterministic for a seed, given the same evaluations.
 #pragma once
 
 #include <cstdint>
