@@ -136,6 +136,29 @@ TEST(BenchStability, RowsCarryTheFlickerTheSweepAsksFor) {
   }
 }
 
+TEST_F(BenchRun, AReferenceRadiusIsEveryRowsRadius) {
+  const std::string series = "series: [{name: own, scenes: {forge: [front]}, sizes: [48x27]}]\n";
+  const auto radii = [&](const std::string& reference) {
+    const fs::path sweep = write_file(temp_dir() / "radius.yaml", "name: radius\nframes: 1\nwarmup: 0\nreference: " +
+                                                                        reference + "\n" + kTechniques + series);
+    const fs::path out = temp_dir() / ("radius-" + std::to_string(reference.size()));
+    const CommandResult result = run_cli("bench " + sweep.string() + " --no-report --out " + out.string());
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    const ResultsStore store(out);
+    std::vector<std::string> found;
+    for (const ResultRow& row : store.rows()) found.push_back(row.text("radius") + " " + row.text("err.blur.rmse"));
+    return found;
+  };
+  const std::vector<std::string> own = radii("{rays: 8}"), fixed = radii("{rays: 8, radius: 0.5}");
+  ASSERT_EQ(own.size(), 2u);
+  ASSERT_EQ(fixed.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_FALSE(own[i].starts_with("0.5 ")) << own[i];  // the shipped configs' radii
+    EXPECT_TRUE(fixed[i].starts_with("0.5 ")) << fixed[i];
+    EXPECT_NE(fixed[i].substr(4), own[i].substr(own[i].find(' ') + 1));  // another reference, another error
+  }
+}
+
 TEST_F(BenchRun, ARerunAfterATornWriteEndsWithTheSameRows) {
   const std::vector<StableRow> whole = uninterrupted();
   ASSERT_EQ(whole.size(), 4u);

@@ -95,6 +95,7 @@ TEST(BenchSweep, TheHashFollowsValuesNotComments) {
   EXPECT_EQ(hash.size(), 16u);
   EXPECT_EQ(plan("# a comment\n" + text).identity.hash, hash);
   EXPECT_NE(plan("frames: 4\n" + text).identity.hash, hash);
+  EXPECT_NE(plan("reference: {radius: 1}\n" + text).identity.hash, hash);
   EXPECT_NE(plan(kTechniques + "series: [{name: a, scenes: {forge: [anvil]}, sizes: [64x36]}]\n").identity.hash, hash);
 }
 
@@ -137,6 +138,8 @@ TEST(BenchSweep, EachMistakeIsOneLocatedLine) {
             "sweep.yaml:2:33: error: unknown technique 'alchemi' (did you mean 'alchemy'?); the sweep's techniques are "
             "alchemy, sao");
   EXPECT_EQ(error_of(kTechniques + "reference: {rays: 0}\n" + series).substr(0, 30), "sweep.yaml:2:19: error: refere");
+  EXPECT_EQ(error_of(kTechniques + "reference: {radius: 0}\n" + series),
+            "sweep.yaml:2:21: error: reference.radius = 0 is out of range [0.001, 1000] m");
   EXPECT_EQ(error_of(kTechniques + series + "series: []\n"), "sweep.yaml:3:1: error: duplicate key 'series'");
   EXPECT_EQ(error_of(kTechniques + "series: [{name: a, scenes: {forge: [front]}, sizes: [64x36]}, "
                                    "{name: a, scenes: {forge: [front]}, sizes: [64x36]}]\n"),

@@ -38,13 +38,17 @@ void add_different(ResultRow& row, const std::string& prefix, const DifferentPix
 void add_accuracy_cells(ResultRow& row, const PipelineRun& run, const Combination& combination,
                         const ReferenceSpec& spec, const std::filesystem::path& folder,
                         const ReferenceProgress& progress) {
-  const std::optional<float> radius = ao_radius(run.config());
+  const std::optional<float> own_radius = ao_radius(run.config());
   row.set("ref.rays", spec.rays);
   row.set("ref.falloff", std::string(falloff_name(spec.falloff)));
+  if (!own_radius) {
+    row.set("radius", NAN);
+    return;
+  }
+  const float radius = spec.radius ? static_cast<float>(*spec.radius) : *own_radius;
   // The radius as the config wrote it (0.05, not the float's 0.0500000007).
-  row.set("radius", radius ? std::stod(format_number(*radius)) : NAN);
-  if (!radius) return;
-  const ReferenceSettings settings{spec.rays, *radius, spec.falloff};
+  row.set("radius", std::stod(format_number(radius)));
+  const ReferenceSettings settings{spec.rays, radius, spec.falloff};
   const RunReference reference = reference_for_run(run, settings, reference_cache_dir(), progress);
   std::optional<RunReference> limit;
   if (spec.screen_space_limit) {
@@ -62,7 +66,7 @@ void add_accuracy_cells(ResultRow& row, const PipelineRun& run, const Combinatio
   if (accuracy.final_vs_no_ao) add_different(row, "diff.final_vs_no_ao", *accuracy.final_vs_no_ao);
   if (accuracy.final_vs_reference) add_different(row, "diff.final_vs_reference", *accuracy.final_vs_reference);
   if (!combination.saves_images) return;
-  const SavedImages saved = save_images(folder, combination, *radius, reference.visibility, ao_images(run));
+  const SavedImages saved = save_images(folder, combination, radius, reference.visibility, ao_images(run));
   row.set("images", saved.prefix);
   row.set("ref.image", saved.reference);
 }

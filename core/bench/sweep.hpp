@@ -6,6 +6,7 @@
 #include "reference/reference_ao.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,7 @@ struct ReferenceSpec {
   int rays = 256;
   Falloff falloff = Falloff::None;
   bool screen_space_limit = false;  // also the error against the limit: minutes per view at 720p
+  std::optional<double> radius;     // every row against this one radius, not its technique's own
 };
 
 // The stability measures a sweep asks for of every combination ("jitter", "orbit"), over

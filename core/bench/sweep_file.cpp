@@ -20,6 +20,7 @@ namespace {
 constexpr NumberRange kFrames{1, kMaxFrames, ""};
 constexpr NumberRange kWarmup{0, kMaxFrames, ""};
 constexpr NumberRange kRays{1, kMaxReferenceRays, ""};
+constexpr NumberRange kReferenceRadius{0.001, 1000, "m"};
 constexpr NumberRange kStabilityFrames{2, 1000, ""};
 constexpr int kMaxSize = 16384;
 constexpr int kMaxRangeValues = 1000;
@@ -185,7 +186,8 @@ SweepSeries read_series(const ConfigNode& node, const Sweep& sweep) {
 }
 
 void read_reference(const ConfigNode& node, ReferenceSpec& reference) {
-  node.expect_keys({"rays", "falloff", "limit"});
+  node.expect_keys({"rays", "falloff", "limit", "radius"});
+  if (std::optional<ConfigNode> radius = node.find("radius")) reference.radius = read_number(*radius, kReferenceRadius);
   if (std::optional<ConfigNode> limit = node.find("limit")) reference.screen_space_limit = read_bool(*limit);
   if (std::optional<ConfigNode> rays = node.find("rays")) reference.rays = static_cast<int>(read_integer(*rays, kRays));
   if (std::optional<ConfigNode> falloff = node.find("falloff")) try {
