@@ -1,4 +1,7 @@
-# Ground-truth AO on the default contact scene; the rest as in ue4.yaml.
+# Ground-truth AO on the default contact scene; the rest as in ue4.yaml. The AO pass keeps the
+# plugin's defaults, chosen against the 1 m reference on forge/front (docs/techniques/gtao.md):
+# 1 slice of 4 steps, interleaved 4x4 and blurred; no falloff, so the horizon takes the radius
+# crossing; no thickness heuristic. The radius is the scene's reach (0.5 m here).
 output: {width: 1280, height: 720}
 scene: default
 camera: {eye: [5.5, 3.2, 6.5], target: [0, 0.6, 0], fov_y_deg: 50, near: 0.1, far: 100}
