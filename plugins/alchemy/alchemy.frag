@@ -8,6 +8,7 @@
 // (common/depth_pyramid.glsl), as SAO does; the tap's position stays its full-resolution texel.
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
+#include "common/texel.glsl"
 #if LEVELS > 1
 #include "common/depth_pyramid.glsl"
 #endif
@@ -30,13 +31,13 @@ vec3 tap_position(ivec2 tap, float offset_pixels, vec2 size) {
   float depth = pyramid_depth(tap, offset_pixels, source);
   return view_position(vec2(source) + 0.5, depth, size);
 #else
-  return view_position(vec2(tap) + 0.5, texelFetch(u_depth, tap, 0).r, size);
+  return view_position(vec2(tap) + 0.5, texel_at(u_depth, tap).r, size);
 #endif
 }
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  float depth = texelFetch(u_depth, pixel, 0).r;
+  float depth = texel_at_fragment(u_depth).r;
   if (depth >= u_far) {
     o_ao = 1.0;  // sky
     return;
@@ -44,7 +45,7 @@ void main() {
   vec2 size = vec2(textureSize(u_depth, 0));
   ivec2 last = ivec2(size) - 1;
   vec3 center = view_position(gl_FragCoord.xy, depth, size);
-  vec3 normal = texelFetch(u_normal, pixel, 0).xyz;
+  vec3 normal = texel_at_fragment(u_normal).xyz;
   float disk_pixels = u_proj_scale * u_radius / depth;
   float rotation = rotation_angle(pixel);
   vec2 direction = vec2(cos(rotation), sin(rotation));

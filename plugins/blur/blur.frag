@@ -14,7 +14,10 @@
 // sum is exactly 0 and the output exactly 1, whatever the rounding of the weights.
 //
 // The horizontal pass reads the AO and the depth and writes (blurred AO, depth) (KEYED off); the
-// vertical pass reads that one texture (KEYED), so each of its taps is one read.
+// vertical pass reads that one texture (KEYED), so each of its taps is one read. Reads go through
+// texel_at, whose edge clamp is the sampler's.
+#include "common/texel.glsl"
+
 uniform sampler2D u_ao;
 uniform sampler2D u_depth;
 uniform float u_depth_tolerance;
@@ -40,11 +43,11 @@ layout(location = 0) out vec2 o_ao_depth;
 // (AO, depth) at a texel; depth only in bilateral mode.
 vec2 read(ivec2 texel) {
 #ifdef KEYED
-  return texelFetch(u_ao, texel, 0).rg;
+  return texel_at(u_ao, texel).rg;
 #elif defined(BILATERAL)
-  return vec2(texelFetch(u_ao, texel, 0).r, texelFetch(u_depth, texel, 0).r);
+  return vec2(texel_at(u_ao, texel).r, texel_at(u_depth, texel).r);
 #else
-  return vec2(texelFetch(u_ao, texel, 0).r, 0.0);
+  return vec2(texel_at(u_ao, texel).r, 0.0);
 #endif
 }
 
@@ -52,9 +55,8 @@ float gaussian(int offset) { return abs(offset) <= RADIUS ? exp(-float(offset * 
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  ivec2 last = textureSize(u_ao, 0) - 1;
   vec2 own[RADIUS + 1];
-  for (int k = 0; k <= RADIUS; ++k) own[k] = read(clamp(pixel + (2 * k - RADIUS) * kDirection, ivec2(0), last));
+  for (int k = 0; k <= RADIUS; ++k) own[k] = read(pixel + (2 * k - RADIUS) * kDirection);
   // With an even radius the pixel itself is one of its own reads.
   float center_depth = RADIUS % 2 == 0 ? own[RADIUS / 2].y : read(pixel).y;
 #ifdef BILATERAL

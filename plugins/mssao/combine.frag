@@ -6,6 +6,8 @@
 //   hoang_low (Hoang & Low):   M = max_l O_l, S = sum_{l>0} O_l     final 1 - (1 - M)(1 - S / (L - 1))
 // Levels run coarsest first; at the finest level (FINAL) the visibility is written. FINAL,
 // COARSER (a coarser level exists) and HOANG_LOW are compiled in, so no pixel pays for branches.
+#include "common/texel.glsl"
+
 uniform sampler2D u_ao;
 uniform sampler2D u_depth;
 uniform sampler2D u_normal;
@@ -25,21 +27,20 @@ vec2 coarse_carry(ivec2 pixel, float depth, vec3 normal) {
   vec2 position = (vec2(pixel) + 0.5) * coarse_size / vec2(textureSize(u_depth, 0)) - 0.5;
   ivec2 base = ivec2(floor(position));
   vec2 f = position - vec2(base);
-  ivec2 last = ivec2(coarse_size) - 1;
   vec2 sum = vec2(0.0), bilinear_sum = vec2(0.0);
   float weight_sum = 0.0;
   for (int i = 0; i < 4; ++i) {
     ivec2 corner = ivec2(i & 1, i >> 1);
-    ivec2 texel = clamp(base + corner, ivec2(0), last);
+    ivec2 texel = base + corner;
     float bilinear = (corner.x == 1 ? f.x : 1.0 - f.x) * (corner.y == 1 ? f.y : 1.0 - f.y);
-    float relative = (texelFetch(u_coarse_depth, texel, 0).r - depth) / (u_depth_tolerance * depth);
+    float relative = (texel_at(u_coarse_depth, texel).r - depth) / (u_depth_tolerance * depth);
     float weight = bilinear * max(0.0, 1.0 - relative * relative);
 #ifdef WITH_NORMALS
-    float facing = max(0.0, dot(normal, texelFetch(u_coarse_normal, texel, 0).xyz));
+    float facing = max(0.0, dot(normal, texel_at(u_coarse_normal, texel).xyz));
     facing *= facing;
     weight *= facing * facing;
 #endif
-    vec2 carry = texelFetch(u_coarse_carry, texel, 0).rg;
+    vec2 carry = texel_at(u_coarse_carry, texel).rg;
     sum += weight * carry;
     bilinear_sum += bilinear * carry;
     weight_sum += weight;
@@ -50,12 +51,12 @@ vec2 coarse_carry(ivec2 pixel, float depth, vec3 normal) {
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  float depth = texelFetch(u_depth, pixel, 0).r;
+  float depth = texel_at(u_depth, pixel).r;
   vec3 normal = vec3(0.0);
 #ifdef WITH_NORMALS
-  normal = texelFetch(u_normal, pixel, 0).xyz;
+  normal = texel_at(u_normal, pixel).xyz;
 #endif
-  float occlusion = 1.0 - texelFetch(u_ao, pixel, 0).r;
+  float occlusion = 1.0 - texel_at(u_ao, pixel).r;
 #ifdef COARSER
   vec2 coarser = coarse_carry(pixel, depth, normal);
 #else

@@ -6,6 +6,8 @@
 // plane at the block centre, exactly; a span test sends grazing floors down the edge branch, whose
 // off-centre depth then self-occludes); a block across an edge keeps the paper's second nearest,
 // so coarse levels never invent surfaces between foreground and background.
+#include "common/texel.glsl"
+
 uniform sampler2D u_source_depth;
 uniform sampler2D u_source_normal;
 uniform float u_merge_threshold;
@@ -16,12 +18,11 @@ layout(location = 1) out vec4 o_normal;
 #endif
 
 void main() {
-  ivec2 last = textureSize(u_source_depth, 0) - 1;
+  // Beyond an odd-sized source's last row or column, texel_at reads the edge texel.
   ivec2 origin = ivec2(gl_FragCoord.xy) * 2;
-  ivec2 texel[4] = ivec2[4](min(origin, last), min(origin + ivec2(1, 0), last), min(origin + ivec2(0, 1), last),
-                            min(origin + ivec2(1, 1), last));
+  ivec2 texel[4] = ivec2[4](origin, origin + ivec2(1, 0), origin + ivec2(0, 1), origin + ivec2(1, 1));
   float depth[4];
-  for (int i = 0; i < 4; ++i) depth[i] = texelFetch(u_source_depth, texel[i], 0).r;
+  for (int i = 0; i < 4; ++i) depth[i] = texel_at(u_source_depth, texel[i]).r;
   vec4 inverse = 1.0 / vec4(depth[0], depth[1], depth[2], depth[3]);
   float mean_inverse = 0.25 * (inverse.x + inverse.y + inverse.z + inverse.w);
   bool planar = abs((inverse.x + inverse.w) - (inverse.y + inverse.z)) <= u_merge_threshold * mean_inverse;
@@ -38,8 +39,8 @@ void main() {
 
   o_depth = planar ? 1.0 / mean_inverse : depth[1];
 #ifdef WITH_NORMALS
-  vec3 normal = texelFetch(u_source_normal, texel[1], 0).xyz;
-  if (planar) normal = normalize(normal + texelFetch(u_source_normal, texel[2], 0).xyz);
+  vec3 normal = texel_at(u_source_normal, texel[1]).xyz;
+  if (planar) normal = normalize(normal + texel_at(u_source_normal, texel[2]).xyz);
   o_normal = vec4(normal, 0.0);
 #endif
 }
