@@ -1,5 +1,5 @@
-// Separable blur of an AO image: horizontal into a pooled target that carries each pixel's depth
-// beside its AO, then vertical from that one texture into the output.
+// Separable blur of an AO image: horizontal into a pooled target half as wide, whose texel holds two
+// neighbouring pixels' AO and depth, then vertical from that one texture into the output.
 #include <aolab/host.hpp>
 
 #include <stdexcept>
@@ -32,21 +32,23 @@ class Blur final : public Pass {
  public:
   Blur(Host& host, const PassSetup& setup)
       : host_(host), bilateral_(setup.params->choice("mode") == std::string_view("bilateral")),
-        horizontal_(host.program("blur/blur.frag", defines(*setup.params, bilateral_, {}))),
-        vertical_(host.program("blur/blur.frag", defines(*setup.params, bilateral_, {"VERTICAL", "KEYED"}))) {}
+        horizontal_(host.program("blur/horizontal.frag", defines(*setup.params, bilateral_))),
+        vertical_(host.program("blur/vertical.frag", defines(*setup.params, bilateral_))) {}
 
   void execute(Frame& frame) override {
     if (bilateral_ && !frame.input("depth"))
       throw std::runtime_error("blur: mode 'bilateral' needs the 'depth' input wired");
     const Texture source = frame.input("ao");
-    const Texture horizontal = host_.acquire(Format::RG16F, source.width, source.height);  // (AO, depth)
+    // Texel (x, y): (AO of 2x, AO of 2x + 1, depth of 2x, depth of 2x + 1) in row y.
+    const Texture horizontal = host_.acquire(Format::RGBA16F, (source.width + 1) / 2, source.height);
     host_.fullscreen(frame, horizontal_, {.targets = {horizontal}});
     host_.fullscreen(frame, vertical_, {.textures = {{"ao", horizontal}}});
     host_.release(horizontal);
   }
 
  private:
-  static std::vector<std::string> defines(const ParamValues& params, bool bilateral, std::vector<std::string> result) {
+  static std::vector<std::string> defines(const ParamValues& params, bool bilateral) {
+    std::vector<std::string> result;
     result.push_back(param_define(params, "radius"));
     result.push_back(param_define(params, "sigma"));
     if (bilateral) result.push_back("BILATERAL");
