@@ -47,8 +47,7 @@ void main() {
   vec3 center = view_position(gl_FragCoord.xy, depth, size);
   vec3 normal = texel_at_fragment(u_normal).xyz;
   float disk_pixels = u_proj_scale * u_radius / depth;
-  float rotation = rotation_angle(pixel);
-  vec2 direction = vec2(cos(rotation), sin(rotation));
+  vec2 direction = rotation_direction(pixel);
 
   float sum = 0.0;
   for (int i = 0; i < SAMPLES; ++i) {

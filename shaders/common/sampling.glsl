@@ -14,6 +14,17 @@ float gradient_noise(ivec2 visible_pixel) {
 
 // A per-pixel rotation in [0, 2pi) for the target pixel `pixel`.
 float rotation_angle(ivec2 pixel) { return kTwoPi * gradient_noise(pixel - u_visible_origin); }
+// (cos, sin) of rotation_angle(pixel), within 1e-6. The angle is taken to (-pi, pi] and halved;
+// the half angle's cosine and sine are Taylor polynomials (to x^12 and x^11) and the double-angle
+// formulas give the result: a fifth of the instructions of llvmpipe's general cos and sin.
+vec2 rotation_direction(ivec2 pixel) {
+  float turns = gradient_noise(pixel - u_visible_origin);
+  float half_angle = 0.5 * kTwoPi * (turns - round(turns));  // in [-pi/2, pi/2]
+  float x2 = half_angle * half_angle;
+  float c = 1.0 + x2 * (-1.0 / 2.0 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40320.0 + x2 * (-1.0 / 3628800.0 + x2 / 479001600.0)))));
+  float s = half_angle * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362880.0 + x2 * (-1.0 / 39916800.0))))));
+  return vec2(c * c - s * s, 2.0 * c * s);
+}
 // A second one, decorrelated from rotation_angle's: the transposed pixel's.
 float transposed_rotation_angle(ivec2 pixel) { return kTwoPi * gradient_noise((pixel - u_visible_origin).yx); }
 
