@@ -7,7 +7,8 @@
 // span 2 RADIUS + 4 texels of a row: each fragment reads half of them, the left one the first
 // half, and takes the other half from its neighbour through the fine derivative (v + dFdxFine(v)
 // is the right neighbour's v seen from the left, v - dFdxFine(v) the left one's seen from the
-// right). Reads are what a pass costs on a CPU rasterizer; this is 2 RADIUS + 4 of them per pair of pixels and input.
+// right). Reads are what a pass costs on a CPU rasterizer: this is RADIUS + 2 per pair of pixels
+// and input.
 #include "common/texel.glsl"
 #include "blur/weights.glsl"
 
@@ -39,7 +40,8 @@ void main() {
     neighbours[k] = own[k] + (left ? 1.0 : -1.0) * dFdxFine(own[k]);
   }
   vec2 window[2 * kHalf];
-  for (int p = 0; p < 2 * kHalf; ++p) window[p] = left == (p < kHalf) ? own[p % kHalf] : neighbours[p % kHalf];
+  for (int p = 0; p < 2 * kHalf; ++p)
+    window[p] = left == (p < kHalf) ? own[p % kHalf] : neighbours[p % kHalf];
 
   // Pixel 2x + c's taps start at window texel c for the left fragment, c + 2 for the right one.
   vec2 result[2];

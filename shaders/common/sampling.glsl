@@ -21,8 +21,19 @@ vec2 rotation_direction(ivec2 pixel) {
   float turns = gradient_noise(pixel - u_visible_origin);
   float half_angle = 0.5 * kTwoPi * (turns - round(turns));  // in [-pi/2, pi/2]
   float x2 = half_angle * half_angle;
-  float c = 1.0 + x2 * (-1.0 / 2.0 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 + x2 * (1.0 / 40320.0 + x2 * (-1.0 / 3628800.0 + x2 / 479001600.0)))));
-  float s = half_angle * (1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362880.0 + x2 * (-1.0 / 39916800.0))))));
+  float c = 1.0 / 479001600.0;  // 1 / 12!, then down the even factorials
+  c = c * x2 - 1.0 / 3628800.0;
+  c = c * x2 + 1.0 / 40320.0;
+  c = c * x2 - 1.0 / 720.0;
+  c = c * x2 + 1.0 / 24.0;
+  c = c * x2 - 1.0 / 2.0;
+  c = c * x2 + 1.0;
+  float s = -1.0 / 39916800.0;  // -1 / 11!, then down the odd factorials
+  s = s * x2 + 1.0 / 362880.0;
+  s = s * x2 - 1.0 / 5040.0;
+  s = s * x2 + 1.0 / 120.0;
+  s = s * x2 - 1.0 / 6.0;
+  s = (s * x2 + 1.0) * half_angle;
   return vec2(c * c - s * s, 2.0 * c * s);
 }
 // A second one, decorrelated from rotation_angle's: the transposed pixel's.

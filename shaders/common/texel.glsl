@@ -9,4 +9,6 @@ vec4 texel_at(sampler2D image, ivec2 texel) {
 }
 
 // The texel under a fragment of a target of the image's size: texel_at(image, ivec2(gl_FragCoord.xy)).
-vec4 texel_at_fragment(sampler2D image) { return textureLod(image, gl_FragCoord.xy / vec2(textureSize(image, 0)), 0.0); }
+vec4 texel_at_fragment(sampler2D image) {
+  return textureLod(image, gl_FragCoord.xy / vec2(textureSize(image, 0)), 0.0);
+}
