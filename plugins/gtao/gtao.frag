@@ -26,6 +26,7 @@
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
 #include "common/input_texel.glsl"
+#include "common/texel.glsl"
 #include "common/depth_pyramid.glsl"
 
 uniform sampler2D u_depth;
@@ -105,7 +106,7 @@ float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 c
     ivec2 tap = ivec2(clamp(center_pixel + reach * direction, vec2(0.0), last));
 #ifdef FULL_RESOLUTION
     ivec2 source = tap;
-    float tap_depth = texelFetch(u_depth, tap, 0).r;
+    float tap_depth = texel_at(u_depth, tap).r;
 #else
     ivec2 source;
     float tap_depth = pyramid_depth(tap, reach, source);

@@ -17,6 +17,7 @@
 
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
+#include "common/texel.glsl"
 #include "common/input_texel.glsl"
 
 uniform sampler2D u_depth;
@@ -56,7 +57,7 @@ float occlusion_along(vec3 center, vec3 normal, vec2 center_pixel, vec2 directio
   for (int j = 0; j < STEPS; ++j) {
     float reach = max(1.0, radius_pixels * (float(j) + offset) / float(STEPS));
     ivec2 tap = ivec2(clamp(floor(center_pixel + reach * direction), vec2(0.0), last));
-    float tap_depth = texelFetch(u_depth, tap, 0).r;
+    float tap_depth = texel_at(u_depth, tap).r;
     vec2 tap_pixel = vec2(tap) + 0.5;
     vec3 delta = view_position(tap_pixel, tap_depth, depth_size) - center;
     float distance2 = dot(delta, delta);

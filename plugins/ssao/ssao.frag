@@ -17,6 +17,7 @@
 
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
+#include "common/texel.glsl"
 #include "common/input_texel.glsl"
 
 uniform sampler2D u_depth;
@@ -41,7 +42,7 @@ vec3 kernel_point(int i) {
 // ray falls in (the texel's own depth where the ray runs along that plane). Far for sky.
 float scene_depth(vec3 point, vec2 depth_size) {
   ivec2 texel = ivec2(clamp(floor(screen_position(point, depth_size)), vec2(0.0), depth_size - 1.0));
-  float depth = texelFetch(u_depth, texel, 0).r;
+  float depth = texel_at(u_depth, texel).r;
   vec3 normal = texelFetch(u_normal, texel, 0).xyz;
   vec3 surface = view_position(vec2(texel) + 0.5, depth, depth_size);
   float facing = dot(normal, point);

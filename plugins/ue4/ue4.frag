@@ -24,6 +24,7 @@
 
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
+#include "common/texel.glsl"
 
 uniform sampler2D u_depth;
 uniform sampler2D u_normal;
@@ -43,7 +44,7 @@ const float kPi = 3.14159265359;
 // s(P) for the tap at texel `tap`: 0 for sky, for taps at or beyond the radius and for a tap that
 // landed on the centre texel itself.
 float elevation(vec3 center, vec3 normal, vec2 lift, ivec2 tap, vec2 depth_size) {
-  float tap_depth = texelFetch(u_depth, tap, 0).r;
+  float tap_depth = texel_at(u_depth, tap).r;
   vec3 delta = view_position(vec2(tap) + 0.5, tap_depth, depth_size) - center;
   float distance2 = dot(delta, delta);
   float radius2 = u_radius * u_radius;
