@@ -117,23 +117,38 @@ TEST(BenchResults, ARowAppendedTwiceIsKeptOnce) {
   EXPECT_EQ(read_text(folder / "results.csv"), "key,ms\na,1\nb,2\n");
 }
 
-TEST(BenchStability, RowsCarryTheFlickerTheSweepAsksFor) {
+// The one row of a stability sweep with the given `reference:` spec.
+ResultRow bench_stability(const std::string& reference) {
   setenv("AOLAB_CACHE_DIR", temp_dir().c_str(), 1);
   const fs::path sweep = write_file(temp_dir() / "steady.yaml",
-                                    "frames: 1\nwarmup: 0\nreference: {rays: 4}\nstability: {measures: [jitter, orbit], frames: 2}\n" +
-                                        kTechniques + "series: [{name: a, techniques: [sao], scenes: {forge: [front]}, sizes: [48x27]}]\n");
-  const fs::path out = temp_dir() / "steady";
+                                    "frames: 1\nwarmup: 0\nreference: " + reference +
+                                        "\nstability: {measures: [jitter, orbit], frames: 2}\n" + kTechniques +
+                                        "series: [{name: a, techniques: [sao], scenes: {forge: [front]}, sizes: [48x27]}]\n");
+  const fs::path out = temp_dir() / ("steady-" + std::to_string(reference.size()));
   const CommandResult result = run_cli("bench " + sweep.string() + " --no-report --out " + out.string());
   unsetenv("AOLAB_CACHE_DIR");
-  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(result.exit_code, 0) << result.output;
   const ResultsStore store(out);
-  ASSERT_EQ(store.rows().size(), 1u);
+  EXPECT_EQ(store.rows().size(), 1u);
+  return store.rows().empty() ? ResultRow{} : store.rows()[0];
+}
+
+TEST(BenchStability, RowsCarryTheFlickerTheSweepAsksFor) {
+  const ResultRow row = bench_stability("{rays: 4}");
   for (const char* column : {"stability.jitter.flicker", "stability.jitter.reference_flicker", "stability.orbit.flicker",
                              "stability.orbit.error_flicker"}) {
-    const ResultCell* cell = store.rows()[0].find(column);
+    const ResultCell* cell = row.find(column);
     ASSERT_NE(cell, nullptr) << column;
     EXPECT_TRUE(cell->number && std::isfinite(std::stod(cell->text))) << column << " = " << cell->text;
   }
+}
+
+// The truth the flicker is measured against is the sweep's one radius, as the errors' is.
+TEST(BenchStability, AReferenceRadiusIsTheFlickersReferenceToo) {
+  const ResultRow own = bench_stability("{rays: 4}");
+  const ResultRow fixed = bench_stability("{rays: 4, radius: 0.2}");
+  EXPECT_EQ(own.text("stability.jitter.flicker"), fixed.text("stability.jitter.flicker"));
+  EXPECT_NE(own.text("stability.jitter.reference_flicker"), fixed.text("stability.jitter.reference_flicker"));
 }
 
 TEST_F(BenchRun, AReferenceRadiusIsEveryRowsRadius) {

@@ -42,8 +42,11 @@ void make_quick(Sweep& sweep) {
 // After the timed frames, which the measures' camera moves must not disturb.
 void add_stability_cells(ResultRow& row, PipelineRun& run, const Sweep& sweep) {
   if (sweep.stability.measures.empty() || !ao_radius(run.config())) return;
-  const StabilitySettings settings{sweep.stability.frames, sweep.reference.rays, StabilitySettings{}.orbit_step_deg,
-                                   reference_cache_dir()};
+  StabilitySettings settings;
+  settings.frames = sweep.stability.frames;
+  settings.rays = sweep.reference.rays;
+  settings.cache_dir = reference_cache_dir();
+  if (sweep.reference.radius) settings.reference_radius = static_cast<float>(*sweep.reference.radius);
   for (const std::string& measure : sweep.stability.measures) {
     const SequenceResult result = measure == "jitter" ? measure_jitter(run, settings) : measure_orbit(run, settings);
     for (const auto& [name, value] : flicker_numbers(result.flicker)) row.set("stability." + measure + "." + name, value);
@@ -58,7 +61,9 @@ ResultRow measure(const BenchPlan& plan, const Combination& combination, const P
   ResultRow row;
   add_identity_cells(row, plan.identity, combination, run.config(), plan.sweep.frames, plan.sweep.warmup);
   add_timing_cells(row, run.renderer().timings());
-  const std::optional<float> radius = ao_radius(run.config());
+  const std::optional<double> fixed = plan.sweep.reference.radius;
+  std::optional<float> radius = ao_radius(run.config());  // the reference's, as in the row
+  if (radius && fixed) radius = static_cast<float>(*fixed);
   const std::string what = image_set_name(combination) + (radius ? " r " + format_number(*radius) + " m" : "");
   add_accuracy_cells(row, run, combination, plan.sweep.reference, folder, [&](int done, int total) {
     if (progress.reference) progress.reference(what, done, total);

@@ -19,14 +19,15 @@ struct Capture {
   Camera camera;
 };
 
-float reference_radius(const PipelineRun& run) {
+float reference_radius(const PipelineRun& run, const StabilitySettings& settings) {
+  if (settings.reference_radius) return *settings.reference_radius;
   if (const std::optional<float> radius = ao_radius(run.config())) return *radius;
   throw std::runtime_error(run.config().file.string() + ": no pass has a 'radius' parameter to trace a reference for");
 }
 
 Capture capture(PipelineRun& run, const StabilitySettings& settings) {
   run.render(1);
-  const ReferenceSettings reference_settings{settings.rays, reference_radius(run), Falloff::None};
+  const ReferenceSettings reference_settings{settings.rays, reference_radius(run, settings), Falloff::None};
   RunReference reference = reference_for_run(run, reference_settings, settings.cache_dir);
   return {final_ao(run), std::move(reference.depth), std::move(reference.visibility), run.renderer().camera()};
 }

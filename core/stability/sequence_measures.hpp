@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 
 namespace aolab {
 
@@ -17,6 +18,7 @@ struct StabilitySettings {
   int rays = 64;                  // per reference pixel
   float orbit_step_deg = 0.25f;   // per orbit frame
   std::filesystem::path cache_dir;  // of the references; empty: no cache
+  std::optional<float> reference_radius;  // the truth's radius; empty: the AO pass's own
 };
 
 // An AO image beside the reference it is measured against (sky kNoGeometry in the reference).
