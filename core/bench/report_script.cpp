@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <iostream>
 #include <stdexcept>
 #include <string>
 
@@ -47,5 +48,17 @@ int run_script(const std::string& name, const std::filesystem::path& folder) {
 
 int run_report_script(const std::filesystem::path& folder) { return run_script("report.py", folder); }
 int run_tune_chart_script(const std::filesystem::path& folder) { return run_script("tune_chart.py", folder); }
+
+int announce_script_outcome(int status, const ScriptOutputs& outputs) {
+  if (status == 0) {
+    std::cout << "wrote " << outputs.written << "\n";
+    return 0;
+  }
+  std::cerr << "aolab: " << outputs.what << " failed (exit code " << status << "); the " << outputs.kind << " are in "
+            << outputs.numbers.string();
+  if (!outputs.again.empty()) std::cerr << ": run '" << outputs.again << "' again";
+  std::cerr << "\n";
+  return 1;
+}
 
 }  // namespace aolab

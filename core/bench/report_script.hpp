@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace aolab {
 
@@ -11,5 +12,17 @@ namespace aolab {
 // std::runtime_error when the script cannot be found or started.
 int run_report_script(const std::filesystem::path& folder);
 int run_tune_chart_script(const std::filesystem::path& folder);
+
+// What a script's run tells the user: "wrote WRITTEN" on exit code 0 (returns 0), else one line
+// naming what failed, where its numbers still are and, where there is one, the command that draws
+// it again (returns 1).
+struct ScriptOutputs {
+  std::string what;                  // "the report"
+  std::string written;               // "DIR/report.html"
+  std::string kind;                  // of the numbers: "rows"
+  std::filesystem::path numbers;     // DIR/results.csv
+  std::string again;                 // "aolab report DIR"; empty: none
+};
+int announce_script_outcome(int status, const ScriptOutputs& outputs);
 
 }  // namespace aolab

@@ -84,14 +84,8 @@ BenchProgress progress_bars(std::unique_ptr<ProgressBar>& rows, std::unique_ptr<
 }
 
 int report_or_warn(const std::filesystem::path& folder) {
-  const int status = run_report_script(folder);
-  if (status == 0) {
-    std::cout << "wrote " << (folder / "report.html").string() << "\n";
-    return 0;
-  }
-  std::cerr << "aolab: the report failed (exit code " << status << "); the rows are in "
-            << (folder / "results.csv").string() << ": run 'aolab report " << folder.string() << "' again\n";
-  return 1;
+  return announce_script_outcome(run_report_script(folder), {"the report", (folder / "report.html").string(), "rows",
+                                                             folder / "results.csv", "aolab report " + folder.string()});
 }
 
 int merge_command(std::span<const std::string> args) {

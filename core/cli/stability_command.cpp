@@ -100,14 +100,9 @@ void print_summary(const std::vector<TechniqueStability>& techniques) {
 }
 
 int report_or_warn(const std::filesystem::path& folder) {
-  const int status = run_report_script(folder);
-  if (status == 0) {
-    std::cout << "wrote " << (folder / "charts").string() << "/stability-*.png\n";
-    return 0;
-  }
-  std::cerr << "aolab: the charts failed (exit code " << status << "); the numbers are in "
-            << (folder / "stability.json").string() << ": run 'aolab report " << folder.string() << "' again\n";
-  return 1;
+  return announce_script_outcome(run_report_script(folder),
+                                 {"the charts", (folder / "charts").string() + "/stability-*.png", "numbers",
+                                  folder / "stability.json", "aolab report " + folder.string()});
 }
 
 }  // namespace

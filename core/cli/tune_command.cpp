@@ -207,13 +207,8 @@ int tune_into(const TuneArgs& parsed, const TunePlan& plan, const PluginRegistry
               << " ms: the machine is noisy or the budget is tight; tuned.yaml holds the best as first measured\n";
   std::cout << "wrote " << (folder / "tuned.yaml").string() << " and " << (folder / "tune.json").string() << "\n";
   if (!parsed.chart) return 0;
-  if (const int status = run_tune_chart_script(folder); status != 0) {
-    std::cerr << "aolab: the chart failed (exit code " << status << "); the evaluations are in "
-              << (folder / "evaluations.csv").string() << "\n";
-    return 1;
-  }
-  std::cout << "wrote " << (folder / "search.png").string() << "\n";
-  return 0;
+  return announce_script_outcome(run_tune_chart_script(folder), {"the chart", (folder / "search.png").string(),
+                                                                 "evaluations", folder / "evaluations.csv", ""});
 }
 
 // --all-techniques: every technique that can run as the AO pass tuned into DIR/<id>, then the most
