@@ -157,6 +157,17 @@ TEST(Mssao, CoarseLevelsAddOcclusion) {
   EXPECT_LT(channel_stats(five->read("ao", "ao")).mean, channel_stats(one->read("ao", "ao")).mean - 0.005);
 }
 
+TEST(Mssao, UpsamplingKeepsTheCoarseNormals) {
+  // A coarse texel's normal travels octahedrally encoded in half floats beside its carry. The
+  // means are the images of an upsampling that read the pyramid's normals themselves; a carry
+  // without its normals (every coarse texel facing the camera) moves them by 2.2e-4 and 5.7e-4.
+  for (const auto& [combine, mean] : {std::pair{"weighted", 0.963110}, std::pair{"hoang_low", 0.959545}}) {
+    auto run = make_run(pipeline(kTechniques[2], "default", kWithSky), {std::string("ao.combine=") + combine});
+    run->render(1);
+    EXPECT_NEAR(channel_stats(run->read("ao", "ao")).mean, mean, 3e-5) << combine;
+  }
+}
+
 TEST(Mssao, TimesEachLevel) {
   auto run = make_run(pipeline(kTechniques[2], "box", kBoxView), {"ao.levels=3"});
   run->render(1);

@@ -18,11 +18,12 @@ layout(location = 1) out vec4 o_normal;
 #endif
 
 void main() {
-  // Beyond an odd-sized source's last row or column, texel_at reads the edge texel.
+  // The block's four depths in one gather; beyond an odd-sized source's last row or column, the
+  // gather and texel_at read the edge texel.
   ivec2 origin = ivec2(gl_FragCoord.xy) * 2;
   ivec2 texel[4] = ivec2[4](origin, origin + ivec2(1, 0), origin + ivec2(0, 1), origin + ivec2(1, 1));
-  float depth[4];
-  for (int i = 0; i < 4; ++i) depth[i] = texel_at(u_source_depth, texel[i]).r;
+  vec4 block = textureGather(u_source_depth, vec2(origin + 1) / vec2(textureSize(u_source_depth, 0)));
+  float depth[4] = float[4](block.w, block.z, block.x, block.y);  // the gather's order: (0,1) (1,1) (1,0) (0,0)
   vec4 inverse = 1.0 / vec4(depth[0], depth[1], depth[2], depth[3]);
   float mean_inverse = 0.25 * (inverse.x + inverse.y + inverse.z + inverse.w);
   bool planar = abs((inverse.x + inverse.w) - (inverse.y + inverse.z)) <= u_merge_threshold * mean_inverse;

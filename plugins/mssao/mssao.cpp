@@ -128,14 +128,12 @@ class Mssao final : public Pass {
   Texture combine(const Frame& frame, const std::vector<Level>& levels, int index, Texture carry) {
     const Level& level = levels[index];
     const bool final_level = index == 0;
-    const Texture target = final_level ? frame.output("ao") : host_.acquire(Format::RG16F, level.depth.width, level.depth.height);
+    const Texture target = final_level ? frame.output("ao") : host_.acquire(Format::RGBA16F, level.depth.width, level.depth.height);
     DrawArgs args{.textures = {{"ao", level.ao}, {"depth", level.depth}, {"normal", level.normal}},
                   .targets = {target},
                   .uniforms = {{"u_weight", weight(index)}, {"u_levels", static_cast<int>(levels.size())}}};
     if (carry) {
-      const Level& coarser = levels[index + 1];
-      args.textures.push_back({"coarse_depth", coarser.depth});
-      args.textures.push_back({"coarse_normal", coarser.normal});
+      args.textures.push_back({"coarse_depth", levels[index + 1].depth});
       args.textures.push_back({"coarse_carry", carry});
     }
     host_.fullscreen(frame, combine_[final_level][static_cast<bool>(carry)], args);
