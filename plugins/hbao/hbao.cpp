@@ -1,6 +1,7 @@
 // Horizon-based AO (Bavoil & Sainz 2008): per screen direction, the attenuated rise of the horizon
 // above the surface's tangent, marched in steps through the depth buffer.
 #include <aolab/host.hpp>
+#include <aolab/pixel_level.hpp>
 
 namespace {
 
@@ -17,6 +18,7 @@ constexpr ParamInfo kParams[] = {
      "Angle above the tangent a horizon must rise to occlude: removes self-occlusion of facets, weakens shallow creases."},
     {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "",
      "Scales the occlusion: 0 turns AO off, higher darkens."},
+    PixelLevelPyramid::kParam,
 };
 
 constexpr SlotInfo kInputs[] = {
@@ -26,11 +28,20 @@ constexpr SlotInfo kInputs[] = {
 constexpr SlotInfo kOutputs[] = {{"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."}};
 
 // Directions and steps are compiled in, so the loops unroll.
-class Hbao final : public FullscreenPass {
+class Hbao final : public Pass {
  public:
-  Hbao(Host& host, const PassSetup& setup)
-      : FullscreenPass(host, "hbao/hbao.frag",
-                       {param_define(*setup.params, "directions"), param_define(*setup.params, "steps")}) {}
+  Hbao(Host& host, const PassSetup& setup) : host_(host), pyramid_(host) { program_for(*setup.params); }
+
+  void execute(Frame& frame) override { pyramid_.draw(frame, program_for(*frame.params)); }
+
+ private:
+  ProgramId program_for(const ParamValues& params) {
+    return host_.program("hbao/hbao.frag", PixelLevelPyramid::with_define(params, {param_define(params, "directions"),
+                                                                                  param_define(params, "steps")}));
+  }
+
+  Host& host_;
+  PixelLevelPyramid pyramid_;
 };
 
 constexpr PluginDescriptor kDescriptor{

@@ -1,6 +1,7 @@
 // Classic SSAO (Crytek 2007, as the tutorials teach it): a normal-oriented hemisphere kernel of
 // points whose depth is compared with the depth buffer; the baseline a learner has.
 #include <aolab/host.hpp>
+#include <aolab/pixel_level.hpp>
 
 namespace {
 
@@ -15,6 +16,7 @@ constexpr ParamInfo kParams[] = {
      "weakens shallow creases."},
     {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "",
      "Scales the occluded fraction: 0 turns AO off, higher darkens."},
+    PixelLevelPyramid::kParam,
 };
 
 constexpr SlotInfo kInputs[] = {
@@ -24,10 +26,19 @@ constexpr SlotInfo kInputs[] = {
 constexpr SlotInfo kOutputs[] = {{"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."}};
 
 // The sample count is compiled in: the loop unrolls and the kernel folds into constants.
-class Ssao final : public FullscreenPass {
+class Ssao final : public Pass {
  public:
-  Ssao(Host& host, const PassSetup& setup)
-      : FullscreenPass(host, "ssao/ssao.frag", {param_define(*setup.params, "samples")}) {}
+  Ssao(Host& host, const PassSetup& setup) : host_(host), pyramid_(host) { program_for(*setup.params); }
+
+  void execute(Frame& frame) override { pyramid_.draw(frame, program_for(*frame.params)); }
+
+ private:
+  ProgramId program_for(const ParamValues& params) {
+    return host_.program("ssao/ssao.frag", PixelLevelPyramid::with_define(params, {param_define(params, "samples")}));
+  }
+
+  Host& host_;
+  PixelLevelPyramid pyramid_;
 };
 
 constexpr PluginDescriptor kDescriptor{

@@ -2,6 +2,7 @@
 // open between the two horizons of each pair gives its visibility. No paper describes Unreal's
 // shader; docs/techniques/ue4.md states exactly the estimator implemented here.
 #include <aolab/host.hpp>
+#include <aolab/pixel_level.hpp>
 
 #include <algorithm>
 #include <string>
@@ -26,6 +27,7 @@ constexpr ParamInfo kParams[] = {
      "Sine of the angle above the tangent a tap must rise to occlude: removes self-occlusion of facets, weakens shallow creases."},
     {"jitter", "Step jitter", ParamType::Bool, 1, 0, 1, "",
      "Offsets the step distances per pixel: on trades the contour bands of fixed steps for noise a blur removes."},
+    PixelLevelPyramid::kParam,
 };
 
 constexpr SlotInfo kInputs[] = {
@@ -42,9 +44,9 @@ constexpr SlotInfo kOutputs[] = {
 // needs no new pass.
 class Ue4 final : public Pass {
  public:
-  Ue4(Host& host, const PassSetup& setup) : host_(host) { program_for(*setup.params); }
+  Ue4(Host& host, const PassSetup& setup) : host_(host), pyramid_(host) { program_for(*setup.params); }
 
-  void execute(Frame& frame) override { host_.fullscreen(frame, program_for(*frame.params)); }
+  void execute(Frame& frame) override { pyramid_.draw(frame, program_for(*frame.params)); }
 
  private:
   // The shader's sampling scheme (docs/techniques/ue4.md): samples = 2 * pairs * steps taps,
@@ -53,10 +55,12 @@ class Ue4 final : public Pass {
     const int samples = params.integer("samples");
     const int steps = std::clamp(std::min(params.integer("steps"), samples / 2), 1, 4);
     const int pairs = std::max(1, samples / (2 * steps));
-    return host_.program("ue4/ue4.frag", {"PAIRS " + std::to_string(pairs), "STEPS " + std::to_string(steps)});
+    return host_.program("ue4/ue4.frag", PixelLevelPyramid::with_define(params, {"PAIRS " + std::to_string(pairs),
+                                                                                  "STEPS " + std::to_string(steps)}));
   }
 
   Host& host_;
+  PixelLevelPyramid pyramid_;
 };
 
 constexpr PluginDescriptor kDescriptor{
