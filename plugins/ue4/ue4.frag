@@ -75,8 +75,7 @@ void main() {
     o_ao = 1.0;  // sky (or no depth written)
     return;
   }
-  vec2 normal_size = vec2(textureSize(u_normal, 0));
-  vec3 normal = texelFetch(u_normal, clamp(ivec2(uv * normal_size), ivec2(0), ivec2(normal_size) - 1), 0).xyz;
+  vec3 normal = textureLod(u_normal, uv, 0.0).xyz;  // the texel under uv (nearest, clamped to the edge)
   float normal_length2 = dot(normal, normal);
   if (!(normal_length2 > 1e-6)) {
     o_ao = 1.0;  // no normal written: nothing to measure horizons against
