@@ -3,16 +3,34 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stdexcept>
+
 namespace aolab::test {
 namespace {
 
-std::string ao_pipeline(const std::string& scene, const std::string& camera) {
+std::string ao_pipeline(const std::string& scene, const std::string& camera,
+                        const std::string& inputs = "{depth: gbuffer.depth, normal: gbuffer.normal}") {
   return "output: {width: 96, height: 64}\n"
          "scene: " + scene + "\n"
          "camera: " + camera + "\n"
          "passes:\n"
          "  - {name: gbuffer, plugin: gbuffer}\n"
-         "  - {name: ao, plugin: alchemy, inputs: {depth: gbuffer.depth, normal: gbuffer.normal}}\n";
+         "  - {name: ao, plugin: alchemy, inputs: " + inputs + "}\n";
+}
+
+const std::string kDepthOnly = "{depth: gbuffer.depth}";
+
+int differing_pixels(const Image& a, const Image& b) {
+  int differing = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) differing += a.pixels[i] != b.pixels[i];
+  return differing;
+}
+
+double mean_absolute_difference(const Image& a, const Image& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) sum += std::abs(a.pixels[i] - b.pixels[i]);
+  return sum / static_cast<double>(a.pixels.size());
 }
 
 const std::string kBoxView = "{eye: [0, 2.5, 4], target: [0, 0.3, 0], fov_y_deg: 50}";
@@ -34,9 +52,7 @@ TEST(Alchemy, TheSampleCountCompiledIntoTheProgramFollowsOverrides) {
   four->render(1);
   const Image a = sixteen->read("ao", "ao");
   const Image b = four->read("ao", "ao");
-  int differing = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) differing += a.pixels[i] != b.pixels[i];
-  EXPECT_GT(differing, static_cast<int>(a.pixels.size() / 10));
+  EXPECT_GT(differing_pixels(a, b), static_cast<int>(a.pixels.size() / 10));
 }
 
 TEST(Alchemy, MoreRadiusDarkensTheCreaseNeighbourhood) {
@@ -56,15 +72,61 @@ TEST(Alchemy, ThePyramidChangesFarTapsOnlySlightly) {
   pyramid->render(1);
   const Image a = full->read("ao", "ao");
   const Image b = pyramid->read("ao", "ao");
-  double difference = 0;
-  int differing = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    difference += std::abs(a.pixels[i] - b.pixels[i]);
-    differing += a.pixels[i] != b.pixels[i];
-  }
-  EXPECT_GT(differing, static_cast<int>(a.pixels.size() / 20));  // far taps did read coarse levels
-  EXPECT_LT(difference / a.pixels.size(), 0.01);
+  EXPECT_GT(differing_pixels(a, b), static_cast<int>(a.pixels.size() / 20));  // far taps did read coarse levels
+  EXPECT_LT(mean_absolute_difference(a, b), 0.01);
   EXPECT_NEAR(channel_stats(b).mean, channel_stats(a).mean, 0.01);
+}
+
+TEST(Alchemy, NormalsFromDepthLeaveAPlaneUnoccluded) {
+  for (const std::string camera : {"{eye: [0, 6, 0], target: [0, 0, 0], up: [0, 0, -1], fov_y_deg: 60}",
+                                   "{eye: [0, 3, 8], target: [0, 0, 2], fov_y_deg: 60}"}) {
+    auto run = make_run(ao_pipeline("plane", camera, kDepthOnly), {"ao.normal=depth"});
+    run->render(1);
+    // Unoccluded, as with the G-buffer's normal, to within a step of the r16f output below 1.
+    EXPECT_GE(channel_stats(run->read("ao", "ao")).min, 0.999f) << camera;
+  }
+}
+
+TEST(Alchemy, NormalsFromDepthGiveTheGBuffersAoInACorner) {
+  const std::string front = "{eye: [0, 1.5, 4], target: [0, 0.5, 0], fov_y_deg: 50}";
+  auto gbuffer = make_run(ao_pipeline("corner", front));
+  auto depth = make_run(ao_pipeline("corner", front, kDepthOnly), {"ao.normal=depth"});
+  gbuffer->render(1);
+  depth->render(1);
+  const Image a = gbuffer->read("ao", "ao");
+  const Image b = depth->read("ao", "ao");
+  for (float distance : {0.1f, 0.3f, 0.6f}) {  // floor points in front of the wall
+    const glm::ivec2 pixel = project(*gbuffer, {0.0f, 0.0f, distance});
+    EXPECT_NEAR(b.at(pixel.x, pixel.y), a.at(pixel.x, pixel.y), 1e-3) << distance;
+  }
+  EXPECT_LT(channel_stats(a).min, 0.8f);  // the crease is dark
+  EXPECT_LT(mean_absolute_difference(a, b), 5e-3);  // only quads across the crease see a bent normal
+  for (const Renderer::Output& output : depth->renderer().outputs()) EXPECT_NE(output.slot, "normal") << output.pass;
+}
+
+TEST(Alchemy, GBufferNormalsNeedTheNormalInput) {
+  auto run = make_run(ao_pipeline("box", kBoxView, kDepthOnly));
+  EXPECT_THROW(
+      {
+        try {
+          run->render(1);
+        } catch (const std::runtime_error& error) {
+          EXPECT_STREQ(error.what(), "alchemy: normal 'gbuffer' needs the 'normal' input wired (or set normal: depth)");
+          throw;
+        }
+      },
+      std::runtime_error);
+}
+
+TEST(Alchemy, WideDisksReadTheHalfResolutionDepthWithLittleChange) {
+  auto full = make_run(ao_pipeline("box", kBoxView));
+  auto half = make_run(ao_pipeline("box", kBoxView), {"ao.coarse_disk=8"});
+  full->render(1);
+  half->render(1);
+  const Image a = full->read("ao", "ao");
+  const Image b = half->read("ao", "ao");
+  EXPECT_GT(differing_pixels(a, b), static_cast<int>(a.pixels.size() / 10));  // the disks wider than 8 px read the half level
+  EXPECT_LT(mean_absolute_difference(a, b), 0.01);
 }
 
 }  // namespace
