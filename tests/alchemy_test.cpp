@@ -21,6 +21,13 @@ std::string ao_pipeline(const std::string& scene, const std::string& camera,
 
 const std::string kDepthOnly = "{depth: gbuffer.depth}";
 
+// The AO image of one frame of `yaml`.
+Image render_ao(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  auto run = make_run(yaml, overrides);
+  run->render(1);
+  return run->read("ao", "ao");
+}
+
 int differing_pixels(const Image& a, const Image& b) {
   int differing = 0;
   for (std::size_t i = 0; i < a.pixels.size(); ++i) differing += a.pixels[i] != b.pixels[i];
@@ -46,12 +53,8 @@ TEST(Alchemy, SetOverridesReachTheShader) {
 }
 
 TEST(Alchemy, TheSampleCountCompiledIntoTheProgramFollowsOverrides) {
-  auto sixteen = make_run(ao_pipeline("box", kBoxView));
-  auto four = make_run(ao_pipeline("box", kBoxView), {"ao.samples=4"});
-  sixteen->render(1);
-  four->render(1);
-  const Image a = sixteen->read("ao", "ao");
-  const Image b = four->read("ao", "ao");
+  const Image a = render_ao(ao_pipeline("box", kBoxView));
+  const Image b = render_ao(ao_pipeline("box", kBoxView), {"ao.samples=4"});
   EXPECT_GT(differing_pixels(a, b), static_cast<int>(a.pixels.size() / 10));
 }
 
@@ -66,12 +69,8 @@ TEST(Alchemy, MoreRadiusDarkensTheCreaseNeighbourhood) {
 }
 
 TEST(Alchemy, ThePyramidChangesFarTapsOnlySlightly) {
-  auto full = make_run(ao_pipeline("box", kBoxView), {"ao.radius=1.5"});
-  auto pyramid = make_run(ao_pipeline("box", kBoxView), {"ao.radius=1.5", "ao.levels=4"});
-  full->render(1);
-  pyramid->render(1);
-  const Image a = full->read("ao", "ao");
-  const Image b = pyramid->read("ao", "ao");
+  const Image a = render_ao(ao_pipeline("box", kBoxView), {"ao.radius=1.5"});
+  const Image b = render_ao(ao_pipeline("box", kBoxView), {"ao.radius=1.5", "ao.levels=4"});
   EXPECT_GT(differing_pixels(a, b), static_cast<int>(a.pixels.size() / 20));  // far taps did read coarse levels
   EXPECT_LT(mean_absolute_difference(a, b), 0.01);
   EXPECT_NEAR(channel_stats(b).mean, channel_stats(a).mean, 0.01);
@@ -80,10 +79,9 @@ TEST(Alchemy, ThePyramidChangesFarTapsOnlySlightly) {
 TEST(Alchemy, NormalsFromDepthLeaveAPlaneUnoccluded) {
   for (const std::string camera : {"{eye: [0, 6, 0], target: [0, 0, 0], up: [0, 0, -1], fov_y_deg: 60}",
                                    "{eye: [0, 3, 8], target: [0, 0, 2], fov_y_deg: 60}"}) {
-    auto run = make_run(ao_pipeline("plane", camera, kDepthOnly), {"ao.normal=depth"});
-    run->render(1);
     // Unoccluded, as with the G-buffer's normal, to within a step of the r16f output below 1.
-    EXPECT_GE(channel_stats(run->read("ao", "ao")).min, 0.999f) << camera;
+    EXPECT_GE(channel_stats(render_ao(ao_pipeline("plane", camera, kDepthOnly), {"ao.normal=depth"})).min, 0.999f)
+        << camera;
   }
 }
 
@@ -119,13 +117,10 @@ TEST(Alchemy, GBufferNormalsNeedTheNormalInput) {
 }
 
 TEST(Alchemy, WideDisksReadTheHalfResolutionDepthWithLittleChange) {
-  auto full = make_run(ao_pipeline("box", kBoxView));
-  auto half = make_run(ao_pipeline("box", kBoxView), {"ao.coarse_disk=8"});
-  full->render(1);
-  half->render(1);
-  const Image a = full->read("ao", "ao");
-  const Image b = half->read("ao", "ao");
-  EXPECT_GT(differing_pixels(a, b), static_cast<int>(a.pixels.size() / 10));  // the disks wider than 8 px read the half level
+  const Image a = render_ao(ao_pipeline("box", kBoxView));
+  const Image b = render_ao(ao_pipeline("box", kBoxView), {"ao.coarse_disk=8"});
+  // The disks whose radius exceeds 8 px read the half level.
+  EXPECT_GT(differing_pixels(a, b), static_cast<int>(a.pixels.size() / 10));
   EXPECT_LT(mean_absolute_difference(a, b), 0.01);
 }
 

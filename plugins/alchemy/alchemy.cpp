@@ -28,7 +28,7 @@ constexpr ParamInfo kParams[] = {
      "Depth pyramid levels including full resolution: taps 16 px or more from the pixel read coarser levels "
      "(fewer cache lines at large radii and sizes); 1 reads full resolution only and builds no pyramid."},
     {"coarse_disk", "Coarse disk", ParamType::Int, 0, 0, 4096, "px",
-     "With levels 1: a pixel whose disk is wider than this radius reads all its taps from a half-resolution "
+     "With levels 1: a pixel whose disk radius exceeds this reads all its taps from a half-resolution "
      "depth, so wide disks (large output sizes) touch a quarter of the texels; 0 reads full resolution only."},
     {"normal", "Normal", ParamType::Enum, 0, 0, 1, "",
      "gbuffer reads the normal input; depth takes the face normal from the depth's screen-space derivatives "
@@ -62,7 +62,8 @@ class Alchemy final : public Pass {
       throw std::runtime_error("alchemy: normal 'gbuffer' needs the 'normal' input wired (or set normal: depth)");
     if (levels_ > 1) {
       const Texture pyramid = pyramid_.build(frame, frame.input("depth"), levels_);
-      host_.fullscreen(frame, program_, {.textures = {{"depth_pyramid", pyramid}}, .uniforms = {{"u_levels", pyramid.levels}}});
+      host_.fullscreen(frame, program_,
+                       {.textures = {{"depth_pyramid", pyramid}}, .uniforms = {{"u_levels", pyramid.levels}}});
       host_.release(pyramid);
     } else if (half_depth_) {
       const Texture half = build_half_depth(frame);

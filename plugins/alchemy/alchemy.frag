@@ -8,7 +8,7 @@
 // derivatives, as SAO does, so the pass needs no normal image.
 // With LEVELS > 1 a tap h pixels from the centre reads its depth from the pyramid level for h
 // (common/depth_pyramid.glsl), as SAO does; the tap's position stays its full-resolution texel.
-// Otherwise, with COARSE_DISK > 0, a pixel whose disk is wider than COARSE_DISK pixels reads every
+// Otherwise, with COARSE_DISK > 0, a pixel whose disk radius exceeds COARSE_DISK pixels reads every
 // tap from the half-resolution level (common/half_depth.glsl): its taps then span as many texels
 // as a disk of COARSE_DISK pixels would, whatever the output size.
 #include "common/view_space.glsl"
