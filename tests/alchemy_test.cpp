@@ -116,13 +116,5 @@ TEST(Alchemy, GBufferNormalsNeedTheNormalInput) {
       std::runtime_error);
 }
 
-TEST(Alchemy, WideDisksReadTheHalfResolutionDepthWithLittleChange) {
-  const Image a = render_ao(ao_pipeline("box", kBoxView));
-  const Image b = render_ao(ao_pipeline("box", kBoxView), {"ao.coarse_disk=8"});
-  // The disks whose radius exceeds 8 px read the half level.
-  EXPECT_GT(differing_pixels(a, b), static_cast<int>(a.pixels.size() / 10));
-  EXPECT_LT(mean_absolute_difference(a, b), 0.01);
-}
-
 }  // namespace
 }  // namespace aolab::test

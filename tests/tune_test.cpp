@@ -30,7 +30,7 @@ const TuneParameter& parameter(const SearchSpace& space, const std::string& name
 
 TEST(TuneSearchSpace, ComesFromTheDeclarations) {
   const SearchSpace space(load("alchemy.yaml"), {}, "--params");
-  ASSERT_EQ(space.size(), 9u);  // radius, samples, sigma, beta, k, epsilon, levels, coarse_disk, normal
+  ASSERT_EQ(space.size(), 8u);  // radius, samples, sigma, beta, k, epsilon, levels, normal
   const TuneParameter& radius = parameter(space, "radius");
   EXPECT_TRUE(radius.log_scale);  // [0.01, 100] m spans four decades
   EXPECT_DOUBLE_EQ(radius.value_at(0), 0.01);
@@ -83,7 +83,7 @@ TEST(TuneSearchSpace, AnUndeclaredParameterGetsADidYouMean) {
     const std::string message = error.what();
     EXPECT_EQ(message.substr(0, message.find(';')),
               "--params: error: no pass declares a parameter 'radus' (did you mean 'radius'?)");
-    EXPECT_NE(message.find("; the parameters are radius, samples, sigma, beta, k, epsilon, levels, coarse_disk, normal, "
+    EXPECT_NE(message.find("; the parameters are radius, samples, sigma, beta, k, epsilon, levels, normal, "
                            "blur.mode, blur.radius"),
               std::string::npos)
         << message;

@@ -2,7 +2,6 @@
 #include <aolab/depth_pyramid.hpp>
 #include <aolab/host.hpp>
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace {
@@ -27,9 +26,6 @@ constexpr ParamInfo kParams[] = {
     {"levels", "Pyramid levels", ParamType::Int, 1, 1, 8, "",
      "Depth pyramid levels including full resolution: taps 16 px or more from the pixel read coarser levels "
      "(fewer cache lines at large radii and sizes); 1 reads full resolution only and builds no pyramid."},
-    {"coarse_disk", "Coarse disk", ParamType::Int, 0, 0, 4096, "px",
-     "With levels 1: a pixel whose disk radius exceeds this reads all its taps from a half-resolution "
-     "depth, so wide disks (large output sizes) touch a quarter of the texels; 0 reads full resolution only."},
     {"normal", "Normal", ParamType::Enum, 0, 0, 1, "",
      "gbuffer reads the normal input; depth takes the face normal from the depth's screen-space derivatives "
      "(as SAO does), so the pass needs no normal image.",
@@ -44,50 +40,34 @@ constexpr SlotInfo kOutputs[] = {
     {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."},
 };
 
-// The sample count is compiled in, so the tap loop unrolls; so are the depth levels' use (LEVELS,
-// COARSE_DISK), the normal's source and the contrast k (pow folds away at k = 1).
+// The sample count is compiled in, so the tap loop unrolls; so are the pyramid's use (LEVELS), the
+// normal's source and the contrast k (pow folds away at k = 1).
 class Alchemy final : public Pass {
  public:
   Alchemy(Host& host, const PassSetup& setup)
-      : host_(host), pyramid_(host), half_downsample_(host.program("common/half_depth_downsample.frag")),
-        levels_(setup.params->integer("levels")), half_depth_(levels_ == 1 && setup.params->integer("coarse_disk") > 0),
+      : host_(host), pyramid_(host), levels_(setup.params->integer("levels")),
         normal_from_depth_(setup.params->choice("normal") == std::string_view("depth")),
         program_(host.program("alchemy/alchemy.frag",
                               {param_define(*setup.params, "samples"), param_define(*setup.params, "levels"),
-                               param_define(*setup.params, "coarse_disk"), param_define(*setup.params, "normal"),
+                               param_define(*setup.params, "normal"),
                                param_define(*setup.params, "k")})) {}
 
   void execute(Frame& frame) override {
     if (!normal_from_depth_ && !frame.input("normal"))
       throw std::runtime_error("alchemy: normal 'gbuffer' needs the 'normal' input wired (or set normal: depth)");
-    if (levels_ > 1) {
-      const Texture pyramid = pyramid_.build(frame, frame.input("depth"), levels_);
-      host_.fullscreen(frame, program_,
-                       {.textures = {{"depth_pyramid", pyramid}}, .uniforms = {{"u_levels", pyramid.levels}}});
-      host_.release(pyramid);
-    } else if (half_depth_) {
-      const Texture half = build_half_depth(frame);
-      host_.fullscreen(frame, program_, {.textures = {{"half_depth", half}}});
-      host_.release(half);
-    } else {
+    if (levels_ == 1) {
       host_.fullscreen(frame, program_);
+      return;
     }
+    const Texture pyramid = pyramid_.build(frame, frame.input("depth"), levels_);
+    host_.fullscreen(frame, program_, {.textures = {{"depth_pyramid", pyramid}}, .uniforms = {{"u_levels", pyramid.levels}}});
+    host_.release(pyramid);
   }
 
  private:
-  // Level 1 of the depth pyramid, made straight from the depth input (no copy of level 0).
-  Texture build_half_depth(const Frame& frame) {
-    const Texture depth = frame.input("depth");
-    const Texture half = host_.acquire(Format::R32F, std::max(depth.width / 2, 1), std::max(depth.height / 2, 1));
-    host_.fullscreen(frame, half_downsample_, {.targets = {half}});
-    return half;
-  }
-
   Host& host_;
   DepthPyramid pyramid_;
-  ProgramId half_downsample_;
   int levels_;
-  bool half_depth_;
   bool normal_from_depth_;
   ProgramId program_;
 };

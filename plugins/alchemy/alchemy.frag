@@ -8,16 +8,11 @@
 // derivatives, as SAO does, so the pass needs no normal image.
 // With LEVELS > 1 a tap h pixels from the centre reads its depth from the pyramid level for h
 // (common/depth_pyramid.glsl), as SAO does; the tap's position stays its full-resolution texel.
-// Otherwise, with COARSE_DISK > 0, a pixel whose disk radius exceeds COARSE_DISK pixels reads every
-// tap from the half-resolution level (common/half_depth.glsl): its taps then span as many texels
-// as a disk of COARSE_DISK pixels would, whatever the output size.
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
 #include "common/texel.glsl"
 #if LEVELS > 1
 #include "common/depth_pyramid.glsl"
-#elif COARSE_DISK > 0
-#include "common/half_depth.glsl"
 #endif
 
 uniform sampler2D u_depth;
@@ -44,27 +39,6 @@ vec3 tap_position(ivec2 tap, float offset_pixels, vec2 size) {
 #endif
 }
 
-#if LEVELS == 1 && COARSE_DISK > 0
-vec3 half_tap_position(ivec2 tap, vec2 size) {
-  ivec2 source;
-  float depth = half_depth(tap, source);
-  return view_position(vec2(source) + 0.5, depth, size);
-}
-#endif
-
-// One tap's term of the sum, v = P - C.
-float occlusion(vec3 v, vec3 normal, float depth) {
-  return max(0.0, dot(v, normal) - u_beta * depth) / (dot(v, v) + u_epsilon);
-}
-
-// Tap i of the spiral, `direction` advanced to tap i + 1.
-ivec2 spiral_tap(int i, float disk_pixels, inout vec2 direction, ivec2 last, out float offset_pixels) {
-  offset_pixels = disk_pixels * vogel_radius(i, SAMPLES);
-  ivec2 tap = clamp(ivec2(gl_FragCoord.xy + offset_pixels * direction), ivec2(0), last);
-  direction = kGoldenAngleStep * direction;
-  return tap;
-}
-
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   float depth = texel_at_fragment(u_depth).r;
@@ -84,18 +58,12 @@ void main() {
   vec2 direction = rotation_direction(pixel);
 
   float sum = 0.0;
-  float offset_pixels;
-#if LEVELS == 1 && COARSE_DISK > 0
-  if (disk_pixels > float(COARSE_DISK)) {
-    for (int i = 0; i < SAMPLES; ++i) {
-      ivec2 tap = spiral_tap(i, disk_pixels, direction, last, offset_pixels);
-      sum += occlusion(half_tap_position(tap, size) - center, normal, depth);
-    }
-  } else
-#endif
   for (int i = 0; i < SAMPLES; ++i) {
-    ivec2 tap = spiral_tap(i, disk_pixels, direction, last, offset_pixels);
-    sum += occlusion(tap_position(tap, offset_pixels, size) - center, normal, depth);
+    float offset_pixels = disk_pixels * vogel_radius(i, SAMPLES);
+    ivec2 tap = clamp(ivec2(gl_FragCoord.xy + offset_pixels * direction), ivec2(0), last);
+    direction = kGoldenAngleStep * direction;
+    vec3 v = tap_position(tap, offset_pixels, size) - center;
+    sum += max(0.0, dot(v, normal) - u_beta * depth) / (dot(v, v) + u_epsilon);
   }
   float visibility = max(0.0, 1.0 - 2.0 * u_sigma / float(SAMPLES) * sum);
   o_ao = pow(visibility, K);  // K compiled in: with the default 1 no pixel pays for pow
