@@ -9,6 +9,7 @@ GlFormat gl_format(Format format) {
     case Format::RG16F: return {GL_RG16F, 2, 4};
     case Format::RGBA8: return {GL_RGBA8, 4, 4};
     case Format::RGBA16F: return {GL_RGBA16F, 4, 8};
+    case Format::RGBA32UI: return {GL_RGBA32UI, 4, 16};
   }
   return {GL_RGBA8, 4, 4};
 }

@@ -71,6 +71,7 @@ const char* format_name(Format format) {
     case Format::RG16F: return "rg16f";
     case Format::RGBA8: return "rgba8";
     case Format::RGBA16F: return "rgba16f";
+    case Format::RGBA32UI: return "rgba32ui";
   }
   return "unknown";
 }

@@ -31,8 +31,10 @@ struct ParamInfo {
   std::uint32_t default_list_count = 0;
 };
 
-// Texture formats of slots. Depth slots carry linear view depth (metres, positive) in R32F.
-enum class Format : std::uint32_t { R32F, R16F, RG16F, RGBA8, RGBA16F };
+// Texture formats of slots and pooled targets. Depth slots carry linear view depth (metres,
+// positive) in R32F. RGBA32UI holds four unsigned integers for data a pass packs itself (e.g.
+// packHalf2x16 pairs); shaders sample it as usampler2D.
+enum class Format : std::uint32_t { R32F, R16F, RG16F, RGBA8, RGBA16F, RGBA32UI };
 
 struct SlotInfo {
   const char* name;
