@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace aolab::test {
 namespace {
@@ -117,14 +118,18 @@ TEST(Pipeline, BlurKeepsTheMeanAndRemovesNoise) {
   EXPECT_LT(local_variance(blurred), 0.2 * local_variance(noisy));
 }
 
-TEST(Pipeline, BilateralBlurIsItsDefinitionAtAnOddSize) {
-  // Odd sizes leave the last column and row without a 2x2 quad partner inside the image.
+// The plugin's horizontal pass writes groups of four pixels, so widths that are not a multiple of
+// four leave the last group partial (81: one pixel; 86: two, in a target of even width), and odd
+// heights leave the last row without a 2x2 quad partner inside the image.
+void expect_blur_is_its_definition(const std::string& mode, int width, float tolerance) {
+  SCOPED_TRACE(mode + " at width " + std::to_string(width));
   auto run = make_run(kHeader + kAlchemy +
-                          "  - {name: blur, plugin: blur, params: {mode: bilateral}, inputs: {ao: ao.ao, depth: gbuffer.depth}}\n",
-                      {"output.width=81", "output.height=47", "ao.samples=3"});
+                          "  - {name: blur, plugin: blur, params: {mode: " + mode +
+                          "}, inputs: {ao: ao.ao, depth: gbuffer.depth}}\n",
+                      {"output.width=" + std::to_string(width), "output.height=47", "ao.samples=3"});
   run->render(1);
   const Image noisy = run->read("ao", "ao");
-  const Image expected = bilateral_blur(noisy, run->read("gbuffer", "depth"), 4, 2.0f, 0.05f);
+  const Image expected = bilateral_blur(noisy, run->read("gbuffer", "depth"), 4, 2.0f, tolerance);
   const Image blurred = run->read("blur", "ao");
   double error_sum = 0;
   float worst = 0, change = 0;
@@ -133,11 +138,21 @@ TEST(Pipeline, BilateralBlurIsItsDefinitionAtAnOddSize) {
     worst = std::max(worst, std::abs(blurred.pixels[i] - expected.pixels[i]));
     change = std::max(change, std::abs(blurred.pixels[i] - noisy.pixels[i]));
   }
-  // The plugin keeps the intermediate AO and depth in half floats: a depth one half-float step off
-  // moves a weight near the tolerance by about 2 %.
+  // The plugin keeps the intermediate depth in half floats: a depth one half-float step off moves
+  // a weight near the tolerance by about 2 %.
   EXPECT_LT(error_sum / blurred.pixels.size(), 5e-4);
   EXPECT_LT(worst, 1e-2f);
   EXPECT_GT(change, 0.05f);  // the comparison saw real filtering
+}
+
+TEST(Pipeline, BilateralBlurIsItsDefinitionAtWidthsNotAMultipleOfFour) {
+  expect_blur_is_its_definition("bilateral", 81, 0.05f);
+  expect_blur_is_its_definition("bilateral", 86, 0.05f);
+}
+
+TEST(Pipeline, GaussianBlurIsItsDefinition) {
+  // An infinite depth tolerance gives every tap its Gaussian weight.
+  expect_blur_is_its_definition("gaussian", 81, std::numeric_limits<float>::infinity());
 }
 
 TEST(Pipeline, BilateralBlurNeedsDepth) {

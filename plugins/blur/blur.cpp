@@ -1,5 +1,6 @@
-// Separable blur of an AO image: horizontal into a pooled target half as wide, whose texel holds two
-// neighbouring pixels' AO and depth, then vertical from that one texture into the output.
+// Separable blur of an AO image: horizontal into a pooled target a quarter as wide, whose texel
+// holds four neighbouring pixels' occlusion and depth, then vertical from that one texture into
+// the output.
 #include <aolab/host.hpp>
 
 #include <stdexcept>
@@ -39,11 +40,11 @@ class Blur final : public Pass {
     if (bilateral_ && !frame.input("depth"))
       throw std::runtime_error("blur: mode 'bilateral' needs the 'depth' input wired");
     const Texture source = frame.input("ao");
-    // Texel (x, y): (AO of 2x, AO of 2x + 1, depth of 2x, depth of 2x + 1) in row y.
-    const Texture horizontal = host_.acquire(Format::RGBA16F, (source.width + 1) / 2, source.height);
-    host_.fullscreen(frame, horizontal_, {.targets = {horizontal}});
-    host_.fullscreen(frame, vertical_, {.textures = {{"ao", horizontal}}});
-    host_.release(horizontal);
+    // Component c of texel (x, y): pixel 4x + c of row y (blur/packing.glsl).
+    const Texture columns = host_.acquire(Format::RGBA32UI, (source.width + 3) / 4, source.height);
+    host_.fullscreen(frame, horizontal_, {.targets = {columns}});
+    host_.fullscreen(frame, vertical_, {.textures = {{"columns", columns}}});
+    host_.release(columns);
   }
 
  private:

@@ -1,26 +1,30 @@
 #version 450 core
 // The vertical pass of the separable blur (blur/weights.glsl has the filter), from the horizontal
-// pass's target: texel (x, y) holds (AO of 2x, AO of 2x + 1, depth of 2x, depth of 2x + 1) of row
-// y, so a tap is one read. The two fragments of a 2x2 quad that are vertical neighbours need
+// pass's target: component c of texel (x, y) holds pixel 4x + c of row y (blur/packing.glsl), so
+// a tap is one read. The two fragments of a 2x2 quad that are vertical neighbours need
 // 2 RADIUS + 2 texels between them, so each reads every other one (offsets -RADIUS, -RADIUS + 2,
 // ... RADIUS) and takes its neighbour's reads through dFdyFine, as the horizontal pass does.
-#include "common/texel.glsl"
+#include "blur/packing.glsl"
 #include "blur/weights.glsl"
 
-uniform sampler2D u_ao;  // the horizontal pass's target
+uniform usampler2D u_columns;  // the horizontal pass's target
 
 layout(location = 0) out float o_ao;
 
+// common/texel.glsl's texel_at for the packed target: nearest-filtered and clamped to its edge.
+uvec4 columns_at(ivec2 texel) {
+  return textureLod(u_columns, (vec2(texel) + 0.5) / vec2(textureSize(u_columns, 0)), 0.0);
+}
+
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  bool odd_column = (pixel.x & 1) == 1;
+  int column = pixel.x & 3;
   // +1 for the upper fragment of its quad (its neighbour is at y + 1), -1 for the lower one.
   int side = (pixel.y & 1) == 0 ? 1 : -1;
   vec2 own[RADIUS + 1];
   vec2 neighbours[RADIUS + 1];
   for (int k = 0; k <= RADIUS; ++k) {
-    vec4 pair = texel_at(u_ao, ivec2(pixel.x >> 1, pixel.y + 2 * k - RADIUS));
-    own[k] = odd_column ? pair.yw : pair.xz;
+    own[k] = unpacked_tap(columns_at(ivec2(pixel.x >> 2, pixel.y + 2 * k - RADIUS))[column]);
     neighbours[k] = own[k] + float(side) * dFdyFine(own[k]);
   }
   // Offset o = 2 k - RADIUS is own[k]; the neighbour's own[k] is at offset o + side.
@@ -29,5 +33,5 @@ void main() {
     int k = t / 2;
     taps[t] = t % 2 == 0 ? own[k] : (side > 0 ? neighbours[k] : neighbours[k + 1]);
   }
-  o_ao = blurred(taps);
+  o_ao = 1.0 - blurred_occlusion(taps);
 }
