@@ -74,18 +74,14 @@ Unprojection unprojection(vec2 size) {
   return Unprojection(scale, (skew - 1.0) / focal + 0.5 * scale);
 }
 
-// Two successive taps whose depths differ by more than this many times their spacing across the
-// view (a chord rising less than about 7 degrees from the view ray) lie on two surfaces, not one.
-const float kSteepestChord = 8.0;
-
 // The sine of the highest horizon's elevation above the tangent on the side of `direction`,
 // D . n / (|D| |n_p|) (the ue4 plugin's form: exactly 0 for taps on the tangent plane, even those
 // that rounding to texel centres moved out of the slice). A tap counts while it is nearer than the
 // radius, fading to the tangent over the last `falloff` fraction of it; a counted tap lower than
 // the horizon so far pulls it down by `thickness` (what was seen so far may be thin). Without a
-// falloff, where a tap beyond the radius follows one inside it on the same surface, the sine
-// interpolated between them to the radius (linearly in distance) counts too: a wall or floor that
-// reaches past the radius has its highest point within it there, between two taps. Unless
+// falloff, where a tap beyond the radius follows one inside it, the sine interpolated between them
+// to the radius (linearly in distance) counts too: a wall or floor that reaches past the radius has
+// its highest point within it there, between two taps. Unless
 // FULL_RESOLUTION, far taps read coarse pyramid levels (common/depth_pyramid.glsl). The loop has
 // no branch.
 float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 center_pixel, vec2 direction,
@@ -97,9 +93,6 @@ float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 c
   bool previous_inside = false;
   float previous_distance = 0.0;
   float previous_sine = 0.0;
-  float previous_depth = 0.0;
-  // Per metre of depth: the spacing of two taps across the view is depth * step * to_view.scale.
-  float steepest_depth_step = kSteepestChord * radius_pixels / float(STEPS) * to_view.scale.y;
   for (int j = 0; j < STEPS; ++j) {
     float reach = max(1.0, radius_pixels * (float(j) + offset) / float(STEPS));
     // Clamped as floats: a huge radius near the camera must not overflow the integer conversion.
@@ -123,14 +116,12 @@ float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 c
     bool inside = surface && weight > 0.0;
     float lowered = tap_sine > horizon ? tap_sine : mix(horizon, tap_sine, u_thickness);
     horizon = inside ? lowered : horizon;
-    bool leaves = surface && !inside && previous_inside &&
-                  abs(tap_depth - previous_depth) <= steepest_depth_step * tap_depth;
+    bool leaves = surface && !inside && previous_inside;
     float toward = (u_radius - previous_distance) / max(tap_distance - previous_distance, 1e-30);
     crossing_horizon = leaves ? mix(previous_sine, sine, toward) : crossing_horizon;
     previous_inside = inside;
     previous_distance = tap_distance;
     previous_sine = sine;
-    previous_depth = tap_depth;
   }
   horizon = u_falloff == 0.0 ? max(horizon, crossing_horizon) : horizon;  // the last crossing
   return max(horizon, 0.0);  // the hemisphere about n_p
