@@ -81,9 +81,8 @@ Unprojection unprojection(vec2 size) {
 // the horizon so far pulls it down by `thickness` (what was seen so far may be thin). Without a
 // falloff, where a tap beyond the radius follows one inside it, the sine interpolated between them
 // to the radius (linearly in distance) counts too: a wall or floor that reaches past the radius has
-// its highest point within it there, between two taps. Unless
-// FULL_RESOLUTION, far taps read coarse pyramid levels (common/depth_pyramid.glsl). The loop has
-// no branch.
+// its highest point within it there, between two taps. Unless FULL_RESOLUTION, far taps read
+// coarse pyramid levels (common/depth_pyramid.glsl). The loop has no branch.
 float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 center_pixel, vec2 direction,
                    float radius_pixels, float offset, Unprojection to_view, vec2 last) {
   float inverse_fade = 1.0 / max(u_falloff * u_radius, 1e-20);
