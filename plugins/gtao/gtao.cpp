@@ -57,13 +57,7 @@ class Gtao final : public Pass {
       host_.fullscreen(frame, program);
       return;
     }
-    host_.begin_section("pyramid");
-    const Texture pyramid = pyramid_.build(frame, frame.input("depth"), levels);
-    host_.end_section();
-    host_.begin_section("taps");
-    host_.fullscreen(frame, program, {.textures = {{"depth_pyramid", pyramid}}});
-    host_.end_section();
-    host_.release(pyramid);
+    pyramid_.draw(frame, program, levels);
   }
 
  private:

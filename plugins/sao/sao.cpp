@@ -31,13 +31,7 @@ class Sao final : public Pass {
         ao_(host.program("sao/sao.frag", {param_define(*setup.params, "samples"), param_define(*setup.params, "turns")})) {}
 
   void execute(Frame& frame) override {
-    host_.begin_section("pyramid");
-    const Texture pyramid = pyramid_.build(frame, frame.input("depth"), frame.params->integer("levels"));
-    host_.end_section();
-    host_.begin_section("taps");
-    host_.fullscreen(frame, ao_, {.textures = {{"depth_pyramid", pyramid}}});
-    host_.end_section();
-    host_.release(pyramid);
+    pyramid_.draw(frame, ao_, frame.params->integer("levels"));
   }
 
  private:

@@ -28,6 +28,19 @@ class DepthPyramid {
     return pyramid;
   }
 
+  // A full-screen draw of `program` over a pyramid of `wanted_levels` built from the depth input,
+  // timed as the sections "pyramid" and "taps". u_levels is the count built, which is fewer than
+  // wanted when the image is too small for them.
+  void draw(const Frame& frame, ProgramId program, int wanted_levels) {
+    host_.begin_section("pyramid");
+    const Texture pyramid = build(frame, frame.input("depth"), wanted_levels);
+    host_.end_section();
+    host_.begin_section("taps");
+    host_.fullscreen(frame, program, {.textures = {{"depth_pyramid", pyramid}}, .uniforms = {{"u_levels", pyramid.levels}}});
+    host_.end_section();
+    host_.release(pyramid);
+  }
+
  private:
   Host& host_;
   ProgramId downsample_;

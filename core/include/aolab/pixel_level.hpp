@@ -42,13 +42,7 @@ class PixelLevelPyramid {
       host_.fullscreen(frame, program);
       return;
     }
-    host_.begin_section("pyramid");
-    const Texture pyramid = pyramid_.build(frame, frame.input("depth"), kLevels);
-    host_.end_section();
-    host_.begin_section("taps");
-    host_.fullscreen(frame, program, {.textures = {{"depth_pyramid", pyramid}}, .uniforms = {{"u_levels", pyramid.levels}}});
-    host_.end_section();
-    host_.release(pyramid);
+    pyramid_.draw(frame, program, kLevels);
   }
 
  private:
