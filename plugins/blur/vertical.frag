@@ -4,17 +4,13 @@
 // a tap is one read. The two fragments of a 2x2 quad that are vertical neighbours need
 // 2 RADIUS + 2 texels between them, so each reads every other one (offsets -RADIUS, -RADIUS + 2,
 // ... RADIUS) and takes its neighbour's reads through dFdyFine, as the horizontal pass does.
+#include "common/texel.glsl"
 #include "blur/packing.glsl"
 #include "blur/weights.glsl"
 
 uniform usampler2D u_columns;  // the horizontal pass's target
 
 layout(location = 0) out float o_ao;
-
-// common/texel.glsl's texel_at for the packed target: nearest-filtered and clamped to its edge.
-uvec4 columns_at(ivec2 texel) {
-  return textureLod(u_columns, (vec2(texel) + 0.5) / vec2(textureSize(u_columns, 0)), 0.0);
-}
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -24,7 +20,7 @@ void main() {
   vec2 own[RADIUS + 1];
   vec2 neighbours[RADIUS + 1];
   for (int k = 0; k <= RADIUS; ++k) {
-    own[k] = unpacked_tap(columns_at(ivec2(pixel.x >> 2, pixel.y + 2 * k - RADIUS))[column]);
+    own[k] = unpacked_tap(texel_at(u_columns, ivec2(pixel.x >> 2, pixel.y + 2 * k - RADIUS))[column]);
     neighbours[k] = own[k] + float(side) * dFdyFine(own[k]);
   }
   // Offset o = 2 k - RADIUS is own[k]; the neighbour's own[k] is at offset o + side.

@@ -8,6 +8,11 @@ vec4 texel_at(sampler2D image, ivec2 texel) {
   return textureLod(image, (vec2(texel) + 0.5) / vec2(textureSize(image, 0)), 0.0);
 }
 
+// The same for a packed integer image (e.g. rgba32ui).
+uvec4 texel_at(usampler2D image, ivec2 texel) {
+  return textureLod(image, (vec2(texel) + 0.5) / vec2(textureSize(image, 0)), 0.0);
+}
+
 // The texel under a fragment of a target of the image's size: texel_at(image, ivec2(gl_FragCoord.xy)).
 vec4 texel_at_fragment(sampler2D image) {
   return textureLod(image, gl_FragCoord.xy / vec2(textureSize(image, 0)), 0.0);
