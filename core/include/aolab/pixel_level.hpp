@@ -16,7 +16,7 @@ namespace aolab {
 class PixelLevelPyramid {
  public:
   // The parameter's declaration. Off by default: on llvmpipe the pyramid and the per-lane level
-  // cost more than the cache misses they save (docs/results.md, "Fourth round").
+  // cost more than the cache misses they save (docs/results-notebook.md, "Fourth round").
   static constexpr ParamInfo kParam{
       "level_reach", "Full-resolution reach", ParamType::Float, 0.0, 0.0, 4096.0, "px",
       "Radius in pixels up to which a pixel reads full-resolution depth: a wider disk reads all its taps from the "
