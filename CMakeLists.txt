@@ -34,6 +34,7 @@ set(AOLAB_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/aolab)
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)  # libglvnd's libEGL: the vendor (Mesa, NVIDIA) is found at run time

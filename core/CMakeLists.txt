@@ -21,7 +21,7 @@ target_include_directories(aolab_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aolab_core
   PUBLIC glm::glm
-  PRIVATE yaml-cpp glfw PkgConfig::OSMESA PkgConfig::EGL PkgConfig::STB TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader embree PkgConfig::NLOPT Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json glfw PkgConfig::OSMESA PkgConfig::EGL PkgConfig::STB TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader embree PkgConfig::NLOPT Threads::Threads ${CMAKE_DL_LIBS})
 # io/install_layout.cpp: a build-tree library knows its trees; an installed one finds the rest of the
 # install relative to its own folder.
 file(RELATIVE_PATH lib_to_plugins /${CMAKE_INSTALL_LIBDIR} /${AOLAB_PLUGIN_INSTALL_DIR})
@@ -48,7 +48,7 @@ aolab_warnings(aolab_viewer)
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(aolab ${cli_sources})
 target_include_directories(aolab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aolab PRIVATE aolab_core aolab_viewer yaml-cpp)
+target_link_libraries(aolab PRIVATE aolab_core aolab_viewer yaml-cpp nlohmann_json::nlohmann_json)
 # An installed aolab finds its libaolab_core beside it, wherever the prefix is copied.
 file(RELATIVE_PATH bin_to_lib /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
 set_target_properties(aolab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}

@@ -8,6 +8,7 @@ packages=(
   libegl-dev libegl-mesa0  # libglvnd's EGL to build against, and Mesa's EGL driver (surfaceless, llvmpipe)
   libtinygltf-dev libtinyobjloader-dev libembree-dev libimgui-dev
   libnlopt-dev  # aolab tune's derivative-free search
+  nlohmann-json3-dev  # JSON written and read (timings.json, results.jsonl, ...)
   glmark2-data  # the Stanford bunny of the scene "bunny"
   libgtest-dev libbenchmark-dev python3-matplotlib
   xvfb xauth  # a display for the viewer's tests (xvfb-run)

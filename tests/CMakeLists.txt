@@ -26,7 +26,7 @@ list(APPEND test_plugin_targets aolab_test_tint_v2)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(aolab_tests ${test_sources})
 target_include_directories(aolab_tests PRIVATE ${CMAKE_SOURCE_DIR}/core)
-target_link_libraries(aolab_tests PRIVATE aolab_core aolab_viewer yaml-cpp GTest::gtest GTest::gtest_main)
+target_link_libraries(aolab_tests PRIVATE aolab_core aolab_viewer yaml-cpp nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(aolab_tests PRIVATE
   AOLAB_TEST_PLUGIN_DIR="${AOLAB_TEST_PLUGIN_DIR}"
   AOLAB_TEST_PLUGIN_V2_DIR="${AOLAB_TEST_PLUGIN_V2_DIR}"

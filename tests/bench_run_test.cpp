@@ -91,6 +91,24 @@ TEST(BenchResults, RowsRoundTripThroughJsonLines) {
   EXPECT_EQ(back.json_line(), line);
 }
 
+// A row as the results.jsonl of earlier versions wrote it: spaces after the colons, numbers at
+// 9 digits, a number that is not finite as null, a string that looks like a number.
+TEST(BenchResults, RowsOfEarlierFilesStillRead) {
+  const ResultRow row = ResultRow::from_json_line(
+      R"({"key": "alchemy/forge/front","ao.wall_ms.median": 81.7500001,"err.ao.rmse": 1.25e-05,)"
+      R"("ao.gl_ms.median": null,"label": "1.5"})");
+  ASSERT_EQ(row.cells().size(), 5u);
+  EXPECT_EQ(row.text("ao.wall_ms.median"), "81.7500001");
+  EXPECT_EQ(row.text("err.ao.rmse"), "1.25e-05");
+  EXPECT_TRUE(row.find("ao.gl_ms.median")->number);
+  EXPECT_EQ(row.text("ao.gl_ms.median"), "");
+  EXPECT_FALSE(row.find("label")->number);
+  EXPECT_EQ(row.text("label"), "1.5");
+  EXPECT_THROW(ResultRow::from_json_line(R"({"nested": {"a": 1}})"), std::runtime_error);
+  EXPECT_THROW(ResultRow::from_json_line(R"([1, 2])"), std::runtime_error);
+  EXPECT_THROW(ResultRow::from_json_line(R"({"torn": 1)"), std::runtime_error);
+}
+
 TEST(BenchResults, ATornLastLineIsCutOffAndTheCsvRebuilt) {
   const fs::path folder = temp_dir();
   write_file(folder / "results.jsonl", "{\"key\": \"a\", \"ms\": 1}\n{\"key\": \"b\", \"ms\": 2}\n{\"key\": \"c\", \"m");

@@ -245,10 +245,7 @@ TEST(Metrics, MismatchedImagesThrow) {
 
 TEST(Metrics, JsonNamesEveryRegionAndStatistic) {
   const Image reference = noise(20, 20);
-  std::ostringstream out;
-  JsonWriter json(out);
-  write_comparison(json, compare(reference, shifted(reference, 0.25f)));
-  const std::string text = out.str();
+  const std::string text = json_text(comparison_json(compare(reference, shifted(reference, 0.25f))));
   for (const char* expected : {"\"all\": {", "\"border\": {", "\"open_floor\": {", "\"pixels\": 400", "\"rmse\": 0.25",
                                "\"bias\": 0.25", "\"fit_offset\": -0.25", "\"ssim\": ", "\"nonfinite\": 0"})
     EXPECT_NE(text.find(expected), std::string::npos) << expected << " in\n" << text;

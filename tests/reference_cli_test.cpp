@@ -1,10 +1,10 @@
 // `aolab reference` and `aolab run --reference`, run as a user would.
 #include "image/image.hpp"
+#include "io/json.hpp"
 #include "metrics/error_metrics.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cstdlib>
 
@@ -55,23 +55,23 @@ TEST_F(ReferenceCli, RunWithReferenceReportsTheSameErrorsAsCompare) {
   EXPECT_NE(run.output.find("accuracy against the reference (32 rays of 1 m, falloff none, cached)"), std::string::npos)
       << run.output;
 
-  const YAML::Node accuracy = YAML::LoadFile((run_dir / "timings.json").string())["accuracy"];
-  ASSERT_TRUE(accuracy.IsMap());
-  EXPECT_EQ(accuracy["reference_rays"].as<int>(), 32);
-  ASSERT_EQ(accuracy["ao"].size(), 2u);  // the AO pass and the blurred AO
-  EXPECT_EQ(accuracy["ao"][0]["pass"].as<std::string>(), "ao");
-  EXPECT_EQ(accuracy["ao"][1]["pass"].as<std::string>(), "blur");
-  EXPECT_GT(accuracy["final_vs_no_ao"]["ignore_nothing_percent"].as<double>(), 1.0);
+  const Json accuracy = read_json_file(run_dir / "timings.json").at("accuracy");
+  ASSERT_TRUE(accuracy.is_object());
+  EXPECT_EQ(accuracy.at("reference_rays"), 32);
+  ASSERT_EQ(accuracy.at("ao").size(), 2u);  // the AO pass and the blurred AO
+  EXPECT_EQ(accuracy.at("ao").at(0).at("pass"), "ao");
+  EXPECT_EQ(accuracy.at("ao").at(1).at("pass"), "blur");
+  EXPECT_GT(accuracy.at("final_vs_no_ao").at("ignore_nothing_percent").get<double>(), 1.0);
 
   const CommandResult compared = run_cli("compare " + (reference_dir / "reference.pfm").string() + " " +
                                          (run_dir / "ao.ao.pfm").string() + " --json");
   ASSERT_EQ(compared.exit_code, 0) << compared.output;
-  const YAML::Node alone = YAML::Load(compared.output.substr(compared.output.find('{')))["ao"]["all"];
-  const YAML::Node in_run = accuracy["ao"][0]["error"]["all"];
-  EXPECT_GT(in_run["rmse"].as<double>(), 0.005);
-  EXPECT_DOUBLE_EQ(in_run["rmse"].as<double>(), alone["rmse"].as<double>());
-  EXPECT_DOUBLE_EQ(in_run["ssim"].as<double>(), alone["ssim"].as<double>());
-  EXPECT_EQ(in_run["pixels"].as<int>(), alone["pixels"].as<int>());
+  const Json alone = parse_json(compared.output.substr(compared.output.find('{'))).at("ao").at("all");
+  const Json& in_run = accuracy.at("ao").at(0).at("error").at("all");
+  EXPECT_GT(in_run.at("rmse").get<double>(), 0.005);
+  EXPECT_DOUBLE_EQ(in_run.at("rmse").get<double>(), alone.at("rmse").get<double>());
+  EXPECT_DOUBLE_EQ(in_run.at("ssim").get<double>(), alone.at("ssim").get<double>());
+  EXPECT_EQ(in_run.at("pixels"), alone.at("pixels"));
 }
 
 TEST_F(ReferenceCli, BadOptionsAreOneLineWithExitCode2) {
@@ -94,12 +94,12 @@ TEST_F(ReferenceCli, TheScreenSpaceLimitIsAskedFor) {
   const CommandResult plain = run_cli(run);
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   EXPECT_EQ(plain.output.find("screen-space limit"), std::string::npos) << plain.output;
-  EXPECT_FALSE(YAML::LoadFile((out / "timings.json").string())["accuracy"]["screen_space_limit"]);
+  EXPECT_FALSE(read_json_file(out / "timings.json").at("accuracy").contains("screen_space_limit"));
 
   const CommandResult with_limit = run_cli(run + " --limit");
   ASSERT_EQ(with_limit.exit_code, 0) << with_limit.output;
   EXPECT_NE(with_limit.output.find("rmse vs limit"), std::string::npos) << with_limit.output;
-  EXPECT_TRUE(YAML::LoadFile((out / "timings.json").string())["accuracy"]["screen_space_limit"].IsMap());
+  EXPECT_TRUE(read_json_file(out / "timings.json").at("accuracy").at("screen_space_limit").is_object());
 
   const CommandResult alone = run_cli("run " + kConfig + " --limit");
   EXPECT_EQ(alone.exit_code, 2);

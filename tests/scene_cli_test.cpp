@@ -1,9 +1,11 @@
 // The command line's scene features, run as a user would: `aolab scenes`, --scene with a file,
 // --view, and bad scene files.
+#include "io/json.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iterator>
 #include <sstream>
 
@@ -37,14 +39,16 @@ TEST(ScenesCli, ListsEveryBuiltinSceneWithTrianglesBoundsAndViews) {
 TEST(ScenesCli, JsonListsNameTrianglesBoundsAndViews) {
   const CommandResult result = run_cli("scenes --json");
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  const std::size_t corner = result.output.find("\"name\": \"corner\"");
-  ASSERT_NE(corner, std::string::npos) << result.output;
-  const std::string entry = result.output.substr(corner, result.output.find("\"name\": \"sphere_on_plane\"") - corner);
-  EXPECT_NE(entry.find("\"triangles\": 4"), std::string::npos) << entry;
-  EXPECT_NE(entry.find("\"min\": [-50, 0, 0]"), std::string::npos) << entry;
-  EXPECT_NE(entry.find("\"max\": [50, 50, 50]"), std::string::npos) << entry;
-  EXPECT_NE(entry.find("\"name\": \"oblique\""), std::string::npos) << entry;
-  EXPECT_NE(entry.find("\"eye\": [3, 2, 4]"), std::string::npos) << entry;
+  const Json scenes = parse_json(result.output);
+  const auto corner = std::find_if(scenes.begin(), scenes.end(), [](const Json& scene) { return scene.at("name") == "corner"; });
+  ASSERT_NE(corner, scenes.end()) << result.output;
+  EXPECT_EQ(corner->at("triangles"), 4);
+  EXPECT_EQ(corner->at("bounds").at("min"), Json::parse("[-50, 0, 0]"));
+  EXPECT_EQ(corner->at("bounds").at("max"), Json::parse("[50, 50, 50]"));
+  const Json& views = corner->at("views");
+  const auto oblique = std::find_if(views.begin(), views.end(), [](const Json& view) { return view.at("name") == "oblique"; });
+  ASSERT_NE(oblique, views.end()) << *corner;
+  EXPECT_EQ(oblique->at("eye"), Json::parse("[3, 2, 4]"));
 }
 
 TEST(ScenesCli, ExportsABuiltinSceneAsGlbThatRunsAsAScene) {

@@ -1,11 +1,11 @@
 // Jitter through the renderer and the reference, every technique through every stability measure
 // at a small size, and the command's bad input.
+#include "io/json.hpp"
 #include "reference/pixel_geometry.hpp"
 #include "reference/run_reference.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 
@@ -57,21 +57,19 @@ class StabilityOfEveryTechnique : public testing::TestWithParam<const char*> {};
 
 // A ratio where the reference does not flicker at all, a flicker with no calm pixel, and every
 // number of a measure that found no pixels at this size (thin poles a pixel wide never reproject).
-bool may_be_empty(const YAML::Node& numbers, const std::string& name) {
+bool may_be_empty(const Json& numbers, const std::string& name) {
   const std::string prefix = name.substr(0, name.rfind('.') + 1);
-  return name.ends_with("ratio") || name.ends_with("calm_flicker") || numbers[prefix + "pixels"].as<double>() == 0;
+  return name.ends_with("ratio") || name.ends_with("calm_flicker") || numbers.at(prefix + "pixels") == 0;
 }
 
-void expect_numbers(const YAML::Node& numbers, const std::string& where) {
-  ASSERT_TRUE(numbers.IsMap()) << where;
-  for (const auto& number : numbers) {
-    const std::string name = number.first.as<std::string>();
-    if (number.second.IsNull() && may_be_empty(numbers, name)) continue;
-    EXPECT_TRUE(!number.second.IsNull() && std::isfinite(number.second.as<double>())) << where << " " << name;
+void expect_numbers(const Json& numbers, const std::string& where) {
+  ASSERT_TRUE(numbers.is_object()) << where;
+  for (const auto& [name, number] : numbers.items()) {
+    if (number.is_null() && may_be_empty(numbers, name)) continue;
+    EXPECT_TRUE(number.is_number() && std::isfinite(number.get<double>())) << where << " " << name;
   }
 }
 
-// stability.json read as YAML, which JSON is.
 TEST_P(StabilityOfEveryTechnique, RunsThroughEveryCaseWithFiniteNumbers) {
   setenv("AOLAB_CACHE_DIR", temp_dir().c_str(), 1);
   const fs::path out = temp_dir() / "stability";
@@ -80,22 +78,22 @@ TEST_P(StabilityOfEveryTechnique, RunsThroughEveryCaseWithFiniteNumbers) {
                                        out.string());
   unsetenv("AOLAB_CACHE_DIR");
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  const YAML::Node technique = YAML::LoadFile((out / "stability.json").string())["techniques"][0];
-  expect_numbers(technique["jitter"], "jitter");
-  expect_numbers(technique["orbit"], "orbit");
+  const Json technique = read_json_file(out / "stability.json").at("techniques").at(0);
+  expect_numbers(technique.at("jitter"), "jitter");
+  expect_numbers(technique.at("orbit"), "orbit");
   std::vector<std::string> runs;
-  for (const auto& stability_case : technique["cases"])
-    for (const auto& run : stability_case.second) {
-      runs.push_back(stability_case.first.as<std::string>() + "-" + run.first.as<std::string>());
-      expect_numbers(run.second, runs.back());
+  for (const auto& [case_name, case_runs] : technique.at("cases").items())
+    for (const auto& [run_name, numbers] : case_runs.items()) {
+      runs.push_back(case_name + "-" + run_name);
+      expect_numbers(numbers, runs.back());
     }
   EXPECT_EQ(runs, (std::vector<std::string>{"halo-edge", "halo-forge", "screen_edge-edge", "screen_edge-forge",
                                             "screen_edge-edge_guard_band", "screen_edge-forge_guard_band",
                                             "thin-front", "grazing_floor-5deg", "grazing_floor-15deg",
                                             "grazing_floor-30deg", "radius-1", "banding-plane",
                                             "sky-plane"}));
-  EXPECT_EQ(technique["cases"]["sky"]["plane"]["nonfinite"].as<double>(), 0.0);
-  EXPECT_EQ(technique["cases"]["sky"]["plane"]["sky_not_one"].as<double>(), 0.0);
+  EXPECT_EQ(technique.at("cases").at("sky").at("plane").at("nonfinite"), 0);
+  EXPECT_EQ(technique.at("cases").at("sky").at("plane").at("sky_not_one"), 0);
   EXPECT_TRUE(fs::exists(out / "stability.csv"));
   EXPECT_TRUE(fs::exists(out / "images" / GetParam() / "halo-edge.reference.png"));
 }

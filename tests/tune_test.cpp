@@ -1,6 +1,7 @@
 // aolab tune and recommend: the search space read from the declarations, the space-filling start,
 // a small tune that must improve a bad start, its resume, and recommend's one line.
 #include "bench/result_row.hpp"
+#include "io/json.hpp"
 #include "pipeline/config_error.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "test_support.hpp"
@@ -175,11 +176,11 @@ TEST_F(TuneRun, TenEvaluationsLowerTheErrorOfABadStartAndResume) {
   const std::string tuned_line = resumed.output.substr(resumed.output.find("tuned: "));
   EXPECT_EQ(replayed.output.substr(replayed.output.find("tuned: "), 60), tuned_line.substr(0, 60));
 
-  const YAML::Node report = YAML::LoadFile((out / "tune.json").string());
-  const double before = report["before"]["error"].as<double>(), after = report["after"]["error"].as<double>();
+  const Json report = read_json_file(out / "tune.json");
+  const double before = report.at("before").at("error").get<double>(), after = report.at("after").at("error").get<double>();
   EXPECT_GT(before, 0.5) << "the start is not bad enough";
   EXPECT_LT(after, 0.5 * before);
-  EXPECT_EQ(report["before"]["views"][0]["view"].as<std::string>(), "forge/front");
+  EXPECT_EQ(report.at("before").at("views").at(0).at("view"), "forge/front");
   const YAML::Node tuned = YAML::LoadFile((out / "tuned.yaml").string());
   EXPECT_LT(tuned["passes"][1]["params"]["sigma"].as<double>(), 2);
   std::ifstream yaml(out / "tuned.yaml");

@@ -1,33 +1,13 @@
 #include "bench/result_row.hpp"
 
-#include "pipeline/json_writer.hpp"
-
-#include <yaml-cpp/yaml.h>
+#include "io/json.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 #include <stdexcept>
 
 namespace aolab {
-namespace {
-
-// JsonWriter puts each field on a line of its own; a line break in its output is always layout,
-// since it escapes those inside strings, so dropping them and the indent after them joins the lines.
-std::string one_line(const std::string& text) {
-  std::string line;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] != '\n') {
-      line += text[i];
-      continue;
-    }
-    while (i + 1 < text.size() && text[i + 1] == ' ') ++i;
-  }
-  return line;
-}
-
-}  // namespace
 
 void ResultRow::put(ResultCell cell) {
   for (ResultCell& existing : cells_)
@@ -58,32 +38,21 @@ std::string ResultRow::text(std::string_view column) const {
 }
 
 std::string ResultRow::json_line() const {
-  std::ostringstream out;
-  JsonWriter json(out);
-  json.begin_object();
-  for (const ResultCell& cell : cells_) {
-    json.key(cell.column);
-    if (cell.number) json.value(cell.text.empty() ? NAN : std::strtod(cell.text.c_str(), nullptr));
-    else json.value(cell.text);
-  }
-  json.end_object();
-  return one_line(out.str());
+  Json json = Json::object();
+  for (const ResultCell& cell : cells_)
+    json[cell.column] = !cell.number ? Json(cell.text) : cell.text.empty() ? Json(nullptr) : Json(std::strtod(cell.text.c_str(), nullptr));
+  return aolab::json_line(json);
 }
 
 ResultRow ResultRow::from_json_line(const std::string& line) {
-  YAML::Node node;
-  try {
-    node = YAML::Load(line);
-  } catch (const YAML::Exception& error) {
-    throw std::runtime_error("not a JSON object: " + error.msg);
-  }
-  if (!node.IsMap()) throw std::runtime_error("not a JSON object");
+  const Json json = parse_json(line);
+  if (!json.is_object()) throw std::runtime_error("not a JSON object");
   ResultRow row;
-  for (const auto& pair : node) {
-    const YAML::Node& value = pair.second;
-    if (value.IsNull()) row.put({pair.first.Scalar(), "", true});
-    else if (value.IsScalar()) row.put({pair.first.Scalar(), value.Scalar(), value.Tag() != "!"});
-    else throw std::runtime_error("field '" + pair.first.Scalar() + "' is not a string or a number");
+  for (const auto& [column, value] : json.items()) {
+    if (value.is_null()) row.put({column, "", true});
+    else if (value.is_string()) row.put({column, value.get<std::string>(), false});
+    else if (value.is_number()) row.set(column, value.get<double>());
+    else throw std::runtime_error("field '" + column + "' is not a string or a number");
   }
   return row;
 }

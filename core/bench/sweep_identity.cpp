@@ -1,16 +1,13 @@
 #include "bench/sweep_identity.hpp"
 
 #include "bench/durable_file.hpp"
+#include "io/json.hpp"
 #include "pipeline/config_error.hpp"
-#include "pipeline/config_node.hpp"
 #include "pipeline/config_values.hpp"
 #include "pipeline/content_hash.hpp"
-#include "pipeline/json_writer.hpp"
-#include "pipeline/yaml_file.hpp"
 
 #include <fstream>
 #include <iterator>
-#include <sstream>
 
 namespace aolab {
 namespace {
@@ -43,25 +40,31 @@ SourceLocation identity_location(const std::filesystem::path& folder) {
 }
 
 void write_identity(const std::filesystem::path& folder, const SweepIdentity& identity) {
-  std::ostringstream out;
-  JsonWriter(out)
-      .begin_object()
-      .field("name", identity.name)
-      .field("hash", identity.hash)
-      .field("source", identity.source)
-      .field("combinations", identity.combinations)
-      .field("shard", identity.shard)
-      .end_object();
   std::filesystem::create_directories(folder);
-  replace_durably(folder / "sweep.json", out.str());
+  replace_durably(folder / "sweep.json", json_text({{"name", identity.name},
+                                                    {"hash", identity.hash},
+                                                    {"source", identity.source},
+                                                    {"combinations", identity.combinations},
+                                                    {"shard", identity.shard}}));
 }
 
 SweepIdentity read_identity(const std::filesystem::path& folder) {
-  const SourceMap sources(folder / "sweep.json");
-  const ConfigNode root(read_yaml_file(folder / "sweep.json", sources), sources);
-  root.expect_keys({"name", "hash", "source", "combinations", "shard"});
-  return {read_name(root.at("name")), read_name(root.at("hash")), read_name(root.at("source")),
-          static_cast<int>(read_integer(root.at("combinations"), {0, 1e9, ""})), read_name(root.at("shard"))};
+  const SourceLocation where = identity_location(folder);
+  Json json;
+  try {
+    json = parse_json(file_text(folder / "sweep.json"));
+  } catch (const std::runtime_error& error) {
+    throw ConfigError(where, error.what());
+  }
+  const auto field = [&](const char* key, bool (Json::*is_type)() const noexcept, const char* expected) {
+    const auto found = json.is_object() ? json.find(key) : json.end();
+    if (found == json.end() || !((*found).*is_type)())
+      throw ConfigError(where, std::string("expected ") + expected + " '" + key + "'");
+    return *found;
+  };
+  const auto text = [&](const char* key) { return field(key, &Json::is_string, "a string").get<std::string>(); };
+  const int combinations = field("combinations", &Json::is_number_unsigned, "a whole number").get<int>();
+  return {text("name"), text("hash"), text("source"), combinations, text("shard")};
 }
 
 void claim_folder(const std::filesystem::path& folder, const SweepIdentity& identity) {

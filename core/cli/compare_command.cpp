@@ -95,17 +95,12 @@ void print_comparison(const CompareArgs& args, const AoComparison& comparison) {
   for (const RegionStats& region : comparison.regions) print_stats_row(region.region, region.stats);
 }
 
-template <class WriteMetrics>
-void print_json(const CompareArgs& args, const Image& reference, const char* key, WriteMetrics write_metrics) {
-  JsonWriter json(std::cout);
-  json.begin_object()
-      .field("reference", args.reference.string())
-      .field("estimate", args.estimate.string())
-      .field("width", reference.width)
-      .field("height", reference.height)
-      .key(key);
-  write_metrics(json);
-  json.end_object();
+void print_json(const CompareArgs& args, const Image& reference, const char* key, Json metrics) {
+  std::cout << json_text({{"reference", args.reference.string()},
+                          {"estimate", args.estimate.string()},
+                          {"width", reference.width},
+                          {"height", reference.height},
+                          {key, std::move(metrics)}});
 }
 
 int compare_ao_images(const CompareArgs& args, const Image& reference, const Image& estimate) {
@@ -116,7 +111,7 @@ int compare_ao_images(const CompareArgs& args, const Image& reference, const Ima
   std::optional<Image> depth;
   if (depth_file) depth = read_single_channel(*depth_file, args.reference, reference);
   const AoComparison comparison = compare_ao(reference, estimate, geometry, depth ? &*depth : nullptr);
-  if (args.json) print_json(args, reference, "ao", [&](JsonWriter& json) { write_comparison(json, comparison); });
+  if (args.json) print_json(args, reference, "ao", comparison_json(comparison));
   else print_comparison(args, comparison);
   return 0;
 }
@@ -125,7 +120,7 @@ int compare_colour_images(const CompareArgs& args, const Image& reference, const
   if (args.mask || args.depth) throw UsageError("--mask and --depth apply to 1-channel AO images, not colour images");
   const DifferentPixels difference = different_pixels(reference, estimate);
   if (args.json) {
-    print_json(args, reference, "different_pixels", [&](JsonWriter& json) { write_different_pixels(json, difference); });
+    print_json(args, reference, "different_pixels", different_pixels_json(difference));
     return 0;
   }
   print_title(args);

@@ -1,7 +1,7 @@
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
 #include "io/install_layout.hpp"
-#include "pipeline/json_writer.hpp"
+#include "io/json.hpp"
 #include "plugin/plugin_loader.hpp"
 #include "shader/shader_search_path.hpp"
 
@@ -100,57 +100,59 @@ void print_markdown(const PluginDescriptor& plugin) {
             << ". Outputs: " << slots_text(plugin.outputs, plugin.output_count) << ".\n";
 }
 
-void write_slots(JsonWriter& json, const SlotInfo* slots, std::uint32_t count) {
-  json.begin_array();
+Json slots_json(const SlotInfo* slots, std::uint32_t count) {
+  Json json = Json::array();
   for (std::uint32_t i = 0; i < count; ++i)
-    json.begin_object()
-        .field("name", slots[i].name)
-        .field("format", format_name(slots[i].format))
-        .field("scale", static_cast<double>(slots[i].scale))
-        .field("optional", slots[i].optional)
-        .field("doc", slots[i].doc)
-        .end_object();
-  json.end_array();
+    json.push_back({{"name", slots[i].name},
+                    {"format", format_name(slots[i].format)},
+                    {"scale", slots[i].scale},
+                    {"optional", slots[i].optional},
+                    {"doc", slots[i].doc}});
+  return json;
+}
+
+// The default, its range or choices, in the JSON type of the parameter's values.
+void put_values(Json& json, const ParamInfo& param) {
+  if (param.type == ParamType::Enum) {
+    json["default"] = default_text(param);
+    json["choices"] = Json(std::vector<std::string>(param.choices, param.choices + param.choice_count));
+    return;
+  }
+  if (param.type == ParamType::Bool) {
+    json["default"] = param.default_value != 0;
+    return;
+  }
+  json["default"] = param.type == ParamType::FloatList
+                        ? Json(std::vector<double>(param.default_list, param.default_list + param.default_list_count))
+                        : Json(param.default_value);
+  json["min"] = param.min;
+  json["max"] = param.max;
+}
+
+Json param_json(const ParamInfo& param) {
+  Json json = {{"id", param.id}, {"label", param.label}, {"type", type_name(param.type)}};
+  put_values(json, param);
+  json["unit"] = param.unit;
+  json["doc"] = param.doc;
+  return json;
 }
 
 void print_json(const PluginRegistry& plugins) {
-  JsonWriter json(std::cout);
-  json.begin_array();
+  Json json = Json::array();
   for (const PluginRegistry::Entry& entry : plugins.entries()) {
     const PluginDescriptor& plugin = *entry.descriptor;
-    json.begin_object()
-        .field("id", plugin.id)
-        .field("version", plugin.version)
-        .field("summary", plugin.summary)
-        .field("file", entry.file.string())
-        .field("base_technique", plugin.base_technique);
-    json.key("inputs");
-    write_slots(json, plugin.inputs, plugin.input_count);
-    json.key("outputs");
-    write_slots(json, plugin.outputs, plugin.output_count);
-    json.key("params").begin_array();
-    for (std::uint32_t i = 0; i < plugin.param_count; ++i) {
-      const ParamInfo& param = plugin.params[i];
-      json.begin_object().field("id", param.id).field("label", param.label).field("type", type_name(param.type));
-      if (param.type == ParamType::Enum) {
-        json.field("default", default_text(param)).key("choices").begin_array();
-        for (std::uint32_t c = 0; c < param.choice_count; ++c) json.value(param.choices[c]);
-        json.end_array();
-      } else if (param.type == ParamType::Bool) {
-        json.field("default", param.default_value != 0);
-      } else if (param.type == ParamType::FloatList) {
-        json.key("default").begin_array();
-        for (std::uint32_t c = 0; c < param.default_list_count; ++c) json.value(param.default_list[c]);
-        json.end_array().field("min", param.min).field("max", param.max);
-      } else {
-        json.field("default", param.default_value).field("min", param.min).field("max", param.max);
-      }
-      json.field("unit", param.unit).field("doc", param.doc).end_object();
-    }
-    json.end_array().end_object();
+    Json params = Json::array();
+    for (std::uint32_t i = 0; i < plugin.param_count; ++i) params.push_back(param_json(plugin.params[i]));
+    json.push_back({{"id", plugin.id},
+                    {"version", plugin.version},
+                    {"summary", plugin.summary},
+                    {"file", entry.file.string()},
+                    {"base_technique", plugin.base_technique},
+                    {"inputs", slots_json(plugin.inputs, plugin.input_count)},
+                    {"outputs", slots_json(plugin.outputs, plugin.output_count)},
+                    {"params", params}});
   }
-  json.end_array();
-  std::cout << "\n";
+  std::cout << json_text(json);
 }
 
 // Everything this aolab reads its plugins and shaders from, resolved: what an install is checked by.

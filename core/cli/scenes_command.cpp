@@ -1,7 +1,7 @@
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
+#include "io/json.hpp"
 #include "io/output_path.hpp"
-#include "pipeline/json_writer.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "scene/glb_writer.hpp"
 #include "scene/scene_loader.hpp"
@@ -64,44 +64,41 @@ void print_text(const std::vector<Listing>& listings) {
   }
 }
 
-void write_pose(JsonWriter& json, const Pose& pose) {
-  json.key("eye").numbers(glm::value_ptr(pose.eye), 3);
-  json.key("target").numbers(glm::value_ptr(pose.target), 3);
-  json.field("fov_y_deg", static_cast<double>(pose.fov_y_deg));
+Json view_json(const Viewpoint& view) {
+  return {{"name", view.name},
+          {"eye", json_numbers(glm::value_ptr(view.pose.eye), 3)},
+          {"target", json_numbers(glm::value_ptr(view.pose.target), 3)},
+          {"fov_y_deg", view.pose.fov_y_deg}};
 }
 
-void write_scene(JsonWriter& json, const Listing& listing) {
+Json path_json(const CameraPath& path) {
+  return {{"name", path.name},
+          {"kind", std::holds_alternative<OrbitPath>(path.motion) ? "orbit" : "keyframes"},
+          {"frames", path.frames}};
+}
+
+Json scene_json(const Listing& listing) {
   const SceneDefinition& definition = *listing.definition;
-  json.begin_object().field("name", definition.name).field("summary", definition.summary);
+  Json json = {{"name", definition.name}, {"summary", definition.summary}};
   if (!listing.scene) {
-    json.field("error", listing.problem).end_object();
-    return;
+    json["error"] = listing.problem;
+    return json;
   }
   const Bounds bounds = listing.scene->bounds();
-  json.field("triangles", listing.scene->triangle_count()).key("bounds").begin_object();
-  json.key("min").numbers(glm::value_ptr(bounds.min), 3);
-  json.key("max").numbers(glm::value_ptr(bounds.max), 3);
-  json.end_object().key("views").begin_array();
-  for (const Viewpoint& view : definition.views) {
-    json.begin_object().field("name", view.name);
-    write_pose(json, view.pose);
-    json.end_object();
-  }
-  json.end_array().key("paths").begin_array();
-  for (const CameraPath& path : definition.paths)
-    json.begin_object()
-        .field("name", path.name)
-        .field("kind", std::holds_alternative<OrbitPath>(path.motion) ? "orbit" : "keyframes")
-        .field("frames", path.frames)
-        .end_object();
-  json.end_array().end_object();
+  json["triangles"] = listing.scene->triangle_count();
+  json["bounds"] = {{"min", json_numbers(glm::value_ptr(bounds.min), 3)},
+                    {"max", json_numbers(glm::value_ptr(bounds.max), 3)}};
+  json["views"] = Json::array();
+  for (const Viewpoint& view : definition.views) json["views"].push_back(view_json(view));
+  json["paths"] = Json::array();
+  for (const CameraPath& path : definition.paths) json["paths"].push_back(path_json(path));
+  return json;
 }
 
 void print_json(const std::vector<Listing>& listings) {
-  JsonWriter json(std::cout);
-  json.begin_array();
-  for (const Listing& listing : listings) write_scene(json, listing);
-  json.end_array();
+  Json json = Json::array();
+  for (const Listing& listing : listings) json.push_back(scene_json(listing));
+  std::cout << json_text(json);
 }
 
 int export_scene(const std::string& name, const std::string& file) {

@@ -1,6 +1,6 @@
 #include "pipeline/run_report.hpp"
 
-#include "pipeline/json_writer.hpp"
+#include "io/json.hpp"
 #include "reference/run_accuracy.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -15,12 +15,6 @@
 namespace aolab {
 
 namespace {
-
-std::ofstream open_for_writing(const std::filesystem::path& file) {
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error(file.string() + ": cannot write file");
-  return out;
-}
 
 // The median, or nothing (null in JSON, "-" in the table) without a sample: no plausible GL time.
 double median_or_nan(const std::vector<double>& samples) { return samples.empty() ? NAN : median(samples); }
@@ -54,58 +48,51 @@ Image for_display(Image image, Format format, float far) {
 
 void write_timings_json(const std::filesystem::path& file, PipelineRun& run, const RunSummary& summary,
                         const RunAccuracy* accuracy) {
-  std::ofstream out = open_for_writing(file);
   FrameTimings& timings = run.renderer().timings();
-  const double frame = median(timings.frame_ms);
-  JsonWriter json(out);
-  json.begin_object()
-      .field("renderer", summary.renderer)
-      .field("config", run.config().file.string())
-      .field("scene", run.config().scene)
-      .field("width", run.config().width)
-      .field("height", run.config().height)
-      .field("guard_band", run.config().guard_band)
-      .field("rendered_width", run.renderer().enlarged_frame().width)
-      .field("rendered_height", run.renderer().enlarged_frame().height)
-      .field("warmup_frames", summary.warmup_frames)
-      .field("clock", clock_name(timings.clock))
-      .field("frames", timings.frame_ms.size())
-      .field("frame_wall_ms_median", frame)
-      .field("host_overhead_ms", timings.host_overhead_ms())
-      .field("render_target_bytes", run.renderer().target_bytes());
-  json.key("passes").begin_array();
+  const PipelineConfig& config = run.config();
+  Json json = {{"renderer", summary.renderer},
+               {"config", config.file.string()},
+               {"scene", config.scene},
+               {"width", config.width},
+               {"height", config.height},
+               {"guard_band", config.guard_band},
+               {"rendered_width", run.renderer().enlarged_frame().width},
+               {"rendered_height", run.renderer().enlarged_frame().height},
+               {"warmup_frames", summary.warmup_frames},
+               {"clock", clock_name(timings.clock)},
+               {"frames", timings.frame_ms.size()},
+               {"frame_wall_ms_median", median(timings.frame_ms)},
+               {"host_overhead_ms", timings.host_overhead_ms()},
+               {"render_target_bytes", run.renderer().target_bytes()},
+               {"passes", Json::array()}};
   for (const PassTimings& pass : timings.passes) {
-    json.begin_object()
-        .field("name", pass.name)
-        .field("plugin", pass.plugin)
-        .field("primary_ms_median", median_or_nan(pass.samples(timings.clock)))
-        .field("wall_ms_median", median(pass.wall_ms))
-        .field("gl_ms_median", median_or_nan(pass.gl_ms));
-    json.key("sections").begin_object();
-    for (const auto& [name, samples] : pass.sections_ms) json.field(name, median(samples));
-    json.end_object().end_object();
+    Json sections = Json::object();
+    for (const auto& [name, samples] : pass.sections_ms) sections[name] = median(samples);
+    json["passes"].push_back({{"name", pass.name},
+                              {"plugin", pass.plugin},
+                              {"primary_ms_median", median_or_nan(pass.samples(timings.clock))},
+                              {"wall_ms_median", median(pass.wall_ms)},
+                              {"gl_ms_median", median_or_nan(pass.gl_ms)},
+                              {"sections", sections}});
   }
-  json.end_array();
-  if (accuracy) write_accuracy(json.key("accuracy"), *accuracy);
-  json.end_object();
+  if (accuracy) json["accuracy"] = accuracy_json(*accuracy);
+  write_json_file(file, json);
 }
 
 void write_camera_json(const std::filesystem::path& file, const PipelineRun& run) {
-  std::ofstream out = open_for_writing(file);
-  const PipelineConfig& config = run.config();
+  const CameraConfig& settings = run.config().camera;
   const Camera& camera = run.renderer().camera();
-  JsonWriter json(out);
-  json.begin_object().field("width", config.width).field("height", config.height);
-  json.key("eye").numbers(glm::value_ptr(config.camera.eye), 3);
-  json.key("target").numbers(glm::value_ptr(config.camera.target), 3);
-  json.key("up").numbers(glm::value_ptr(config.camera.up), 3);
-  json.key("jitter_px").numbers(glm::value_ptr(config.camera.jitter_px), 2);
-  json.field("fov_y_deg", static_cast<double>(config.camera.fov_y_deg))
-      .field("near", static_cast<double>(camera.near))
-      .field("far", static_cast<double>(camera.far));
-  json.key("view_column_major").numbers(glm::value_ptr(camera.view), 16);
-  json.key("projection_column_major").numbers(glm::value_ptr(camera.projection), 16);
-  json.end_object();
+  write_json_file(file, {{"width", run.config().width},
+                         {"height", run.config().height},
+                         {"eye", json_numbers(glm::value_ptr(settings.eye), 3)},
+                         {"target", json_numbers(glm::value_ptr(settings.target), 3)},
+                         {"up", json_numbers(glm::value_ptr(settings.up), 3)},
+                         {"jitter_px", json_numbers(glm::value_ptr(settings.jitter_px), 2)},
+                         {"fov_y_deg", settings.fov_y_deg},
+                         {"near", camera.near},
+                         {"far", camera.far},
+                         {"view_column_major", json_numbers(glm::value_ptr(camera.view), 16)},
+                         {"projection_column_major", json_numbers(glm::value_ptr(camera.projection), 16)}});
 }
 
 void print_timing_table(std::ostream& out, PipelineRun& run, const RunSummary& summary) {

@@ -55,34 +55,25 @@ RunAccuracy measure_accuracy(const PipelineRun& run, const RunReference& referen
   return accuracy;
 }
 
-void write_accuracy(JsonWriter& json, const RunAccuracy& accuracy) {
-  json.begin_object()
-      .field("reference_rays", accuracy.settings.rays)
-      .field("reference_radius_m", static_cast<double>(accuracy.settings.radius))
-      .field("reference_falloff", falloff_name(accuracy.settings.falloff))
-      .field("reference_from_cache", accuracy.reference_from_cache);
-  json.key("ao").begin_array();
+Json accuracy_json(const RunAccuracy& accuracy) {
+  Json json = {{"reference_rays", accuracy.settings.rays},
+               {"reference_radius_m", accuracy.settings.radius},
+               {"reference_falloff", falloff_name(accuracy.settings.falloff)},
+               {"reference_from_cache", accuracy.reference_from_cache},
+               {"ao", Json::array()}};
   for (const AoAccuracy& image : accuracy.images) {
-    json.begin_object().field("pass", image.pass).field("slot", image.slot).key("error");
-    write_comparison(json, image.comparison);
-    if (image.against_limit) write_comparison(json.key("error_vs_limit"), *image.against_limit);
-    json.end_object();
+    Json& measured = json["ao"].emplace_back(
+        Json{{"pass", image.pass}, {"slot", image.slot}, {"error", comparison_json(image.comparison)}});
+    if (image.against_limit) measured["error_vs_limit"] = comparison_json(*image.against_limit);
   }
-  json.end_array();
-  if (accuracy.limit) {
-    json.key("screen_space_limit")
-        .begin_object()
-        .field("thickness", thickness_name(accuracy.limit->settings.thickness))
-        .field("march_step_px", static_cast<double>(accuracy.limit->settings.march_step_px))
-        .field("from_cache", accuracy.limit->from_cache)
-        .key("error_vs_reference");
-    write_comparison(json, accuracy.limit->comparison);
-    json.end_object();
-  }
-  if (accuracy.final_vs_no_ao) write_different_pixels(json.key("final_vs_no_ao"), *accuracy.final_vs_no_ao);
-  if (accuracy.final_vs_reference)
-    write_different_pixels(json.key("final_vs_reference"), *accuracy.final_vs_reference);
-  json.end_object();
+  if (accuracy.limit)
+    json["screen_space_limit"] = {{"thickness", thickness_name(accuracy.limit->settings.thickness)},
+                                  {"march_step_px", accuracy.limit->settings.march_step_px},
+                                  {"from_cache", accuracy.limit->from_cache},
+                                  {"error_vs_reference", comparison_json(accuracy.limit->comparison)}};
+  if (accuracy.final_vs_no_ao) json["final_vs_no_ao"] = different_pixels_json(*accuracy.final_vs_no_ao);
+  if (accuracy.final_vs_reference) json["final_vs_reference"] = different_pixels_json(*accuracy.final_vs_reference);
+  return json;
 }
 
 void print_accuracy_table(std::ostream& out, const RunAccuracy& accuracy) {

@@ -4,9 +4,9 @@
 // final colour image.
 #pragma once
 
+#include "io/json.hpp"
 #include "metrics/error_metrics.hpp"
 #include "metrics/image_difference.hpp"
-#include "pipeline/json_writer.hpp"
 #include "reference/run_reference.hpp"
 
 #include <optional>
@@ -44,7 +44,7 @@ struct RunAccuracy {
 // `limit`, when given, is the screen-space limit traced for the same pixels as `reference`.
 RunAccuracy measure_accuracy(const PipelineRun& run, const RunReference& reference,
                              const RunReference* limit = nullptr);
-void write_accuracy(JsonWriter& json, const RunAccuracy& accuracy);
+Json accuracy_json(const RunAccuracy& accuracy);
 void print_accuracy_table(std::ostream& out, const RunAccuracy& accuracy);
 
 }  // namespace aolab

@@ -1,12 +1,11 @@
 #include "stability/stability_report.hpp"
 
 #include "bench/durable_file.hpp"
-#include "pipeline/json_writer.hpp"
+#include "io/json.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 namespace aolab {
 namespace {
@@ -17,10 +16,10 @@ std::vector<CaseOutcome> sequence_outcomes(const TechniqueStability& technique) 
           {"", flicker_numbers(technique.orbit.flicker), technique.orbit.worst}};
 }
 
-void write_numbers(JsonWriter& json, const Numbers& numbers) {
-  json.begin_object();
-  for (const auto& [name, value] : numbers) json.field(name, value);
-  json.end_object();
+Json numbers_json(const Numbers& numbers) {
+  Json json = Json::object();
+  for (const auto& [name, value] : numbers) json[name] = value;
+  return json;
 }
 
 std::string csv_cell(const std::string& text) {
@@ -40,29 +39,20 @@ std::string csv_number(double value) {
 }  // namespace
 
 void write_stability_json(const std::filesystem::path& file, const std::vector<TechniqueStability>& techniques) {
-  std::ostringstream text;
-  JsonWriter json(text);
-  json.begin_object().key("techniques").begin_array();
+  Json json = {{"techniques", Json::array()}};
   for (const TechniqueStability& technique : techniques) {
-    json.begin_object().field("config", technique.config).field("plugin", technique.plugin);
-    json.key("jitter");
-    write_numbers(json, flicker_numbers(technique.jitter.flicker));
-    json.key("orbit");
-    write_numbers(json, flicker_numbers(technique.orbit.flicker));
-    json.key("cases").begin_object();
+    Json cases = Json::object();
     for (const CaseResult& measured : technique.cases) {
-      json.key(measured.name).begin_object();
-      for (const CaseOutcome& outcome : measured.runs) {
-        json.key(outcome.run);
-        write_numbers(json, outcome.numbers);
-      }
-      json.end_object();
+      Json& runs = cases[measured.name] = Json::object();
+      for (const CaseOutcome& outcome : measured.runs) runs[outcome.run] = numbers_json(outcome.numbers);
     }
-    json.end_object().end_object();
+    json["techniques"].push_back({{"config", technique.config},
+                                  {"plugin", technique.plugin},
+                                  {"jitter", numbers_json(flicker_numbers(technique.jitter.flicker))},
+                                  {"orbit", numbers_json(flicker_numbers(technique.orbit.flicker))},
+                                  {"cases", cases}});
   }
-  json.end_array().end_object();
-  text << "\n";
-  replace_durably(file, text.str());
+  replace_durably(file, json_text(json));
 }
 
 void write_stability_csv(const std::filesystem::path& file, const std::vector<TechniqueStability>& techniques) {

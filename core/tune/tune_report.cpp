@@ -1,14 +1,13 @@
 #include "tune/tune_report.hpp"
 
 #include "bench/durable_file.hpp"
+#include "io/json.hpp"
 #include "metrics/metrics_json.hpp"
 #include "pipeline/config_values.hpp"
 #include "pipeline/config_writer.hpp"
-#include "pipeline/json_writer.hpp"
 
 #include <cstdio>
 #include <ctime>
-#include <sstream>
 
 namespace aolab {
 namespace {
@@ -35,22 +34,19 @@ std::string view_list(const std::vector<std::string>& names) {
 }
 
 // [{"view": "forge/front", "error": {"rmse", ...}}, ...]
-void write_views(JsonWriter& json, const char* key, const std::vector<std::string>& names, const Measurement& measured) {
-  json.key(key).begin_array();
-  for (std::size_t i = 0; i < measured.views.size(); ++i) {
-    json.begin_object().field("view", names[i]).key("error");
-    write_error_stats(json, measured.views[i]);
-    json.end_object();
-  }
-  json.end_array();
+Json views_json(const std::vector<std::string>& names, const Measurement& measured) {
+  Json views = Json::array();
+  for (std::size_t i = 0; i < measured.views.size(); ++i)
+    views.push_back({{"view", names[i]}, {"error", error_stats_json(measured.views[i])}});
+  return views;
 }
 
-void write_side(JsonWriter& json, const char* key, const TuneOutcome& outcome, const TunedSide& side) {
-  json.key(key).begin_object().field("params", side.point.key).field("error", side.point.error);
-  json.field("ao_ms", side.views.ao_ms);
-  write_views(json, "views", outcome.view_names, side.views);
-  write_views(json, "validation", outcome.validation_names, side.validation);
-  json.end_object();
+Json side_json(const TuneOutcome& outcome, const TunedSide& side) {
+  return {{"params", side.point.key},
+          {"error", side.point.error},
+          {"ao_ms", side.views.ao_ms},
+          {"views", views_json(outcome.view_names, side.views)},
+          {"validation", views_json(outcome.validation_names, side.validation)}};
 }
 
 void print_rows(std::ostream& out, const TunePlan& plan, const std::vector<std::string>& names, const Measurement& before,
@@ -87,22 +83,20 @@ void write_tuned_yaml(const std::filesystem::path& file, const TunePlan& plan, c
 }
 
 void write_tune_json(const std::filesystem::path& file, const TunePlan& plan, const TuneOutcome& outcome) {
-  std::ostringstream text;
-  JsonWriter json(text);
-  json.begin_object().field("config", plan.config.file.string());
-  json.field("metric", std::string(metric_name(plan.metric)));
-  json.key("reference").begin_object().field("radius", static_cast<double>(plan.reference.radius));
-  json.field("rays", plan.reference.rays).field("falloff", std::string(falloff_name(plan.reference.falloff))).end_object();
-  json.key("budget_ms");
-  if (plan.search.budget_ms) json.value(*plan.search.budget_ms);
-  else json.value("none");
-  json.field("evaluations", outcome.points.size()).field("already_done", outcome.already_done);
-  json.field("seconds", outcome.seconds).field("fits_budget_remeasured", outcome.after_fits_remeasured);
-  write_side(json, "before", outcome, outcome.before);
-  write_side(json, "after", outcome, outcome.after);
-  json.end_object();
-  text << "\n";
-  replace_durably(file, text.str());
+  const Json json = {{"config", plan.config.file.string()},
+                     {"metric", metric_name(plan.metric)},
+                     {"reference",
+                      {{"radius", plan.reference.radius},
+                       {"rays", plan.reference.rays},
+                       {"falloff", falloff_name(plan.reference.falloff)}}},
+                     {"budget_ms", plan.search.budget_ms ? Json(*plan.search.budget_ms) : Json("none")},
+                     {"evaluations", outcome.points.size()},
+                     {"already_done", outcome.already_done},
+                     {"seconds", outcome.seconds},
+                     {"fits_budget_remeasured", outcome.after_fits_remeasured},
+                     {"before", side_json(outcome, outcome.before)},
+                     {"after", side_json(outcome, outcome.after)}};
+  replace_durably(file, json_text(json));
 }
 
 void print_tune_table(std::ostream& out, const TunePlan& plan, const TuneOutcome& outcome) {
