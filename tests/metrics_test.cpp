@@ -1,10 +1,15 @@
 // The error metrics on synthetic images whose answers are known in closed form.
+#include "bench/accuracy_cells.hpp"
 #include "metrics/error_metrics.hpp"
 #include "metrics/image_difference.hpp"
+#include "metrics/metric_table.hpp"
 #include "metrics/metrics_json.hpp"
+#include "reference/run_accuracy.hpp"
+#include "tune/tune_objective.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -48,42 +53,35 @@ const ErrorStats& region(const AoComparison& comparison, const std::string& name
 
 void expect_same_stats(const ErrorStats& a, const ErrorStats& b) {
   EXPECT_EQ(a.pixels, b.pixels);
-  EXPECT_DOUBLE_EQ(a.rmse, b.rmse);
-  EXPECT_DOUBLE_EQ(a.mae, b.mae);
-  EXPECT_DOUBLE_EQ(a.bias, b.bias);
-  EXPECT_DOUBLE_EQ(a.p99_abs, b.p99_abs);
-  EXPECT_DOUBLE_EQ(a.ssim, b.ssim);
-  EXPECT_DOUBLE_EQ(a.fit_gain, b.fit_gain);
-  EXPECT_DOUBLE_EQ(a.fit_offset, b.fit_offset);
-  EXPECT_DOUBLE_EQ(a.fitted_rmse, b.fitted_rmse);
-  EXPECT_EQ(a.nonfinite, b.nonfinite);
+  ASSERT_EQ(a.values.size(), b.values.size());
+  for (std::size_t i = 0; i < a.values.size(); ++i) EXPECT_DOUBLE_EQ(a[i], b[i]) << metrics()[i].id;
 }
 
 TEST(Metrics, IdenticalImagesHaveNoError) {
   const Image reference = noise(32, 24);
   const ErrorStats stats = compare(reference, reference).all;
   EXPECT_EQ(stats.pixels, 32u * 24u);
-  EXPECT_EQ(stats.rmse, 0);
-  EXPECT_EQ(stats.mae, 0);
-  EXPECT_EQ(stats.bias, 0);
-  EXPECT_EQ(stats.p99_abs, 0);
-  EXPECT_NEAR(stats.ssim, 1, kExact);
-  EXPECT_NEAR(stats.fit_gain, 1, kExact);
-  EXPECT_NEAR(stats.fit_offset, 0, kExact);
-  EXPECT_NEAR(stats.fitted_rmse, 0, kExact);
+  EXPECT_EQ(stats[kRmse], 0);
+  EXPECT_EQ(stats[kMae], 0);
+  EXPECT_EQ(stats[kBias], 0);
+  EXPECT_EQ(stats[kP99Abs], 0);
+  EXPECT_NEAR(stats[kSsim], 1, kExact);
+  EXPECT_NEAR(stats[kFitGain], 1, kExact);
+  EXPECT_NEAR(stats[kFitOffset], 0, kExact);
+  EXPECT_NEAR(stats[kFittedRmse], 0, kExact);
 }
 
 TEST(Metrics, ConstantOffsetIsPureBiasThatTheFitRemoves) {
   const Image reference = noise(32, 24);
   for (const float c : {0.125f, -0.25f}) {
     const ErrorStats stats = compare(reference, shifted(reference, c)).all;
-    EXPECT_NEAR(stats.bias, c, kExact);
-    EXPECT_NEAR(stats.rmse, std::abs(c), kExact);
-    EXPECT_NEAR(stats.mae, std::abs(c), kExact);
-    EXPECT_NEAR(stats.p99_abs, std::abs(c), kExact);
-    EXPECT_NEAR(stats.fit_gain, 1, 1e-9);
-    EXPECT_NEAR(stats.fit_offset, -c, 1e-9);
-    EXPECT_NEAR(stats.fitted_rmse, 0, 1e-9);
+    EXPECT_NEAR(stats[kBias], c, kExact);
+    EXPECT_NEAR(stats[kRmse], std::abs(c), kExact);
+    EXPECT_NEAR(stats[kMae], std::abs(c), kExact);
+    EXPECT_NEAR(stats[kP99Abs], std::abs(c), kExact);
+    EXPECT_NEAR(stats[kFitGain], 1, 1e-9);
+    EXPECT_NEAR(stats[kFitOffset], -c, 1e-9);
+    EXPECT_NEAR(stats[kFittedRmse], 0, 1e-9);
   }
 }
 
@@ -92,27 +90,27 @@ TEST(Metrics, LinearFitRecoversGainAndOffset) {
   Image estimate = reference;
   for (float& value : estimate.pixels) value = 0.5f * value + 0.25f;  // reference = 2 estimate - 0.5
   const ErrorStats stats = compare(reference, estimate).all;
-  EXPECT_NEAR(stats.fit_gain, 2, 1e-9);
-  EXPECT_NEAR(stats.fit_offset, -0.5, 1e-9);
-  EXPECT_NEAR(stats.fitted_rmse, 0, 1e-9);
-  EXPECT_GT(stats.rmse, 0.05);
+  EXPECT_NEAR(stats[kFitGain], 2, 1e-9);
+  EXPECT_NEAR(stats[kFitOffset], -0.5, 1e-9);
+  EXPECT_NEAR(stats[kFittedRmse], 0, 1e-9);
+  EXPECT_GT(stats[kRmse], 0.05);
 }
 
 TEST(Metrics, ConstantEstimateFitsTheReferenceMean) {
   const Image reference = image_of(4, 1, [](int x, int) { return x < 2 ? 0.25f : 0.75f; });
   const ErrorStats stats = compare(reference, image_of(4, 1, [](int, int) { return 0.3f; })).all;
-  EXPECT_EQ(stats.fit_gain, 0);
-  EXPECT_NEAR(stats.fit_offset, 0.5, kExact);
-  EXPECT_NEAR(stats.fitted_rmse, 0.25, kExact);
+  EXPECT_EQ(stats[kFitGain], 0);
+  EXPECT_NEAR(stats[kFitOffset], 0.5, kExact);
+  EXPECT_NEAR(stats[kFittedRmse], 0.25, kExact);
 }
 
 TEST(Metrics, P99IsTheNearestRank) {
   // Errors 0.1, 0.2, ..., 1.0: the nearest rank ceil(0.99 * 10) = 10 gives 1.0 (interpolation would give 0.991).
   const Image ten = image_of(10, 1, [](int x, int) { return static_cast<float>(x + 1) / 10.0f; });
-  EXPECT_NEAR(compare(image_of(10, 1, [](int, int) { return 0.0f; }), ten).all.p99_abs, 1.0, 1e-7);
+  EXPECT_NEAR(compare(image_of(10, 1, [](int, int) { return 0.0f; }), ten).all[kP99Abs], 1.0, 1e-7);
   // Errors k / 256, k = 1..200: rank ceil(0.99 * 200) = 198.
   const Image many = image_of(200, 1, [](int x, int) { return static_cast<float>(x + 1) / 256.0f; });
-  EXPECT_EQ(compare(image_of(200, 1, [](int, int) { return 0.0f; }), many).all.p99_abs, 198.0 / 256.0);
+  EXPECT_EQ(compare(image_of(200, 1, [](int, int) { return 0.0f; }), many).all[kP99Abs], 198.0 / 256.0);
 }
 
 TEST(Metrics, SkyPixelsNeverEnterAMetric) {
@@ -131,7 +129,7 @@ TEST(Metrics, SkyPixelsNeverEnterAMetric) {
   const AoComparison a = compare_ao(reference, calm, geometry_mask(reference), &depth);
   const AoComparison b = compare_ao(reference, wild, everything, &depth);
   EXPECT_EQ(a.all.pixels, 32u * 16u);
-  EXPECT_EQ(b.all.nonfinite, 0u);
+  EXPECT_EQ(b.all[kNonfinite], 0u);
   expect_same_stats(a.all, b.all);
   ASSERT_EQ(a.regions.size(), b.regions.size());
   for (std::size_t i = 0; i < a.regions.size(); ++i) expect_same_stats(a.regions[i].stats, b.regions[i].stats);
@@ -143,19 +141,19 @@ TEST(Metrics, NonFiniteEstimateIsAnErrorOfMinusOne) {
   estimate.at(3, 4) = std::numeric_limits<float>::quiet_NaN();
   estimate.at(7, 1) = std::numeric_limits<float>::infinity();
   const ErrorStats stats = compare(reference, estimate).all;
-  EXPECT_EQ(stats.nonfinite, 2u);
-  EXPECT_NEAR(stats.mae, 0.02, kExact);
-  EXPECT_NEAR(stats.bias, -0.02, kExact);
-  EXPECT_NEAR(stats.rmse, std::sqrt(0.02), kExact);
-  EXPECT_EQ(stats.p99_abs, 1.0);  // rank 99 of 100: the second largest error
-  EXPECT_TRUE(std::isfinite(stats.ssim));
+  EXPECT_EQ(stats[kNonfinite], 2u);
+  EXPECT_NEAR(stats[kMae], 0.02, kExact);
+  EXPECT_NEAR(stats[kBias], -0.02, kExact);
+  EXPECT_NEAR(stats[kRmse], std::sqrt(0.02), kExact);
+  EXPECT_EQ(stats[kP99Abs], 1.0);  // rank 99 of 100: the second largest error
+  EXPECT_TRUE(std::isfinite(stats[kSsim]));
 }
 
 TEST(Metrics, SsimOfConstantImagesIsTheLuminanceTerm) {
   const double c1 = 0.01 * 0.01;
   const ErrorStats stats =
       compare(image_of(16, 16, [](int, int) { return 0.5f; }), image_of(16, 16, [](int, int) { return 0.25f; })).all;
-  EXPECT_NEAR(stats.ssim, (2 * 0.5 * 0.25 + c1) / (0.5 * 0.5 + 0.25 * 0.25 + c1), 1e-9);
+  EXPECT_NEAR(stats[kSsim], (2 * 0.5 * 0.25 + c1) / (0.5 * 0.5 + 0.25 * 0.25 + c1), 1e-9);
 }
 
 // SSIM written out directly: for each counted pixel, the 11x11 Gaussian window over counted pixels
@@ -193,7 +191,7 @@ TEST(Metrics, MaskedSsimMatchesTheDirectFormula) {
     for (int x = 0; x < 6; ++x) reference.at(x, y) = kNoGeometry;
   Image estimate = reference;
   for (float& value : estimate.pixels) value = value == kNoGeometry ? 3.0f : 0.5f * value + 0.25f;
-  const double ssim = compare(reference, estimate).all.ssim;
+  const double ssim = compare(reference, estimate).all[kSsim];
   EXPECT_LT(ssim, 0.9);
   EXPECT_NEAR(ssim, direct_masked_ssim(reference, estimate, geometry_mask(reference)), 1e-9);
 }
@@ -249,6 +247,44 @@ TEST(Metrics, JsonNamesEveryRegionAndStatistic) {
   for (const char* expected : {"\"all\": {", "\"border\": {", "\"open_floor\": {", "\"pixels\": 400", "\"rmse\": 0.25",
                                "\"bias\": 0.25", "\"fit_offset\": -0.25", "\"ssim\": ", "\"nonfinite\": 0"})
     EXPECT_NE(text.find(expected), std::string::npos) << expected << " in\n" << text;
+}
+
+// A metric declared here reaches every output that lists statistics with no other edit: the run's
+// accuracy table, compare's table and its JSON (timings.json's too), a bench row's cells and
+// tune's --metric choices.
+TEST(Metrics, ADeclaredMetricReachesEveryOutput) {
+  const std::size_t largest = declare_metric({"test_largest_abs", "largest |estimate - reference|", Better::Lower, 0, 1, 0,
+                                              true, false, [](const ErrorSamples& samples) {
+                                                double largest_error = 0;
+                                                for (std::size_t i = 0; i < samples.reference.size(); ++i)
+                                                  largest_error = std::max(largest_error,
+                                                                           std::abs(samples.estimate[i] - samples.reference[i]));
+                                                return largest_error;
+                                              }});
+  const Image reference = noise(20, 20);
+  Image estimate = shifted(reference, 0.25f);
+  estimate.at(3, 4) += 0.5f;
+  const AoComparison comparison = compare(reference, estimate);
+  EXPECT_NEAR(comparison.all[largest], 0.75, 1e-6);
+
+  std::ostringstream table;
+  print_accuracy_table(table, RunAccuracy{{32, 1.0f}, false, {{"ao", "ao", comparison, {}}}, {}, {}, {}});
+  EXPECT_NE(table.str().find("test_largest_abs"), std::string::npos) << table.str();
+  EXPECT_NE(table.str().find("0.7500"), std::string::npos) << table.str();
+  EXPECT_NE(metric_header(every_metric_column(9, 6)).find("test_largest_abs"), std::string::npos);
+  EXPECT_NE(metric_cells(every_metric_column(9, 6), comparison.all).find("0.750000"), std::string::npos);
+
+  EXPECT_NEAR(comparison_json(comparison).at("all").at("test_largest_abs").get<double>(), 0.75, 1e-6);
+  EXPECT_NEAR(comparison_json(comparison).at("border").at("test_largest_abs").get<double>(), 0.25, 1e-6);
+
+  ResultRow row;
+  add_comparison(row, "err.blur", comparison);
+  EXPECT_EQ(row.text("err.blur.test_largest_abs"), "0.75");
+  EXPECT_EQ(row.text("err.blur.border.test_largest_abs"), "0.25");
+
+  EXPECT_EQ(parse_tune_metric("test_largest_abs"), largest);
+  EXPECT_DOUBLE_EQ(metric_error(comparison.all, largest), comparison.all[largest]);
+  EXPECT_THROW(parse_tune_metric("fit_gain"), std::invalid_argument);  // describes, does not rank
 }
 
 Image grey(int width, int height, int level) {

@@ -24,7 +24,7 @@ std::string gtao_pipeline(const std::string& camera, bool temporal = true) {
 }
 
 double rmse_against(const RunReference& reference, const Image& ao) {
-  return compare_ao(reference.visibility, ao, geometry_mask(reference.visibility), &reference.depth).all.rmse;
+  return compare_ao(reference.visibility, ao, geometry_mask(reference.visibility), &reference.depth).all[kRmse];
 }
 
 TEST(Temporal, ConvergesOnAStillCamera) {

@@ -12,20 +12,7 @@ namespace {
 
 void add_stats(ResultRow& row, const std::string& prefix, const ErrorStats& stats) {
   row.set(prefix + ".pixels", static_cast<double>(stats.pixels));
-  row.set(prefix + ".rmse", stats.rmse);
-  row.set(prefix + ".mae", stats.mae);
-  row.set(prefix + ".bias", stats.bias);
-  row.set(prefix + ".p99_abs", stats.p99_abs);
-  row.set(prefix + ".ssim", stats.ssim);
-  row.set(prefix + ".fit_gain", stats.fit_gain);
-  row.set(prefix + ".fit_offset", stats.fit_offset);
-  row.set(prefix + ".fitted_rmse", stats.fitted_rmse);
-  row.set(prefix + ".nonfinite", static_cast<double>(stats.nonfinite));
-}
-
-void add_comparison(ResultRow& row, const std::string& prefix, const AoComparison& comparison) {
-  add_stats(row, prefix, comparison.all);
-  for (const RegionStats& region : comparison.regions) add_stats(row, prefix + "." + region.region, region.stats);
+  for (std::size_t i = 0; i < metrics().size(); ++i) row.set(prefix + "." + metrics()[i].id, stats[i]);
 }
 
 void add_different(ResultRow& row, const std::string& prefix, const DifferentPixels& different) {
@@ -34,6 +21,11 @@ void add_different(ResultRow& row, const std::string& prefix, const DifferentPix
 }
 
 }  // namespace
+
+void add_comparison(ResultRow& row, const std::string& prefix, const AoComparison& comparison) {
+  add_stats(row, prefix, comparison.all);
+  for (const RegionStats& region : comparison.regions) add_stats(row, prefix + "." + region.region, region.stats);
+}
 
 void add_accuracy_cells(ResultRow& row, const PipelineRun& run, const Combination& combination,
                         const ReferenceSpec& spec, const std::filesystem::path& folder,

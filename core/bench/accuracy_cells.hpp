@@ -6,6 +6,7 @@
 #include "bench/combination.hpp"
 #include "bench/result_row.hpp"
 #include "bench/sweep.hpp"
+#include "metrics/error_metrics.hpp"
 #include "pipeline/pipeline_run.hpp"
 #include "reference/reference_ao.hpp"
 
@@ -13,9 +14,12 @@
 
 namespace aolab {
 
+// PREFIX.pixels and PREFIX.<metric id> for every declared metric, then the same per region as
+// PREFIX.<region>.<metric id>.
+void add_comparison(ResultRow& row, const std::string& prefix, const AoComparison& comparison);
+
 // ref.rays, ref.falloff, radius, final_ao (the last AO image's pass), and per AO image of pass P
-// err.P.{pixels,rmse,mae,bias,p99_abs,ssim,fit_gain,fit_offset,fitted_rmse,nonfinite}, the same per region
-// as err.P.<region>.<stat>; the same against the screen-space limit (infinite thickness) as
+// the comparison cells (add_comparison) with the prefix err.P; the same against the screen-space limit (infinite thickness) as
 // err_vs_limit.P.*, and the limit against the reference as limit.* (what no screen-space method
 // can know). A combination that saves images writes them under folder/images/ and
 // names them in `images` and `ref.image`. Where the final pass blends AO into a colour, the study's

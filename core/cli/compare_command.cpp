@@ -4,6 +4,7 @@
 #include "image/image.hpp"
 #include "metrics/error_metrics.hpp"
 #include "metrics/image_difference.hpp"
+#include "metrics/metric_table.hpp"
 #include "metrics/metrics_json.hpp"
 
 #include <cstdio>
@@ -82,17 +83,15 @@ void print_title(const CompareArgs& args) {
   std::printf("reference %s, estimate %s\n", args.reference.c_str(), args.estimate.c_str());
 }
 
-void print_stats_row(const std::string& region, const ErrorStats& s) {
-  std::printf("%-11s %9zu %9.6f %9.6f %+10.6f %9.6f %9.6f %9.6f %+10.6f %11.6f %9zu\n", region.c_str(), s.pixels,
-              s.rmse, s.mae, s.bias, s.p99_abs, s.ssim, s.fit_gain, s.fit_offset, s.fitted_rmse, s.nonfinite);
-}
-
 void print_comparison(const CompareArgs& args, const AoComparison& comparison) {
+  const MetricColumns columns = every_metric_column(9, 6);
   print_title(args);
-  std::printf("%-11s %9s %9s %9s %10s %9s %9s %9s %10s %11s %9s\n", "region", "pixels", "rmse", "mae", "bias",
-              "p99_abs", "ssim", "fit_gain", "fit_offset", "fitted_rmse", "nonfinite");
-  print_stats_row("all", comparison.all);
-  for (const RegionStats& region : comparison.regions) print_stats_row(region.region, region.stats);
+  std::printf("%-11s %9s%s\n", "region", "pixels", metric_header(columns).c_str());
+  const auto print_row = [&](const std::string& region, const ErrorStats& stats) {
+    std::printf("%-11s %9zu%s\n", region.c_str(), stats.pixels, metric_cells(columns, stats).c_str());
+  };
+  print_row("all", comparison.all);
+  for (const RegionStats& region : comparison.regions) print_row(region.region, region.stats);
 }
 
 void print_json(const CompareArgs& args, const Image& reference, const char* key, Json metrics) {

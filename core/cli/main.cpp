@@ -85,14 +85,15 @@ commands:
   report DIR
       Writes DIR/charts/*.png and DIR/report.html from DIR/results.csv (python3-matplotlib).
   tune CONFIG --reference-radius R [--scene S] [--view V]... [--size WxH] [--set KEY=VALUE]...
-             [--budget-ms B] [--metric rmse|mae|ssim|fitted_rmse] [--params ID,...] [--evaluations N]
+             [--budget-ms B] [--metric M] [--params ID,...] [--evaluations N]
              [--seed N] [--validate SCENE:VIEW,...] [--rays N] [--falloff F] [--out DIR] [--no-chart]
              [--all-techniques]
       Searches the AO pass's declared parameters (and its base's; others as PASS.ID in --params,
       e.g. blur.radius) for the lowest error of the final AO against the ray-traced reference of
       radius R, averaged over the views (each --view of the latest --scene), with the AO passes
       within B ms: a Latin hypercube, then NLopt's BOBYQA (COBYLA with a budget), N distinct
-      evaluations (default 100).
+      evaluations (default 100). M: the error to minimise, any declared metric that ranks (rmse,
+      the default; mae, bias as |bias|, p99_abs, ssim as 1 - ssim, fitted_rmse, nonfinite).
       Each evaluation is appended to DIR/evaluations.jsonl (default DIR: out/tune/<config name>),
       so a rerun continues. Writes DIR/tuned.yaml (the config with the tuned values), DIR/tune.json
       (before and after, every metric and view), DIR/search.png (the search's chart, unless

@@ -35,7 +35,7 @@ struct TuneArgs {
   std::vector<ViewChoice> views;
   std::vector<ViewChoice> validation;
   ReferenceOptions reference;
-  TuneMetric metric = TuneMetric::Rmse;
+  std::size_t metric = kRmse;  // an index into metrics()
   std::vector<std::string> params;
   SearchSettings search;
   std::optional<std::filesystem::path> out;
@@ -171,7 +171,7 @@ TunePlan plan_tune(const TuneArgs& parsed, const PluginDescriptor* technique, co
 }
 
 TuneProgress progress_bars(std::unique_ptr<ProgressBar>& evaluations, std::unique_ptr<ProgressBar>& reference,
-                           TuneMetric metric) {
+                           std::size_t metric) {
   TuneProgress progress;
   progress.reference = [&reference](const std::string& what, int done, int total) {
     if (!reference) {

@@ -3,6 +3,7 @@
 #include "io/output_path.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -23,7 +24,9 @@ double nine_digits(double value) {
 Json for_writing(const Json& json) {
   if (json.is_number_float()) {
     const double value = json.get<double>();
-    return std::isfinite(value) ? Json(nine_digits(value)) : Json(nullptr);
+    if (!std::isfinite(value)) return nullptr;
+    if (value == std::trunc(value) && std::abs(value) < 1e15) return static_cast<std::int64_t>(value);
+    return nine_digits(value);
   }
   if (!json.is_structured()) return json;
   Json copy = json;

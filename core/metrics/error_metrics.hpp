@@ -3,6 +3,7 @@
 #pragma once
 
 #include "image/image.hpp"
+#include "metrics/metric.hpp"
 
 #include <cstddef>
 #include <string>
@@ -13,17 +14,12 @@ namespace aolab {
 // Pixels without geometry (sky) carry this value in a reference image; no metric ever reads them.
 inline constexpr float kNoGeometry = -1.0f;
 
+// One value per declared metric (metrics.hpp), in the order of metrics(): stats[kRmse].
 struct ErrorStats {
+  ErrorStats();  // no pixels: every metric at its empty value
   std::size_t pixels = 0;  // geometry pixels the statistics cover
-  double rmse = 0;
-  double mae = 0;
-  double bias = 0;         // mean of estimate - reference: > 0 means the estimate is too bright
-  double p99_abs = 0;      // 99th percentile of |estimate - reference|
-  double ssim = 1;         // mean SSIM, 11x11 Gaussian window (sigma 1.5), C1 = 0.01^2, C2 = 0.03^2
-  double fit_gain = 1;     // least-squares reference ~ gain * estimate + offset
-  double fit_offset = 0;
-  double fitted_rmse = 0;  // RMSE of gain * estimate + offset against the reference
-  std::size_t nonfinite = 0;  // estimates that were NaN or infinite, each counted as an error of -1
+  std::vector<double> values;
+  double operator[](std::size_t metric) const { return values[metric]; }
 };
 
 struct RegionStats {

@@ -3,11 +3,9 @@
 namespace aolab {
 
 Json error_stats_json(const ErrorStats& stats) {
-  return {{"pixels", stats.pixels},         {"rmse", stats.rmse},
-          {"mae", stats.mae},               {"bias", stats.bias},
-          {"p99_abs", stats.p99_abs},       {"ssim", stats.ssim},
-          {"fit_gain", stats.fit_gain},     {"fit_offset", stats.fit_offset},
-          {"fitted_rmse", stats.fitted_rmse}, {"nonfinite", stats.nonfinite}};
+  Json json = {{"pixels", stats.pixels}};
+  for (std::size_t i = 0; i < metrics().size(); ++i) json[metrics()[i].id] = stats[i];
+  return json;
 }
 
 Json comparison_json(const AoComparison& comparison) {

@@ -7,7 +7,7 @@
 
 namespace aolab {
 
-// {"pixels", "rmse", "mae", "bias", "p99_abs", "ssim", "fit_gain", "fit_offset", "fitted_rmse", "nonfinite"}
+// {"pixels", then every declared metric by its id}
 Json error_stats_json(const ErrorStats& stats);
 
 // {"all": stats, then one key per region ("silhouette", "border", "open_floor"): stats}

@@ -1,5 +1,6 @@
 #include "reference/run_accuracy.hpp"
 
+#include "metrics/metric_table.hpp"
 #include "metrics/metrics_json.hpp"
 #include "pipeline/config_values.hpp"
 
@@ -89,15 +90,14 @@ void print_accuracy_table(std::ostream& out, const RunAccuracy& accuracy) {
                   thickness_name(accuracy.limit->settings.thickness).c_str(), accuracy.limit->from_cache ? ", cached" : "");
     out << line;
   }
-  std::snprintf(line, sizeof line, "%-20s %8s %8s %8s %8s %8s %11s%s\n", "image", "rmse", "mae", "bias", "p99", "ssim",
-                "fitted rmse", accuracy.limit ? "  rmse vs limit" : "");
-  out << line;
+  const MetricColumns columns = summary_metric_columns(8, 4);
+  std::snprintf(line, sizeof line, "%-20s", "image");
+  out << line << metric_header(columns) << (accuracy.limit ? "  rmse vs limit" : "") << "\n";
   const auto print_row = [&](const std::string& name, const ErrorStats& all, const std::optional<AoComparison>& limit) {
-    std::snprintf(line, sizeof line, "%-20s %8.4f %8.4f %+8.4f %8.4f %8.4f %11.4f", name.c_str(), all.rmse, all.mae,
-                  all.bias, all.p99_abs, all.ssim, all.fitted_rmse);
-    out << line;
+    std::snprintf(line, sizeof line, "%-20s", name.c_str());
+    out << line << metric_cells(columns, all);
     if (limit) {
-      std::snprintf(line, sizeof line, "  %13.4f", limit->all.rmse);
+      std::snprintf(line, sizeof line, "  %13.4f", limit->all[kRmse]);
       out << line;
     }
     out << "\n";

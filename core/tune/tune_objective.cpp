@@ -8,8 +8,6 @@
 namespace aolab {
 namespace {
 
-constexpr std::string_view kMetricNames[] = {"rmse", "mae", "ssim", "fitted_rmse"};
-
 // The median wall time of the named passes, summed.
 double passes_ms(const FrameTimings& timings, std::span<const std::string> names) {
   double sum = 0;
@@ -18,24 +16,25 @@ double passes_ms(const FrameTimings& timings, std::span<const std::string> names
   return sum;
 }
 
-}  // namespace
-
-TuneMetric parse_tune_metric(std::string_view name) {
-  for (std::size_t i = 0; i < std::size(kMetricNames); ++i)
-    if (kMetricNames[i] == name) return static_cast<TuneMetric>(i);
-  throw std::invalid_argument("unknown metric '" + std::string(name) + "': expected rmse, mae, ssim or fitted_rmse");
+std::string ranking_choices() {
+  std::string text;
+  for (const Metric& metric : metrics())
+    if (metric.better != Better::Neither) text += (text.empty() ? "" : ", ") + metric.id;
+  return text;
 }
 
-std::string_view metric_name(TuneMetric metric) { return kMetricNames[static_cast<std::size_t>(metric)]; }
+}  // namespace
 
-double metric_error(const ErrorStats& stats, TuneMetric metric) {
-  switch (metric) {
-    case TuneMetric::Rmse: return stats.rmse;
-    case TuneMetric::Mae: return stats.mae;
-    case TuneMetric::Ssim: return 1 - stats.ssim;
-    case TuneMetric::FittedRmse: return stats.fitted_rmse;
-  }
-  return stats.rmse;
+std::size_t parse_tune_metric(std::string_view name) {
+  for (std::size_t i = 0; i < metrics().size(); ++i)
+    if (metrics()[i].id == name && metrics()[i].better != Better::Neither) return i;
+  throw std::invalid_argument("unknown metric '" + std::string(name) + "': expected one of " + ranking_choices());
+}
+
+std::string_view metric_name(std::size_t metric) { return metrics()[metric].id; }
+
+double metric_error(const ErrorStats& stats, std::size_t metric) {
+  return *aolab::metric_error(metrics()[metric], stats[metric]);
 }
 
 TuneObjective::TuneObjective(const PluginRegistry& plugins, std::vector<ViewSpec> views,

@@ -17,13 +17,11 @@
 
 namespace aolab {
 
-enum class TuneMetric { Rmse, Mae, Ssim, FittedRmse };
-
-// "rmse", "mae", "ssim", "fitted_rmse"; throws std::invalid_argument naming the choices.
-TuneMetric parse_tune_metric(std::string_view name);
-std::string_view metric_name(TuneMetric metric);
-// The metric as an error to minimise: 1 - SSIM for SSIM, the statistic itself otherwise.
-double metric_error(const ErrorStats& stats, TuneMetric metric);
+// The index of a declared metric that ranks (metric_error); throws std::invalid_argument naming them.
+std::size_t parse_tune_metric(std::string_view name);
+std::string_view metric_name(std::size_t metric);
+// The metric of `stats` as an error to minimise.
+double metric_error(const ErrorStats& stats, std::size_t metric);
 
 struct ViewSpec {
   std::string name;  // "forge/front"

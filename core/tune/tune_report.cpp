@@ -57,8 +57,8 @@ void print_rows(std::ostream& out, const TunePlan& plan, const std::vector<std::
     char line[256];
     std::snprintf(line, sizeof line, "%-24s %-9s %-11s %7.4f %7.4f %+6.1f %%   %7.4f %7.4f   %+7.4f %+7.4f\n",
                   names[i].c_str(), kind, std::string(metric_name(plan.metric)).c_str(), was_error, now_error,
-                  was_error > 0 ? 100 * (now_error - was_error) / was_error : 0.0, was.rmse, now.rmse, was.bias,
-                  now.bias);
+                  was_error > 0 ? 100 * (now_error - was_error) / was_error : 0.0, was[kRmse], now[kRmse], was[kBias],
+                  now[kBias]);
     out << line;
   }
 }

@@ -34,13 +34,13 @@ std::string joined(const std::vector<std::string>& names) {
   return text;
 }
 
-double mean_of(const Measurement& measurement, double ErrorStats::*stat) {
+double mean_of(const Measurement& measurement, std::size_t metric) {
   double sum = 0;
-  for (const ErrorStats& view : measurement.views) sum += view.*stat;
+  for (const ErrorStats& view : measurement.views) sum += view[metric];
   return sum / static_cast<double>(measurement.views.size());
 }
 
-double objective_error(const Measurement& measurement, TuneMetric metric) {
+double objective_error(const Measurement& measurement, std::size_t metric) {
   double sum = 0;
   for (const ErrorStats& view : measurement.views) sum += metric_error(view, metric);
   return sum / static_cast<double>(measurement.views.size());
@@ -48,7 +48,7 @@ double objective_error(const Measurement& measurement, TuneMetric metric) {
 
 // One evaluation as DIR/evaluations.jsonl keeps it, in the columns of a bench row where they mean
 // the same (technique, params, radius, ao_pass, final_ao, err.<final>.<stat>), the errors being
-// means over the views; ao_ms is the AO passes' time.
+// means over the views, one per declared metric; ao_ms is the AO passes' time.
 ResultRow evaluation_row(const TunePlan& plan, const TuneObjective& objective, const SearchPoint& point,
                          const Measurement& measurement, int index, const std::string& renderer) {
   const PassConfig& technique = plan.config.passes[static_cast<std::size_t>(technique_pass(plan.config))];
@@ -69,11 +69,7 @@ ResultRow evaluation_row(const TunePlan& plan, const TuneObjective& objective, c
   row.set("error", point.error);
   row.set("ao_ms", point.ms);
   const std::string prefix = "err." + objective.final_ao_pass() + ".";
-  row.set(prefix + "rmse", mean_of(measurement, &ErrorStats::rmse));
-  row.set(prefix + "mae", mean_of(measurement, &ErrorStats::mae));
-  row.set(prefix + "bias", mean_of(measurement, &ErrorStats::bias));
-  row.set(prefix + "ssim", mean_of(measurement, &ErrorStats::ssim));
-  row.set(prefix + "fitted_rmse", mean_of(measurement, &ErrorStats::fitted_rmse));
+  for (std::size_t i = 0; i < metrics().size(); ++i) row.set(prefix + metrics()[i].id, mean_of(measurement, i));
   add_machine_cells(row, machine_info(), renderer);
   return row;
 }

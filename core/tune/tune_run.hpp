@@ -21,7 +21,7 @@ struct TunePlan {
   std::vector<ViewSpec> validation; // only measured, before and after
   SearchSpace space;
   ReferenceSettings reference;
-  TuneMetric metric = TuneMetric::Rmse;
+  std::size_t metric = kRmse;  // an index into metrics()
   SearchSettings search;
   std::string identity_hash;  // of everything that decides the evaluations (see tune_identity_hash)
   ContextRequest context;     // the GL backend that renders the evaluations

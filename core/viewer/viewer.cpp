@@ -71,8 +71,8 @@ int Viewer::run() {
               << "), medians: pipeline " << pipeline << " ms, display " << display << " ms, UI " << ui << " ms ("
               << 100.0 * ui / (pipeline + display + ui) << " % of the frame)\n";
     if (error_)
-      std::cout << std::setprecision(4) << "aolab view: final AO against the reference: RMSE " << error_->rmse
-                << ", SSIM " << error_->ssim << ", bias " << error_->bias << "\n";
+      std::cout << std::setprecision(4) << "aolab view: final AO against the reference: RMSE " << (*error_)[kRmse]
+                << ", SSIM " << (*error_)[kSsim] << ", bias " << (*error_)[kBias] << "\n";
   }
   return 0;
 }

@@ -144,7 +144,7 @@ void Viewer::output_panel() {
     ImGui::TextUnformatted("(for an earlier frame)");
   if (shown_ == kErrorChoice && error_)
     ImGui::Text("final AO: RMSE %.4f  SSIM %.3f  bias %+.4f\nblue: too dark, red: too bright (full at 0.5)",
-                error_->rmse, error_->ssim, error_->bias);
+                (*error_)[kRmse], (*error_)[kSsim], (*error_)[kBias]);
 }
 
 void Viewer::camera_panel() {
