@@ -4,6 +4,7 @@
 #include "image/image.hpp"
 #include "metrics/error_metrics.hpp"
 #include "metrics/image_difference.hpp"
+#include "metrics/metric_table.hpp"
 #include "metrics/metrics_json.hpp"
 
 #include <cstdio>
@@ -82,30 +83,23 @@ void print_title(const CompareArgs& args) {
   std::printf("reference %s, estimate %s\n", args.reference.c_str(), args.estimate.c_str());
 }
 
-void print_stats_row(const std::string& region, const ErrorStats& s) {
-  std::printf("%-11s %9zu %9.6f %9.6f %+10.6f %9.6f %9.6f %9.6f %+10.6f %11.6f %9zu\n", region.c_str(), s.pixels,
-              s.rmse, s.mae, s.bias, s.p99_abs, s.ssim, s.fit_gain, s.fit_offset, s.fitted_rmse, s.nonfinite);
-}
-
 void print_comparison(const CompareArgs& args, const AoComparison& comparison) {
+  const MetricColumns columns = every_metric_column(9, 6);
   print_title(args);
-  std::printf("%-11s %9s %9s %9s %10s %9s %9s %9s %10s %11s %9s\n", "region", "pixels", "rmse", "mae", "bias",
-              "p99_abs", "ssim", "fit_gain", "fit_offset", "fitted_rmse", "nonfinite");
-  print_stats_row("all", comparison.all);
-  for (const RegionStats& region : comparison.regions) print_stats_row(region.region, region.stats);
+  std::printf("%-11s %9s%s\n", "region", "pixels", metric_header(columns).c_str());
+  const auto print_row = [&](const std::string& region, const ErrorStats& stats) {
+    std::printf("%-11s %9zu%s\n", region.c_str(), stats.pixels, metric_cells(columns, stats).c_str());
+  };
+  print_row("all", comparison.all);
+  for (const RegionStats& region : comparison.regions) print_row(region.region, region.stats);
 }
 
-template <class WriteMetrics>
-void print_json(const CompareArgs& args, const Image& reference, const char* key, WriteMetrics write_metrics) {
-  JsonWriter json(std::cout);
-  json.begin_object()
-      .field("reference", args.reference.string())
-      .field("estimate", args.estimate.string())
-      .field("width", reference.width)
-      .field("height", reference.height)
-      .key(key);
-  write_metrics(json);
-  json.end_object();
+void print_json(const CompareArgs& args, const Image& reference, const char* key, Json metrics) {
+  std::cout << json_text({{"reference", args.reference.string()},
+                          {"estimate", args.estimate.string()},
+                          {"width", reference.width},
+                          {"height", reference.height},
+                          {key, std::move(metrics)}});
 }
 
 int compare_ao_images(const CompareArgs& args, const Image& reference, const Image& estimate) {
@@ -116,7 +110,7 @@ int compare_ao_images(const CompareArgs& args, const Image& reference, const Ima
   std::optional<Image> depth;
   if (depth_file) depth = read_single_channel(*depth_file, args.reference, reference);
   const AoComparison comparison = compare_ao(reference, estimate, geometry, depth ? &*depth : nullptr);
-  if (args.json) print_json(args, reference, "ao", [&](JsonWriter& json) { write_comparison(json, comparison); });
+  if (args.json) print_json(args, reference, "ao", comparison_json(comparison));
   else print_comparison(args, comparison);
   return 0;
 }
@@ -125,7 +119,7 @@ int compare_colour_images(const CompareArgs& args, const Image& reference, const
   if (args.mask || args.depth) throw UsageError("--mask and --depth apply to 1-channel AO images, not colour images");
   const DifferentPixels difference = different_pixels(reference, estimate);
   if (args.json) {
-    print_json(args, reference, "different_pixels", [&](JsonWriter& json) { write_different_pixels(json, difference); });
+    print_json(args, reference, "different_pixels", different_pixels_json(difference));
     return 0;
   }
   print_title(args);
