@@ -102,18 +102,11 @@ TEST(Alchemy, NormalsFromDepthGiveTheGBuffersAoInACorner) {
   for (const Renderer::Output& output : depth->renderer().outputs()) EXPECT_NE(output.slot, "normal") << output.pass;
 }
 
+// The declaration says so (the normal slot is required while normal is gbuffer), and the config
+// validator refuses the pipeline before anything renders.
 TEST(Alchemy, GBufferNormalsNeedTheNormalInput) {
-  auto run = make_run(ao_pipeline("box", kBoxView, kDepthOnly));
-  EXPECT_THROW(
-      {
-        try {
-          run->render(1);
-        } catch (const std::runtime_error& error) {
-          EXPECT_STREQ(error.what(), "alchemy: normal 'gbuffer' needs the 'normal' input wired (or set normal: depth)");
-          throw;
-        }
-      },
-      std::runtime_error);
+  EXPECT_EQ(load_error(ao_pipeline("box", kBoxView, kDepthOnly)),
+            "missing required input 'ao.inputs.normal' (rgba16f) of plugin 'alchemy', required by ao.normal = gbuffer");
 }
 
 }  // namespace

@@ -37,6 +37,27 @@ TEST(BadInput, ObjFaceIndexOutOfRangeNamesFileAndLine) {
       << crashed.output;
 }
 
+// Issue 24: MSSAO hands its inputs down to its base, so alchemy's `normal: gbuffer` requires the
+// wrapper's normal input; validation says so at the pass's line before anything renders.
+TEST(BadInput, MssaoOverAlchemyWithOnlyDepthWiredFailsValidation) {
+  const fs::path config = write_file(temp_dir() / "mssao.yaml",
+                                     "output: {width: 32, height: 18}\n"
+                                     "camera: {eye: [5.5, 3.2, 6.5], target: [0, 0.6, 0], fov_y_deg: 50}\n"
+                                     "passes:\n"
+                                     "  - {name: gbuffer, plugin: gbuffer}\n"
+                                     "  - {name: ao, plugin: mssao, base: {plugin: alchemy, params: {radius: 1}},\n"
+                                     "     inputs: {depth: gbuffer.depth}}\n");
+  const CommandResult result = run_cli("run " + config.string() + kSmallRun);
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_TRUE(contains(result.output, config.string() + ":5:5: error: base plugin 'alchemy' of pass 'ao' reads input "
+                                      "'normal' (rgba16f), required by ao.base.normal = gbuffer, which ao.inputs must wire"))
+      << result.output;
+  EXPECT_EQ(line_count(result.output), 1) << result.output;
+  const CommandResult depth_normals = run_cli("run " + config.string() + kSmallRun +
+                                              " --set ao.base.params.normal=depth --out " + (temp_dir() / "out").string());
+  EXPECT_EQ(depth_normals.exit_code, 0) << depth_normals.output;
+}
+
 TEST(BadInput, PfmHeaderLargerThanTheFileIsRefusedBeforeAllocating) {
   const fs::path pfm = write_file(temp_dir() / "huge.pfm", "Pf\n2147483647 2147483647\n-1.0\n0123456789abcdef");
   const CommandResult result = run_cli("compare " + pfm.string() + " " + pfm.string());

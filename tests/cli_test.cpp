@@ -82,12 +82,19 @@ TEST(Cli, PluginsListsDeclaredParameters) {
   const CommandResult text = run_cli("plugins");
   ASSERT_EQ(text.exit_code, 0) << text.output;
   EXPECT_NE(text.output.find("alchemy 1.0 (base technique)"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("  samples          int    cost                default 16 "), std::string::npos);
+  EXPECT_NE(text.output.find("  inputs:  depth (r32f), normal (rgba16f, needed when normal = gbuffer)"), std::string::npos);
   const CommandResult json = run_cli("plugins --json");
   ASSERT_EQ(json.exit_code, 0);
   EXPECT_NE(json.output.find("\"id\": \"radius\""), std::string::npos);
   EXPECT_NE(json.output.find("\"unit\": \"m\""), std::string::npos);
+  for (const char* declared : {"\"role\": \"radius\"", "\"role\": \"cost\"", "\"tunable\": false",
+                              "\"required_when\": {", "\"choice\": \"gbuffer\""})
+    EXPECT_NE(json.output.find(declared), std::string::npos) << declared;
   const CommandResult markdown = run_cli("plugins --markdown alchemy");
-  EXPECT_NE(markdown.output.find("| `samples` | int | 16 | [1, 64] |"), std::string::npos) << markdown.output;
+  EXPECT_NE(markdown.output.find("| `samples` | int | cost | 16 | [1, 64] |"), std::string::npos) << markdown.output;
+  EXPECT_NE(markdown.output.find("| `normal` | enum | quality, not tuned | gbuffer |"), std::string::npos);
+  EXPECT_NE(markdown.output.find("normal (rgba16f, needed when normal = gbuffer)"), std::string::npos);
 }
 
 }  // namespace

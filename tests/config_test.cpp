@@ -29,9 +29,9 @@ constexpr SlotInfo kGbufferOutputs[] = {
 
 constexpr const char* kSampleShapes[] = {"hemisphere", "sphere"};
 constexpr ParamInfo kAlchemyParams[] = {
-    {"radius", "Radius", ParamType::Float, 0.5, 0.01, 100, "m", "sampling radius"},
-    {"samples", "Samples", ParamType::Int, 8, 1, 64, "", "samples per pixel"},
-    {"mode", "Mode", ParamType::Enum, 0, 0, 1, "", "sample shape", kSampleShapes, 2},
+    {"radius", "Radius", ParamType::Float, 0.5, 0.01, 100, "m", ParamRole::Radius, "sampling radius"},
+    {"samples", "Samples", ParamType::Int, 8, 1, 64, "", ParamRole::Cost, "samples per pixel"},
+    {"mode", "Mode", ParamType::Enum, 0, 0, 1, "", ParamRole::Quality, "sample shape", kSampleShapes, 2},
 };
 constexpr SlotInfo kDepthAndNormal[] = {
     {"depth", Format::R32F, 1.0f, false, ""},
@@ -40,8 +40,8 @@ constexpr SlotInfo kDepthAndNormal[] = {
 constexpr SlotInfo kAoOutput[] = {{"ao", Format::R16F, 1.0f, false, "occlusion"}};
 
 constexpr ParamInfo kCrytekParams[] = {
-    {"radius", "Radius", ParamType::Float, 0.5, 0.01, 10, "m", "sampling radius"},
-    {"samples", "Samples", ParamType::Int, 8, 1, 32, "", "samples per pixel"},
+    {"radius", "Radius", ParamType::Float, 0.5, 0.01, 10, "m", ParamRole::Radius, "sampling radius"},
+    {"samples", "Samples", ParamType::Int, 8, 1, 32, "", ParamRole::Cost, "samples per pixel"},
 };
 constexpr SlotInfo kDepthAndOptionalNormal[] = {
     {"depth", Format::R32F, 1.0f, false, ""},
@@ -50,11 +50,22 @@ constexpr SlotInfo kDepthAndOptionalNormal[] = {
 
 constexpr const char* kBlurModes[] = {"box", "bilateral"};
 constexpr ParamInfo kBlurParams[] = {
-    {"mode", "Mode", ParamType::Enum, 0, 0, 1, "", "filter", kBlurModes, 2},
+    {"mode", "Mode", ParamType::Enum, 0, 0, 1, "", ParamRole::Quality, "filter", kBlurModes, 2},
 };
 constexpr SlotInfo kBlurInputs[] = {
     {"ao", Format::R16F, 1.0f, false, ""},
-    {"depth", Format::R32F, 1.0f, true, "edge stops"},
+    {"depth", Format::R32F, 1.0f, true, "edge stops", {"mode", "bilateral"}},
+};
+
+// A base technique that takes its normals from an input or from depth, as alchemy does.
+constexpr const char* kNormalSources[] = {"gbuffer", "depth"};
+constexpr ParamInfo kChosenNormalParams[] = {
+    {"radius", "Radius", ParamType::Float, 0.5, 0.01, 10, "m", ParamRole::Radius, "sampling radius"},
+    {"normal", "Normal", ParamType::Enum, 0, 0, 1, "", ParamRole::Quality, "normal source", kNormalSources, 2},
+};
+constexpr SlotInfo kDepthAndChosenNormal[] = {
+    {"depth", Format::R32F, 1.0f, false, ""},
+    {"normal", Format::RGBA16F, 1.0f, true, "", {"normal", "gbuffer"}},
 };
 
 constexpr SlotInfo kBlendInputs[] = {
@@ -65,9 +76,9 @@ constexpr SlotInfo kBlendOutputs[] = {{"color", Format::RGBA16F, 1.0f, false, ""
 
 constexpr double kDefaultWeights[] = {0.5, 0.3, 0.2};
 constexpr ParamInfo kMssaoParams[] = {
-    {"levels", "Levels", ParamType::Int, 3, 1, 6, "", "resolution levels"},
-    {"weights", "Weights", ParamType::FloatList, 0, 0, 1, "", "per-level weights", nullptr, 0, kDefaultWeights, 3},
-    {"upsample_bilateral", "Bilateral upsampling", ParamType::Bool, 1, 0, 1, "", "edge-aware upsampling"},
+    {"levels", "Levels", ParamType::Int, 3, 1, 6, "", ParamRole::Cost, "resolution levels"},
+    {"weights", "Weights", ParamType::FloatList, 0, 0, 1, "", ParamRole::Quality, "per-level weights", nullptr, 0, kDefaultWeights, 3},
+    {"upsample_bilateral", "Bilateral upsampling", ParamType::Bool, 1, 0, 1, "", ParamRole::Quality, "edge-aware upsampling"},
 };
 
 constexpr SlotInfo kDepthInput[] = {{"depth", Format::R32F, 1.0f, false, ""}};
@@ -99,7 +110,9 @@ const PluginDescriptor kAlchemy = describe("alchemy", kAlchemyParams, kDepthAndN
 const PluginDescriptor kCrytek = describe("crytek", kCrytekParams, kDepthAndOptionalNormal, kAoOutput, true);
 const PluginDescriptor kBlur = describe("blur", kBlurParams, kBlurInputs, kAoOutput);
 const PluginDescriptor kBlend = describe("blend", {}, kBlendInputs, kBlendOutputs);
-const PluginDescriptor kMssao = describe("mssao", kMssaoParams, kDepthAndNormal, kAoOutput, false, true);
+const PluginDescriptor kChosenNormal =
+    describe("chosen_normal", kChosenNormalParams, kDepthAndChosenNormal, kAoOutput, true);
+const PluginDescriptor kMssao = describe("mssao", kMssaoParams, kDepthAndOptionalNormal, kAoOutput, false, true);
 const PluginDescriptor kHalfDepth = describe("half_depth", {}, kDepthInput, kHalfDepthOutput);
 
 const std::vector<std::string> kScenes = {"default", "sponza", "cornell_box"};
@@ -142,7 +155,7 @@ std::string with(std::string yaml, std::string_view from, std::string_view to) {
 class ConfigTest : public ::testing::Test {
  protected:
   ConfigTest() {
-    for (const PluginDescriptor* plugin : {&kGbuffer, &kAlchemy, &kCrytek, &kBlur, &kBlend, &kMssao, &kHalfDepth})
+    for (const PluginDescriptor* plugin : {&kGbuffer, &kAlchemy, &kCrytek, &kChosenNormal, &kBlur, &kBlend, &kMssao, &kHalfDepth})
       plugins_.add(*plugin);
   }
 
@@ -263,7 +276,8 @@ TEST_F(ConfigTest, ReadsBoolListAndBaseParameters) {
 }
 
 TEST_F(ConfigTest, OptionalInputMayStayUnbound) {
-  const PipelineConfig config = load(with(kValid, "inputs: {ao: ao.ao, depth: gbuffer.depth}", "inputs: {ao: ao.ao}"));
+  const std::string box = with(kValid, "params: {mode: bilateral}", "params: {mode: box}");
+  const PipelineConfig config = load(with(box, "inputs: {ao: ao.ao, depth: gbuffer.depth}", "inputs: {ao: ao.ao}"));
   EXPECT_EQ(config.passes[2].inputs.size(), 1u);
 }
 
@@ -708,6 +722,16 @@ TEST_F(ConfigTest, TheWrapperMustWireWhatItsBaseReads) {
                              "base plugin 'alchemy' of pass 'mssao' reads input 'normal' (rgba16f), which mssao.inputs must wire");
 }
 
+TEST_F(ConfigTest, TheWrapperMustWireWhatItsBasesParametersMakeItRead) {
+  const std::string yaml = with(with(kWrapped, "inputs: {depth: gbuffer.depth, normal: gbuffer.normal}", "inputs: {depth: gbuffer.depth}"),
+                                "base: {plugin: alchemy, params: {radius: 2, samples: 4}}",
+                                "base: {plugin: chosen_normal, params: {radius: 2}}");
+  EXPECT_EQ(error(yaml), at(yaml, "name: mssao") +
+                             "base plugin 'chosen_normal' of pass 'mssao' reads input 'normal' (rgba16f), required by "
+                             "mssao.base.normal = gbuffer, which mssao.inputs must wire");
+  EXPECT_EQ(load(yaml, {"mssao.base.normal=depth"}).passes[1].inputs.size(), 1u);
+}
+
 TEST_F(ConfigTest, UnknownBasePlugin) {
   const std::string yaml = with(kWrapped, "base: {plugin: alchemy", "base: {plugin: alcemy");
   EXPECT_EQ(error(yaml), at(yaml, "alcemy") + "unknown plugin 'alcemy' in mssao.base.plugin (did you mean 'alchemy'?)");
@@ -779,6 +803,12 @@ TEST_F(ConfigTest, MissingRequiredInput) {
   const std::string yaml = with(kValid, "{ao: blur.ao, color: gbuffer.color}", "{ao: blur.ao}");
   EXPECT_EQ(error(yaml),
             file() + ":11:5: error: missing required input 'blend.inputs.color' (rgba8) of plugin 'blend'");
+}
+
+TEST_F(ConfigTest, AParametersValueMakesAnOptionalInputRequired) {
+  const std::string yaml = with(kValid, "{ao: ao.ao, depth: gbuffer.depth}", "{ao: ao.ao}");
+  EXPECT_EQ(error(yaml), at(yaml, "{name: blur") + "missing required input 'blur.inputs.depth' (r32f) of plugin "
+                                                   "'blur', required by blur.mode = bilateral");
 }
 
 TEST_F(ConfigTest, PassWithoutInputsMissesItsRequiredOnes) {

@@ -156,18 +156,26 @@ TEST(Pipeline, GaussianBlurIsItsDefinition) {
 }
 
 TEST(Pipeline, BilateralBlurNeedsDepth) {
-  auto run = make_run(kHeader + kAlchemy + "  - {name: blur, plugin: blur, inputs: {ao: ao.ao}}\n",
-                      {"blur.mode=bilateral"});
-  EXPECT_THROW(
-      {
-        try {
-          run->render(1);
-        } catch (const std::runtime_error& error) {
-          EXPECT_STREQ(error.what(), "blur: mode 'bilateral' needs the 'depth' input wired");
-          throw;
-        }
-      },
-      std::runtime_error);
+  const std::string blur = kHeader + kAlchemy + "  - {name: blur, plugin: blur, inputs: {ao: ao.ao}}\n";
+  EXPECT_EQ(load_error(blur, {"blur.mode=bilateral"}),
+            "missing required input 'blur.inputs.depth' (r32f) of plugin 'blur', required by blur.mode = bilateral");
+  EXPECT_NO_THROW(make_run(blur, {"blur.mode=gaussian"}));
+}
+
+TEST(Pipeline, AParameterEditThatNeedsAnUnwiredInputIsRefused) {
+  auto run = make_run(kHeader + kAlchemy + "  - {name: blur, plugin: blur, inputs: {ao: ao.ao}}\n");
+  ParamValues bilateral = run->config().passes[2].params;
+  bilateral.values[bilateral.index_of("mode")] = {1};
+  EXPECT_THROW(run->set_params("blur", bilateral), ConfigError);
+  EXPECT_EQ(run->config().passes[2].params.choice("mode"), "gaussian");
+  EXPECT_NO_THROW(run->render(1));
+}
+
+TEST(Pipeline, MultiplyBlendNeedsTheColour) {
+  const std::string blend = kHeader + kAlchemy + "  - {name: blend, plugin: blend, inputs: {ao: ao.ao}}\n";
+  EXPECT_EQ(load_error(blend),
+            "missing required input 'blend.inputs.color' (rgba8) of plugin 'blend', required by blend.mode = multiply");
+  EXPECT_NO_THROW(make_run(blend, {"blend.mode=ao_only"}));
 }
 
 TEST(Pipeline, BlendIsColourTimesAo) {

@@ -120,7 +120,7 @@ TEST_F(ReferenceCli, APipelineWithoutARadiusNeedsOne) {
   const CommandResult given = run_cli("reference " + config.string() + " --radius 0.5 --rays 8 --out " + temp_dir().string());
   unsetenv("AOLAB_PLUGIN_PATH");
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.output.find(config.string() + ": no pass has a 'radius' parameter; give the reference's with --radius R"),
+  EXPECT_NE(result.output.find(config.string() + ": no pass declares an AO radius (a parameter of role radius); give the reference's with --radius R"),
             std::string::npos)
       << result.output;
   EXPECT_EQ(given.exit_code, 0) << given.output;

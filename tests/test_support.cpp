@@ -95,6 +95,16 @@ std::unique_ptr<PipelineRun> make_run(const std::string& yaml, const std::vector
   return std::make_unique<PipelineRun>(plugins(), std::move(config));
 }
 
+std::string load_error(const std::string& yaml, const std::vector<std::string>& overrides) {
+  try {
+    load_pipeline(write_file(temp_dir() / "pipeline.yaml", yaml), overrides, plugins(), builtin_scene_names());
+  } catch (const ConfigError& error) {
+    return error.message();
+  }
+  ADD_FAILURE() << "the pipeline loaded";
+  return "";
+}
+
 glm::ivec2 project(const PipelineRun& run, glm::vec3 world) { return pixel_of(run, world); }
 
 glm::vec3 unproject(const PipelineRun& run, glm::ivec2 pixel, float depth) {

@@ -35,6 +35,8 @@ std::filesystem::path write_file(const std::filesystem::path& file, const std::s
 
 // A pipeline from YAML text (written to a temp file), validated and built on the test context.
 std::unique_ptr<PipelineRun> make_run(const std::string& yaml, const std::vector<std::string>& overrides = {});
+// The message of the ConfigError that validating `yaml` throws; a test failure when it loads.
+std::string load_error(const std::string& yaml, const std::vector<std::string>& overrides = {});
 
 // Pixel coordinates of a world-space point in a run's output (x right, y up from the bottom).
 glm::ivec2 project(const PipelineRun& run, glm::vec3 world);

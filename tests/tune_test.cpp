@@ -11,6 +11,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 
 namespace aolab::test {
@@ -28,16 +29,24 @@ const TuneParameter& parameter(const SearchSpace& space, const std::string& name
   throw std::out_of_range(name);
 }
 
+std::vector<std::string> names(const SearchSpace& space) {
+  std::vector<std::string> found;
+  for (const TuneParameter& candidate : space.parameters()) found.push_back(candidate.name);
+  return found;
+}
+
 TEST(TuneSearchSpace, ComesFromTheDeclarations) {
   const SearchSpace space(load("alchemy.yaml"), {}, "--params");
-  ASSERT_EQ(space.size(), 8u);  // radius, samples, sigma, beta, k, epsilon, levels, normal
+  // Not samples and levels (cost) nor normal (a choice of backend).
+  EXPECT_EQ(names(space), (std::vector<std::string>{"radius", "sigma", "beta", "k", "epsilon"}));
   const TuneParameter& radius = parameter(space, "radius");
   EXPECT_TRUE(radius.log_scale);  // [0.01, 100] m spans four decades
   EXPECT_DOUBLE_EQ(radius.value_at(0), 0.01);
   EXPECT_DOUBLE_EQ(radius.value_at(0.5), 1);
   EXPECT_DOUBLE_EQ(radius.value_at(1), 100);
   EXPECT_NEAR(radius.unit_of(1), 0.5, 1e-12);
-  const TuneParameter& samples = parameter(space, "samples");
+  const std::vector<std::string> requested = {"samples"};
+  const TuneParameter& samples = parameter(SearchSpace(load("alchemy.yaml"), requested, "--params"), "samples");
   EXPECT_TRUE(samples.log_scale);
   EXPECT_EQ(samples.value_at(0.5), 8);  // sqrt(1 * 64), an integer
   EXPECT_EQ(samples.value_at(0.51), 8);
@@ -60,7 +69,7 @@ TEST(TuneSearchSpace, CoversAWrappersBaseListsAndEnums) {
   const std::vector<double> start = space.unit_point(config);
   PipelineConfig changed = config;
   space.apply(start, changed);
-  EXPECT_EQ(space.describe(start).substr(0, 47), "levels=5 combine=weighted weights.0=1 weights.1");
+  EXPECT_EQ(space.describe(start).substr(0, 38), "combine=weighted weights.0=1 weights.1");
   EXPECT_EQ(changed.passes[1].params.list("weights"), config.passes[1].params.list("weights"));
   EXPECT_EQ(changed.passes[1].base->params.number("radius"), 2);
 }
@@ -72,6 +81,48 @@ TEST(TuneSearchSpace, ParamsRestrictItAndReachOtherPasses) {
   EXPECT_EQ(parameter(space, "blur.radius").pass, "blur");
   EXPECT_EQ(parameter(space, "blur.radius").type, ParamType::Int);
   EXPECT_EQ(space.touched_passes(), (std::vector<std::pair<std::string, bool>>{{"ao", false}, {"blur", false}}));
+}
+
+// The guard: with default options tune searches neither a cost parameter (a count of
+// samples, steps, slices or levels) nor a choice of backend, of any shipped config's technique.
+TEST(TuneSearchSpace, ByDefaultLeavesCostParametersAndUntunableChoicesAlone) {
+  int configs = 0;
+  for (const char* folder : {"/configs", "/configs/bench/study"})
+    for (const fs::directory_entry& entry : fs::directory_iterator(std::string(AOLAB_SOURCE_DIR) + folder)) {
+      if (entry.path().extension() != ".yaml") continue;
+      const PipelineConfig config = load_pipeline(entry.path(), {}, plugins(), builtin_scene_names());
+      const SearchSpace space(config, {}, "--params");
+      EXPECT_GT(space.size(), 0u) << entry.path();
+      for (const TuneParameter& searched : space.parameters()) {
+        const PassConfig& pass = config.passes[static_cast<std::size_t>(config.pass_index(searched.pass))];
+        const ParamValues& values = searched.base ? pass.base->params : pass.params;
+        const ParamInfo& info = values.plugin->params[searched.index];
+        EXPECT_NE(info.role, ParamRole::Cost) << entry.path() << ": " << searched.name;
+        EXPECT_TRUE(info.tunable) << entry.path() << ": " << searched.name;
+      }
+      ++configs;
+    }
+  EXPECT_GE(configs, 10);
+  const std::vector<std::string> ue4 = names(SearchSpace(load("ue4.yaml"), {}, "--params"));
+  EXPECT_EQ(ue4, (std::vector<std::string>{"radius", "intensity", "power", "bias", "jitter"}));
+  const std::vector<std::string> mssao = names(SearchSpace(load("mssao.yaml"), {}, "--params"));
+  for (const char* cost : {"levels", "base.samples", "base.levels", "base.normal"})
+    EXPECT_EQ(std::count(mssao.begin(), mssao.end(), cost), 0) << cost;
+}
+
+TEST(TuneSearchSpace, NamedCostParametersAreSearchedButUntunableChoicesNever) {
+  const std::vector<std::string> cost = {"samples", "levels"};
+  EXPECT_EQ(names(SearchSpace(load("alchemy.yaml"), cost, "--params")), cost);
+  for (const std::string untunable : {"normal", "blend.mode"}) {
+    const std::vector<std::string> requested = {untunable};
+    try {
+      const SearchSpace space(load("alchemy.yaml"), requested, "--params");
+      FAIL() << "no error for " << untunable;
+    } catch (const ConfigError& error) {
+      EXPECT_EQ(std::string(error.what()), "--params: error: '" + untunable + "' is a choice of backend or precision, "
+                                           "not a quality parameter: tune never searches it (set it with --set)");
+    }
+  }
 }
 
 TEST(TuneSearchSpace, AnUndeclaredParameterGetsADidYouMean) {
@@ -191,6 +242,25 @@ TEST_F(TuneRun, TenEvaluationsLowerTheErrorOfABadStartAndResume) {
   const CommandResult other = tune(out, "--evaluations 10 --metric mae --no-chart");
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_NE(other.output.find("sweep.json: error: this folder holds sweep 'tune bad'"), std::string::npos) << other.output;
+}
+
+TEST_F(TuneRun, DefaultOptionsNeverChangeTheSampleCountOrTheNormalSource) {
+  const fs::path out = temp_dir() / "defaults";
+  const CommandResult result = run_cli("tune " + config_.string() + " --view front --reference-radius 1 --rays 16 " +
+                                       "--set ao.params.normal=depth --evaluations 4 --no-chart --out " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::ifstream evaluations(out / "evaluations.jsonl");
+  int rows = 0;
+  for (std::string line; std::getline(evaluations, line); ++rows) {
+    const std::string params = ResultRow::from_json_line(line).text("params");
+    EXPECT_TRUE(params.starts_with("radius=")) << params;
+    for (const char* untouched : {"samples=", "levels=", "normal="})
+      EXPECT_EQ(params.find(untouched), std::string::npos) << params;
+  }
+  EXPECT_EQ(rows, 4);
+  const YAML::Node tuned = YAML::LoadFile((out / "tuned.yaml").string());
+  EXPECT_EQ(tuned["passes"][1]["params"]["samples"].as<int>(), 4);
+  EXPECT_EQ(tuned["passes"][1]["params"]["normal"].as<std::string>(), "depth");
 }
 
 TEST_F(TuneRun, ABudgetNoPointMeetsNamesTheCheapest) {

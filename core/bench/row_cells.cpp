@@ -1,5 +1,7 @@
 #include "bench/row_cells.hpp"
 
+#include "pipeline/descriptor_lookup.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -30,9 +32,10 @@ std::string column_word(std::string name) {
   return name;
 }
 
+// The parameters of the technique a pass runs: the one that declares an AO radius, itself or its base.
 const ParamValues* technique_params(const PassConfig& pass) {
-  if (pass.base && (pass.base->params.has("samples") || pass.base->params.has("radius"))) return &pass.base->params;
-  if (pass.params.has("samples") || pass.params.has("radius")) return &pass.params;
+  if (pass.base && find_role(*pass.base->params.plugin, ParamRole::Radius)) return &pass.base->params;
+  if (find_role(*pass.descriptor, ParamRole::Radius)) return &pass.params;
   return nullptr;
 }
 

@@ -1,5 +1,6 @@
 #include "check/conformance.hpp"
 
+#include "pipeline/descriptor_lookup.hpp"
 #include "scene/builtin_scenes.hpp"
 
 #include <unistd.h>
@@ -47,9 +48,8 @@ std::optional<std::string> ao_pass(const PluginDescriptor& plugin, const PluginD
     inputs += (inputs.empty() ? "" : ", ") + slot + ": gbuffer." + slot;
   }
   std::string params;
-  for (std::uint32_t i = 0; i < plugin.param_count; ++i)
-    if (plugin.params[i].id == std::string_view("radius") && plugin.params[i].unit == std::string_view("m"))
-      params = "params: {radius: " + std::to_string(kCheckRadius) + "}";
+  if (const ParamInfo* radius = find_role(plugin, ParamRole::Radius))
+    params = "params: {" + std::string(radius->id) + ": " + std::to_string(kCheckRadius) + "}";
   const std::string technique = "plugin: " + std::string(plugin.id) + (params.empty() ? "" : ", " + params);
   const std::string pass = wrapper ? "plugin: " + std::string(wrapper->id) + ", base: {" + technique + "}" : technique;
   return "{name: ao, " + pass + ", inputs: {" + inputs + "}}";
@@ -117,15 +117,9 @@ void check_crease(const TechniqueRuns& runs, const std::string& slot, const std:
   results.push_back({prefix + "open floor stays bright", at_floor > 0.95f, format("%.3f > 0.95", at_floor)});
 }
 
-void check_intensity(const TechniqueRuns& runs, const PluginDescriptor& plugin, const std::string& slot,
+void check_intensity(const TechniqueRuns& runs, const ParamInfo& info, const std::string& slot,
                      std::vector<CheckResult>& results) {
-  const ParamValues defaults = ParamValues::defaults(plugin);
-  const std::string id = plugin.intensity_param;
-  if (!defaults.has(id)) {
-    results.push_back({"darker as " + id + " grows", false, "no parameter '" + id + "' declared"});
-    return;
-  }
-  const ParamInfo& info = plugin.params[defaults.index_of(id)];
+  const std::string id = info.id;
   const double top = info.default_value > 0 ? info.default_value : info.max;
   std::vector<double> values;
   std::vector<float> crease;
@@ -188,7 +182,8 @@ std::vector<CheckResult> check_technique(const PluginRegistry& plugins, const Pl
   check_plane(runs, slot, "from above", kTopDown, results);
   check_plane(runs, slot, "obliquely", kOblique, results);
   check_crease(runs, slot, "", results);
-  if (plugin.intensity_param) check_intensity(runs, plugin, slot, results);
+  for (const ParamInfo* intensity : params_with_role(plugin, ParamRole::Intensity))
+    check_intensity(runs, *intensity, slot, results);
   check_range(runs, slot, "", results);
   const PluginDescriptor* mssao = plugins.find("mssao");
   if (plugin.base_technique && mssao) {

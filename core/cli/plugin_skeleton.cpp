@@ -16,10 +16,16 @@ namespace {
 
 using namespace aolab;
 
+// Each parameter's role tells the tools what it is for: references are traced at the radius,
+// `aolab check` tests that AO darkens with the intensity, and `aolab tune` leaves cost parameters
+// (tap counts) where the config sets them.
 constexpr ParamInfo kParams[] = {
-    {"radius", "Radius", ParamType::Float, 1.0, 0.01, 100.0, "m",
+    {"radius", "Radius", ParamType::Float, 1.0, 0.01, 100.0, "m", ParamRole::Radius,
      "World-space radius of the sampled disk: larger finds farther occluders."},
-    {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 10.0, "", "Scales the occlusion: higher gives darker AO."},
+    {"samples", "Samples", ParamType::Int, 12, 1, 64, "", ParamRole::Cost,
+     "Taps per pixel: more lowers noise at a linear cost."},
+    {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 10.0, "", ParamRole::Intensity,
+     "Scales the occlusion: higher gives darker AO."},
 };
 constexpr SlotInfo kInputs[] = {
     {"depth", Format::R32F, 1.0f, false, "Linear view depth."},
@@ -63,8 +69,7 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = true,  // a wrapper (MSSAO) may run it at any resolution
-    .create = @CREATE@, .destroy = destroy_pass,
-    .intensity_param = "intensity"};
+    .create = @CREATE@, .destroy = destroy_pass};
 
 }  // namespace
 
@@ -80,13 +85,12 @@ constexpr const char* kEstimator = R"(#version 450 core
 uniform sampler2D u_depth;
 uniform sampler2D u_normal;
 uniform float u_radius;
+uniform int u_samples;
 uniform float u_intensity;
 uniform float u_proj_scale;
 uniform float u_far;
 
 layout(location = 0) out float o_ao;
-
-const int kTaps = 12;
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -102,14 +106,14 @@ void main() {
   float rotation = rotation_angle(pixel);
   vec2 direction = vec2(cos(rotation), sin(rotation));
   float sum = 0.0;
-  for (int i = 0; i < kTaps; ++i) {
-    vec2 offset = disk_pixels * vogel_radius(i, kTaps) * direction;  // Vogel's spiral, tap by tap
+  for (int i = 0; i < u_samples; ++i) {
+    vec2 offset = disk_pixels * vogel_radius(i, u_samples) * direction;  // Vogel's spiral, tap by tap
     direction = kGoldenAngleStep * direction;
     ivec2 tap = clamp(ivec2(gl_FragCoord.xy + offset), ivec2(0), ivec2(size) - 1);
     vec3 v = view_position(vec2(tap) + 0.5, texelFetch(u_depth, tap, 0).r, size) - center;
     sum += max(0.0, dot(v, normal) - 1e-4 * depth) / (dot(v, v) + 1e-4);
   }
-  o_ao = clamp(1.0 - 2.0 * u_intensity / float(kTaps) * sum, 0.0, 1.0);
+  o_ao = clamp(1.0 - 2.0 * u_intensity / float(u_samples) * sum, 0.0, 1.0);
 }
 )";
 

@@ -1,6 +1,7 @@
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
 #include "io/install_layout.hpp"
+#include "pipeline/descriptor_lookup.hpp"
 #include "pipeline/json_writer.hpp"
 #include "plugin/plugin_loader.hpp"
 #include "shader/shader_search_path.hpp"
@@ -54,13 +55,24 @@ std::string range_text(const ParamInfo& param) {
   return "[" + format_number(param.min) + ", " + format_number(param.max) + "]";
 }
 
+// "cost", or "quality, not tuned" for a choice tune never searches.
+std::string role_text(const ParamInfo& param) {
+  return std::string(role_name(param.role)) + (param.tunable ? "" : ", not tuned");
+}
+
+std::string optional_text(const SlotInfo& slot) {
+  if (!slot.optional) return "";
+  const ParamCondition& condition = slot.required_when;
+  if (!condition.param) return ", optional";
+  return ", needed when " + std::string(condition.param) + " = " + condition.choice;
+}
+
 std::string slots_text(const SlotInfo* slots, std::uint32_t count) {
   std::string text;
   for (std::uint32_t i = 0; i < count; ++i) {
     text += (i ? ", " : "") + std::string(slots[i].name) + " (" + format_name(slots[i].format);
     if (slots[i].scale != 1.0f) text += ", x" + format_number(slots[i].scale);
-    if (slots[i].optional) text += ", optional";
-    text += ")";
+    text += optional_text(slots[i]) + ")";
   }
   return text.empty() ? "none" : text;
 }
@@ -74,9 +86,9 @@ void print_text(const PluginRegistry& plugins) {
               << "\n  outputs: " << slots_text(plugin.outputs, plugin.output_count) << "\n";
     for (std::uint32_t i = 0; i < plugin.param_count; ++i) {
       const ParamInfo& param = plugin.params[i];
-      char line[256];
-      std::snprintf(line, sizeof line, "  %-16s %-6s default %-8s %-22s %-4s ", param.id, type_name(param.type),
-                    default_text(param).c_str(), range_text(param).c_str(), param.unit);
+      char line[320];
+      std::snprintf(line, sizeof line, "  %-16s %-6s %-19s default %-8s %-22s %-4s ", param.id, type_name(param.type),
+                    role_text(param).c_str(), default_text(param).c_str(), range_text(param).c_str(), param.unit);
       std::cout << line << param.doc << "\n";
     }
   }
@@ -90,10 +102,11 @@ std::string cell(const std::string& text) {
 }
 
 void print_markdown(const PluginDescriptor& plugin) {
-  std::cout << "| parameter | type | default | range | unit | effect |\n|---|---|---|---|---|---|\n";
+  std::cout << "| parameter | type | role | default | range | unit | effect |\n|---|---|---|---|---|---|---|\n";
   for (std::uint32_t i = 0; i < plugin.param_count; ++i) {
     const ParamInfo& param = plugin.params[i];
-    std::cout << "| `" << param.id << "` | " << type_name(param.type) << " | " << cell(default_text(param)) << " | "
+    std::cout << "| `" << param.id << "` | " << type_name(param.type) << " | " << role_text(param) << " | "
+              << cell(default_text(param)) << " | "
               << cell(range_text(param)) << " | " << param.unit << " | " << cell(param.doc) << " |\n";
   }
   std::cout << "\nInputs: " << slots_text(plugin.inputs, plugin.input_count)
@@ -102,14 +115,17 @@ void print_markdown(const PluginDescriptor& plugin) {
 
 void write_slots(JsonWriter& json, const SlotInfo* slots, std::uint32_t count) {
   json.begin_array();
-  for (std::uint32_t i = 0; i < count; ++i)
+  for (std::uint32_t i = 0; i < count; ++i) {
     json.begin_object()
         .field("name", slots[i].name)
         .field("format", format_name(slots[i].format))
         .field("scale", static_cast<double>(slots[i].scale))
         .field("optional", slots[i].optional)
-        .field("doc", slots[i].doc)
-        .end_object();
+        .field("doc", slots[i].doc);
+    if (const ParamCondition& condition = slots[i].required_when; condition.param)
+      json.key("required_when").begin_object().field("param", condition.param).field("choice", condition.choice).end_object();
+    json.end_object();
+  }
   json.end_array();
 }
 
@@ -131,7 +147,12 @@ void print_json(const PluginRegistry& plugins) {
     json.key("params").begin_array();
     for (std::uint32_t i = 0; i < plugin.param_count; ++i) {
       const ParamInfo& param = plugin.params[i];
-      json.begin_object().field("id", param.id).field("label", param.label).field("type", type_name(param.type));
+      json.begin_object()
+          .field("id", param.id)
+          .field("label", param.label)
+          .field("type", type_name(param.type))
+          .field("role", role_name(param.role))
+          .field("tunable", param.tunable);
       if (param.type == ParamType::Enum) {
         json.field("default", default_text(param)).key("choices").begin_array();
         for (std::uint32_t c = 0; c < param.choice_count; ++c) json.value(param.choices[c]);

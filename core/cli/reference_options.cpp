@@ -58,7 +58,7 @@ std::filesystem::path ReferenceOptions::cache_dir() const {
 ReferenceSettings ReferenceOptions::settings(const PipelineConfig& config, Occluders occluders) const {
   const std::optional<float> chosen = radius ? radius : ao_radius(config);
   if (!chosen)
-    throw UsageError(config.file.string() + ": no pass has a 'radius' parameter; give the reference's with --radius R");
+    throw UsageError(config.file.string() + ": no pass declares an AO radius (a parameter of role radius); give the reference's with --radius R");
   return {rays, *chosen, falloff, occluders, thickness, march_step_px};
 }
 

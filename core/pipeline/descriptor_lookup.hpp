@@ -1,4 +1,4 @@
-// A plugin descriptor's parameters and slots as spans, and lookups in them by name.
+// A plugin descriptor's parameters and slots as spans, and lookups in them by name and by role.
 #pragma once
 
 #include <aolab/plugin.hpp>
@@ -35,6 +35,30 @@ inline std::vector<std::string_view> param_ids(const PluginDescriptor& plugin) {
   std::vector<std::string_view> ids;
   for (const ParamInfo& param : params_of(plugin)) ids.emplace_back(param.id);
   return ids;
+}
+
+// The first parameter of `role` (a plugin declares at most one radius), or null.
+inline const ParamInfo* find_role(const PluginDescriptor& plugin, ParamRole role) {
+  for (const ParamInfo& param : params_of(plugin))
+    if (param.role == role) return &param;
+  return nullptr;
+}
+
+inline std::vector<const ParamInfo*> params_with_role(const PluginDescriptor& plugin, ParamRole role) {
+  std::vector<const ParamInfo*> found;
+  for (const ParamInfo& param : params_of(plugin))
+    if (param.role == role) found.push_back(&param);
+  return found;
+}
+
+inline const char* role_name(ParamRole role) {
+  switch (role) {
+    case ParamRole::Quality: return "quality";
+    case ParamRole::Radius: return "radius";
+    case ParamRole::Intensity: return "intensity";
+    case ParamRole::Cost: return "cost";
+  }
+  return "?";
 }
 
 }  // namespace aolab

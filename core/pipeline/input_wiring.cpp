@@ -49,15 +49,49 @@ void check_binding(const PipelineConfig& config, const PassConfig& consumer, con
                                           "scale " + format_number(slot.scale));
 }
 
+std::string_view chosen(const ParamValues& params, const char* id) {
+  const int index = params.index_of(id);
+  const ParamInfo& info = params.plugin->params[index];
+  const auto value = static_cast<std::uint32_t>(params.values[static_cast<std::size_t>(index)].front());
+  if (info.type == ParamType::Bool) return value ? "true" : "false";
+  return info.choices[value];
+}
+
+bool condition_holds(const ParamCondition& condition, const ParamValues& params) {
+  return condition.param && params.has(condition.param) && chosen(params, condition.param) == condition.choice;
+}
+
+// ", required by blur.mode = bilateral" where a parameter's value makes `slot` required.
+std::string required_by(const SlotInfo& slot, const std::string& params_key) {
+  if (!slot.optional) return "";
+  return ", required by " + params_key + slot.required_when.param + " = " + slot.required_when.choice;
+}
+
+bool bound(const PassConfig& pass, const SlotInfo& slot) {
+  return std::any_of(pass.inputs.begin(), pass.inputs.end(),
+                     [&](const InputBinding& input) { return input.slot == slot.name; });
+}
+
 void check_required_inputs(const PassConfig& pass) {
-  const auto bound = [&](const SlotInfo& slot) {
-    return std::any_of(pass.inputs.begin(), pass.inputs.end(),
-                       [&](const InputBinding& input) { return input.slot == slot.name; });
-  };
   for (const SlotInfo& slot : inputs_of(*pass.descriptor))
-    if (!slot.optional && !bound(slot))
+    if (input_required(slot, pass.params) && !bound(pass, slot))
       throw ConfigError(pass.location, "missing required input '" + pass.name + ".inputs." + slot.name + "' (" +
-                                           format_name(slot.format) + ") of plugin '" + pass.plugin + "'");
+                                           format_name(slot.format) + ") of plugin '" + pass.plugin + "'" +
+                                           required_by(slot, pass.name + "."));
+}
+
+// A wrapper hands its own inputs down to its base, so it must have each one the base reads.
+void check_base_inputs(const PassConfig& pass) {
+  const ParamValues& base_params = pass.base->params;
+  for (const SlotInfo& needed : inputs_of(*base_params.plugin)) {
+    if (!input_required(needed, base_params)) continue;
+    const SlotInfo* own = find_slot(inputs_of(*pass.descriptor), needed.name);
+    if (!own || !bound(pass, needed) || own->format != needed.format)
+      throw ConfigError(pass.location, "base plugin '" + pass.base->plugin + "' of pass '" + pass.name +
+                                           "' reads input '" + needed.name + "' (" + format_name(needed.format) + ")" +
+                                           required_by(needed, pass.name + ".base.") + ", which " + pass.name +
+                                           ".inputs must wire");
+  }
 }
 
 struct CycleStep {
@@ -106,8 +140,13 @@ void check_wiring(const PipelineConfig& config) {
   for (const PassConfig& pass : config.passes) {
     for (const InputBinding& input : pass.inputs) check_binding(config, pass, input);
     check_required_inputs(pass);
+    if (pass.base) check_base_inputs(pass);
   }
   check_acyclic(config);
+}
+
+bool input_required(const SlotInfo& slot, const ParamValues& params) {
+  return !slot.optional || condition_holds(slot.required_when, params);
 }
 
 }  // namespace aolab

@@ -66,20 +66,6 @@ std::vector<InputBinding> read_inputs(const std::optional<ConfigNode>& inputs, c
   return bindings;
 }
 
-// A wrapper hands its own inputs down to its base, so it must have each one the base needs.
-void check_base_inputs(const ConfigNode& node, const PassConfig& pass) {
-  const PluginDescriptor& base = *pass.base->params.plugin;
-  for (const SlotInfo& needed : inputs_of(base)) {
-    if (needed.optional) continue;
-    const SlotInfo* own = find_slot(inputs_of(*pass.descriptor), needed.name);
-    const bool wired = std::any_of(pass.inputs.begin(), pass.inputs.end(),
-                                   [&](const InputBinding& input) { return input.slot == needed.name; });
-    if (!own || !wired || own->format != needed.format)
-      node.fail("base plugin '" + pass.base->plugin + "' of pass '" + pass.name + "' reads input '" + needed.name +
-                "' (" + format_name(needed.format) + "), which " + pass.name + ".inputs must wire");
-  }
-}
-
 void check_base(const ConfigNode& node, const PassConfig& pass) {
   if (pass.descriptor->wraps_base && !pass.base)
     node.fail("plugin '" + pass.plugin + "' of pass '" + pass.name +
@@ -87,7 +73,6 @@ void check_base(const ConfigNode& node, const PassConfig& pass) {
   if (!pass.descriptor->wraps_base && pass.base)
     node.at("base").fail("plugin '" + pass.plugin + "' of pass '" + pass.name + "' runs no base technique; remove " +
                          pass.name + ".base");
-  if (pass.base) check_base_inputs(node, pass);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "pipeline/pipeline_run.hpp"
 
+#include "pipeline/input_wiring.hpp"
 #include "scene/scene_loader.hpp"
 
 #include <stdexcept>
@@ -45,6 +46,7 @@ void PipelineRun::set_params(std::string_view pass, ParamValues params, bool bas
   ParamValues& target = base ? edited.base.value().params : edited.params;
   std::swap(target, params);
   try {
+    check_wiring(*config_);  // a value may make an input required that is not wired
     renderer_->recreate_pass(pass);
   } catch (...) {
     std::swap(target, params);

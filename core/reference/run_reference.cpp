@@ -2,6 +2,7 @@
 
 #include "gl/texture_format.hpp"
 #include "pipeline/content_hash.hpp"
+#include "pipeline/descriptor_lookup.hpp"
 
 #include <cstdlib>
 #include <iostream>
@@ -47,8 +48,9 @@ Image gbuffer_depth(const PipelineRun& run) {
 }
 
 std::optional<float> radius_in(const ParamValues& params) {
-  if (params.plugin == nullptr || !params.has("radius")) return std::nullopt;
-  return params.real("radius");
+  const ParamInfo* radius = params.plugin ? find_role(*params.plugin, ParamRole::Radius) : nullptr;
+  if (!radius) return std::nullopt;
+  return params.real(radius->id);
 }
 
 // Written beside its final name and renamed, so an interrupted run never leaves half a file. A

@@ -4,6 +4,7 @@
 #include "metrics/error_stats.hpp"
 #include "metrics/regions.hpp"
 #include "pipeline/config_values.hpp"
+#include "pipeline/descriptor_lookup.hpp"
 #include "reference/pixel_geometry.hpp"
 #include "reference/run_reference.hpp"
 #include "stability/banding.hpp"
@@ -137,13 +138,12 @@ struct RadiusParam {
 
 std::optional<RadiusParam> radius_param(const PipelineConfig& config) {
   const auto info_of = [](const ParamValues& params) -> const ParamInfo* {
-    if (params.plugin == nullptr || !params.has("radius")) return nullptr;
-    return &params.plugin->params[params.index_of("radius")];
+    return params.plugin ? find_role(*params.plugin, ParamRole::Radius) : nullptr;
   };
   for (const PassConfig& pass : config.passes) {
-    if (const ParamInfo* info = info_of(pass.params)) return RadiusParam{pass.name + ".radius", info};
+    if (const ParamInfo* info = info_of(pass.params)) return RadiusParam{pass.name + "." + info->id, info};
     if (pass.base)
-      if (const ParamInfo* info = info_of(pass.base->params)) return RadiusParam{pass.name + ".base.radius", info};
+      if (const ParamInfo* info = info_of(pass.base->params)) return RadiusParam{pass.name + ".base." + info->id, info};
   }
   return std::nullopt;
 }

@@ -44,10 +44,14 @@ void add_parameter(std::vector<TuneParameter>& out, const std::string& name, con
   }
 }
 
-void add_all(std::vector<TuneParameter>& out, const std::string& prefix, const PassConfig& pass, bool base) {
+// What tune searches unless --params names others: the parameters that shape the estimate. Cost
+// parameters stay where the config sets them, so that a tune fits the technique at its cost.
+bool searched_by_default(const ParamInfo& param) { return param.tunable && param.role != ParamRole::Cost; }
+
+void add_defaults(std::vector<TuneParameter>& out, const std::string& prefix, const PassConfig& pass, bool base) {
   const std::span<const ParamInfo> declared = params_of(*values_of(pass, base).plugin);
   for (std::size_t i = 0; i < declared.size(); ++i)
-    add_parameter(out, prefix + declared[i].id, pass, base, static_cast<int>(i));
+    if (searched_by_default(declared[i])) add_parameter(out, prefix + declared[i].id, pass, base, static_cast<int>(i));
 }
 
 // Every name --params accepts, in the order the search space lists them.
@@ -57,6 +61,10 @@ struct NamedParameter {
   bool base;
   int index;
 };
+
+const ParamInfo& declared(const NamedParameter& named) {
+  return params_of(*values_of(*named.pass, named.base).plugin)[static_cast<std::size_t>(named.index)];
+}
 
 std::vector<NamedParameter> candidates(const PipelineConfig& config, int ao_pass) {
   std::vector<NamedParameter> named;
@@ -100,11 +108,11 @@ SearchSpace::SearchSpace(const PipelineConfig& config, std::span<const std::stri
                          const std::string& option) {
   const int ao_pass = technique_pass(config);
   if (ao_pass < 0)
-    throw ConfigError({config.file.string(), 0, 0, {}}, "no pass has a 'radius' or 'samples' parameter to tune");
+    throw ConfigError({config.file.string(), 0, 0, {}}, "no pass declares an AO radius (a parameter of role radius) to tune");
   const PassConfig& technique = config.passes[static_cast<std::size_t>(ao_pass)];
   if (requested.empty()) {
-    add_all(parameters_, "", technique, false);
-    if (technique.base) add_all(parameters_, "base.", technique, true);
+    add_defaults(parameters_, "", technique, false);
+    if (technique.base) add_defaults(parameters_, "base.", technique, true);
     return;
   }
   const std::vector<NamedParameter> named = candidates(config, ao_pass);
@@ -115,6 +123,9 @@ SearchSpace::SearchSpace(const PipelineConfig& config, std::span<const std::stri
     if (found == named.end())
       throw ConfigError({{}, 0, 0, option}, "no pass declares a parameter '" + name + "'" + did_you_mean(name, names) +
                                                 "; the parameters are " + list_names(names));
+    if (!declared(*found).tunable)
+      throw ConfigError({{}, 0, 0, option}, "'" + name + "' is a choice of backend or precision, not a quality "
+                                                "parameter: tune never searches it (set it with --set)");
     add_parameter(parameters_, found->name, *found->pass, found->base, found->index);
   }
 }

@@ -29,9 +29,10 @@ struct TuneParameter {
 
 class SearchSpace {
  public:
-  // The AO pass's parameters and its base's, or those `requested` names ("radius",
-  // "base.samples", "blur.radius"); throws ConfigError at `option` for a name no pass declares,
-  // with a did-you-mean. FloatList parameters give one coordinate per element of their value.
+  // The AO pass's parameters and its base's but those of role cost and the untunable ones, or
+  // those `requested` names ("radius", "base.samples", "blur.radius"); throws ConfigError at
+  // `option` for a name no pass declares, with a did-you-mean, and for an untunable one.
+  // FloatList parameters give one coordinate per element of their value.
   SearchSpace(const PipelineConfig& config, std::span<const std::string> requested, const std::string& option);
 
   const std::vector<TuneParameter>& parameters() const { return parameters_; }

@@ -2,8 +2,6 @@
 #include <aolab/depth_pyramid.hpp>
 #include <aolab/host.hpp>
 
-#include <stdexcept>
-
 namespace {
 
 using namespace aolab;
@@ -11,30 +9,31 @@ using namespace aolab;
 constexpr const char* kNormalSources[] = {"gbuffer", "depth"};
 
 constexpr ParamInfo kParams[] = {
-    {"radius", "Radius", ParamType::Float, 1.0, 0.01, 100.0, "m",
+    {"radius", "Radius", ParamType::Float, 1.0, 0.01, 100.0, "m", ParamRole::Radius,
      "World-space radius of the sampled disk: larger finds farther occluders and washes out detail."},
-    {"samples", "Samples", ParamType::Int, 16, 1, 64, "",
+    {"samples", "Samples", ParamType::Int, 16, 1, 64, "", ParamRole::Cost,
      "Taps per pixel: more lowers noise at a linear cost."},
-    {"sigma", "Intensity (sigma)", ParamType::Float, 1.0, 0.0, 10.0, "",
+    {"sigma", "Intensity (sigma)", ParamType::Float, 1.0, 0.0, 10.0, "", ParamRole::Intensity,
      "Scales the occlusion sum: higher gives darker AO."},
-    {"beta", "Bias (beta)", ParamType::Float, 1e-4, 0.0, 0.1, "m/m",
+    {"beta", "Bias (beta)", ParamType::Float, 1e-4, 0.0, 0.1, "m/m", ParamRole::Quality,
      "Depth-proportional bias: too low self-shadows flat surfaces, too high removes occlusion."},
-    {"k", "Contrast (k)", ParamType::Float, 1.0, 0.1, 8.0, "",
+    {"k", "Contrast (k)", ParamType::Float, 1.0, 0.1, 8.0, "", ParamRole::Quality,
      "Exponent on the result: higher deepens dark regions."},
-    {"epsilon", "Epsilon", ParamType::Float, 1e-4, 1e-6, 1.0, "m^2",
+    {"epsilon", "Epsilon", ParamType::Float, 1e-4, 1e-6, 1.0, "m^2", ParamRole::Quality,
      "Guards the division by |v|^2 for taps very close to the shaded point."},
-    {"levels", "Pyramid levels", ParamType::Int, 1, 1, 8, "",
+    {"levels", "Pyramid levels", ParamType::Int, 1, 1, 8, "", ParamRole::Cost,
      "Depth pyramid levels including full resolution: taps 16 px or more from the pixel read coarser levels "
      "(fewer cache lines at large radii and sizes); 1 reads full resolution only and builds no pyramid."},
-    {"normal", "Normal", ParamType::Enum, 0, 0, 1, "",
-     "gbuffer reads the normal input; depth takes the face normal from the depth's screen-space derivatives "
-     "(as SAO does), so the pass needs no normal image.",
-     kNormalSources, std::size(kNormalSources)},
+    {.id = "normal", .label = "Normal", .type = ParamType::Enum, .default_value = 0, .min = 0, .max = 1, .unit = "",
+     .role = ParamRole::Quality,
+     .doc = "gbuffer reads the normal input; depth takes the face normal from the depth's screen-space derivatives "
+            "(as SAO does), so the pass needs no normal image.",
+     .choices = kNormalSources, .choice_count = std::size(kNormalSources), .tunable = false},
 };
 
 constexpr SlotInfo kInputs[] = {
     {"depth", Format::R32F, 1.0f, false, "Linear view depth."},
-    {"normal", Format::RGBA16F, 1.0f, true, "View-space normals; needed unless normal is depth."},
+    {"normal", Format::RGBA16F, 1.0f, true, "View-space normals; needed unless normal is depth.", {"normal", "gbuffer"}},
 };
 constexpr SlotInfo kOutputs[] = {
     {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."},
@@ -46,15 +45,12 @@ class Alchemy final : public Pass {
  public:
   Alchemy(Host& host, const PassSetup& setup)
       : host_(host), pyramid_(host), levels_(setup.params->integer("levels")),
-        normal_from_depth_(setup.params->choice("normal") == std::string_view("depth")),
         program_(host.program("alchemy/alchemy.frag",
                               {param_define(*setup.params, "samples"), param_define(*setup.params, "levels"),
                                param_define(*setup.params, "normal"),
                                param_define(*setup.params, "k")})) {}
 
   void execute(Frame& frame) override {
-    if (!normal_from_depth_ && !frame.input("normal"))
-      throw std::runtime_error("alchemy: normal 'gbuffer' needs the 'normal' input wired (or set normal: depth)");
     if (levels_ == 1) {
       host_.fullscreen(frame, program_);
       return;
@@ -68,7 +64,6 @@ class Alchemy final : public Pass {
   Host& host_;
   DepthPyramid pyramid_;
   int levels_;
-  bool normal_from_depth_;
   ProgramId program_;
 };
 
@@ -81,8 +76,7 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = true,
-    .create = create_pass<Alchemy>, .destroy = destroy_pass,
-    .intensity_param = "sigma"};
+    .create = create_pass<Alchemy>, .destroy = destroy_pass};
 
 }  // namespace
 

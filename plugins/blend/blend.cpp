@@ -1,8 +1,6 @@
 // The final image: AO multiplied into the lit scene, or AO alone to see what the technique does.
 #include <aolab/host.hpp>
 
-#include <stdexcept>
-
 namespace {
 
 using namespace aolab;
@@ -10,32 +8,20 @@ using namespace aolab;
 constexpr const char* kModes[] = {"multiply", "ao_only"};
 
 constexpr ParamInfo kParams[] = {
-    {"mode", "Mode", ParamType::Enum, 0, 0, 1, "",
-     "multiply darkens the lit colour by AO; ao_only shows the AO image itself.", kModes, std::size(kModes)},
+    {.id = "mode", .label = "Mode", .type = ParamType::Enum, .default_value = 0, .min = 0, .max = 1, .unit = "",
+     .role = ParamRole::Quality, .doc = "multiply darkens the lit colour by AO; ao_only shows the AO image itself.",
+     .choices = kModes, .choice_count = std::size(kModes), .tunable = false},
 };
 
 constexpr SlotInfo kInputs[] = {
     {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1]."},
-    {"color", Format::RGBA8, 1.0f, true, "The lit scene; unused in ao_only mode."},
+    {"color", Format::RGBA8, 1.0f, true, "The lit scene; unused in ao_only mode.", {"mode", "multiply"}},
 };
 constexpr SlotInfo kOutputs[] = {
     {"color", Format::RGBA16F, 1.0f, false, "The final image."},
 };
 
-class Blend final : public FullscreenPass {
- public:
-  Blend(Host& host, const PassSetup& setup)
-      : FullscreenPass(host, "blend/blend.frag"), ao_only_(setup.params->choice("mode") == "ao_only") {}
-
-  void execute(Frame& frame) override {
-    if (!ao_only_ && !frame.input("color"))
-      throw std::runtime_error("blend: mode 'multiply' needs the 'color' input wired");
-    FullscreenPass::execute(frame);
-  }
-
- private:
-  bool ao_only_;
-};
+constexpr char kShader[] = "blend/blend.frag";
 
 constexpr PluginDescriptor kDescriptor{
     .abi_version = kAbiVersion,
@@ -46,7 +32,7 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = false,
-    .create = create_pass<Blend>, .destroy = destroy_pass};
+    .create = create_fullscreen_pass<kShader>, .destroy = destroy_pass};
 
 }  // namespace
 

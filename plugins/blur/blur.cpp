@@ -3,8 +3,6 @@
 // the output.
 #include <aolab/host.hpp>
 
-#include <stdexcept>
-
 namespace {
 
 using namespace aolab;
@@ -12,18 +10,18 @@ using namespace aolab;
 constexpr const char* kModes[] = {"gaussian", "bilateral"};
 
 constexpr ParamInfo kParams[] = {
-    {"mode", "Mode", ParamType::Enum, 0, 0, 1, "",
+    {"mode", "Mode", ParamType::Enum, 0, 0, 1, "", ParamRole::Quality,
      "gaussian blurs everything; bilateral keeps occlusion from crossing depth edges (needs depth).",
      kModes, std::size(kModes)},
-    {"radius", "Radius", ParamType::Int, 4, 0, 16, "px", "Taps on each side of the pixel, per direction."},
-    {"sigma", "Sigma", ParamType::Float, 2.0, 0.1, 16.0, "px", "Standard deviation of the Gaussian."},
-    {"depth_tolerance", "Depth tolerance", ParamType::Float, 0.05, 0.001, 1.0, "",
+    {"radius", "Radius", ParamType::Int, 4, 0, 16, "px", ParamRole::Cost, "Taps on each side of the pixel, per direction."},
+    {"sigma", "Sigma", ParamType::Float, 2.0, 0.1, 16.0, "px", ParamRole::Quality, "Standard deviation of the Gaussian."},
+    {"depth_tolerance", "Depth tolerance", ParamType::Float, 0.05, 0.001, 1.0, "", ParamRole::Quality,
      "Bilateral only: relative depth difference at which a tap's weight reaches zero."},
 };
 
 constexpr SlotInfo kInputs[] = {
     {"ao", Format::R16F, 1.0f, false, "The AO image to blur."},
-    {"depth", Format::R32F, 1.0f, true, "Linear view depth; required by the bilateral mode."},
+    {"depth", Format::R32F, 1.0f, true, "Linear view depth; required by the bilateral mode.", {"mode", "bilateral"}},
 };
 constexpr SlotInfo kOutputs[] = {
     {"ao", Format::R16F, 1.0f, false, "The blurred AO image."},
@@ -32,13 +30,11 @@ constexpr SlotInfo kOutputs[] = {
 class Blur final : public Pass {
  public:
   Blur(Host& host, const PassSetup& setup)
-      : host_(host), bilateral_(setup.params->choice("mode") == std::string_view("bilateral")),
-        horizontal_(host.program("blur/horizontal.frag", defines(*setup.params, bilateral_))),
-        vertical_(host.program("blur/vertical.frag", defines(*setup.params, bilateral_))) {}
+      : host_(host),
+        horizontal_(host.program("blur/horizontal.frag", defines(*setup.params))),
+        vertical_(host.program("blur/vertical.frag", defines(*setup.params))) {}
 
   void execute(Frame& frame) override {
-    if (bilateral_ && !frame.input("depth"))
-      throw std::runtime_error("blur: mode 'bilateral' needs the 'depth' input wired");
     const Texture source = frame.input("ao");
     // Component c of texel (x, y): pixel 4x + c of row y (blur/packing.glsl).
     const Texture columns = host_.acquire(Format::RGBA32UI, (source.width + 3) / 4, source.height);
@@ -48,16 +44,15 @@ class Blur final : public Pass {
   }
 
  private:
-  static std::vector<std::string> defines(const ParamValues& params, bool bilateral) {
+  static std::vector<std::string> defines(const ParamValues& params) {
     std::vector<std::string> result;
     result.push_back(param_define(params, "radius"));
     result.push_back(param_define(params, "sigma"));
-    if (bilateral) result.push_back("BILATERAL");
+    if (params.choice("mode") == "bilateral") result.push_back("BILATERAL");
     return result;
   }
 
   Host& host_;
-  bool bilateral_;
   ProgramId horizontal_;
   ProgramId vertical_;
 };

@@ -11,22 +11,22 @@ namespace {
 using namespace aolab;
 
 constexpr ParamInfo kParams[] = {
-    {"radius", "Radius", ParamType::Float, 0.5, 0.005, 20.0, "m",
+    {"radius", "Radius", ParamType::Float, 0.5, 0.005, 20.0, "m", ParamRole::Radius,
      "World-space reach of the horizon search: occluders farther from the point do not count."},
-    {"slices", "Slices", ParamType::Int, 1, 1, 16, "",
+    {"slices", "Slices", ParamType::Int, 1, 1, 16, "", ParamRole::Cost,
      "Planes through the view vector per pixel, rotated per pixel: more lowers noise at a linear cost."},
-    {"steps", "Steps", ParamType::Int, 4, 1, 16, "",
+    {"steps", "Steps", ParamType::Int, 4, 1, 16, "", ParamRole::Cost,
      "Depth taps on each side of a slice: more finds thinner and nearer occluders; taps = 2 slices steps."},
-    {"levels", "Pyramid levels", ParamType::Int, 1, 1, 8, "",
+    {"levels", "Pyramid levels", ParamType::Int, 1, 1, 8, "", ParamRole::Cost,
      "Depth pyramid levels including full resolution: taps 16 px or farther read coarser levels, "
      "touching fewer cache lines; 1 reads full resolution only, builds no pyramid and is faster on "
      "llvmpipe, whose fetch from a per-pixel level costs more than the cache misses it saves."},
-    {"falloff", "Falloff", ParamType::Float, 0.0, 0.0, 1.0, "",
+    {"falloff", "Falloff", ParamType::Float, 0.0, 0.0, 1.0, "", ParamRole::Quality,
      "Fraction of the radius over which occluders fade out linearly; 0 cuts them off at the radius."},
-    {"thickness", "Thickness heuristic", ParamType::Float, 0.0, 0.0, 1.0, "",
+    {"thickness", "Thickness heuristic", ParamType::Float, 0.0, 0.0, 1.0, "", ParamRole::Quality,
      "How far a lower tap pulls the horizon down: 0 takes the depth buffer as a height field (every "
      "occluder infinitely thick), higher treats occluders as thin."},
-    {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "",
+    {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "", ParamRole::Intensity,
      "Scales the occlusion, 1 - (1 - AO) * intensity: 0 turns AO off, higher darkens."},
 };
 
@@ -81,8 +81,7 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = true,
-    .create = create_pass<Gtao>, .destroy = destroy_pass,
-    .intensity_param = "intensity"};
+    .create = create_pass<Gtao>, .destroy = destroy_pass};
 
 }  // namespace
 

@@ -8,15 +8,15 @@ namespace {
 using namespace aolab;
 
 constexpr ParamInfo kParams[] = {
-    {"radius", "Radius", ParamType::Float, 0.5, 0.005, 20.0, "m",
+    {"radius", "Radius", ParamType::Float, 0.5, 0.005, 20.0, "m", ParamRole::Radius,
      "World-space reach of the march: taps farther from the point do not count, nearer ones are attenuated by 1 - r^2/R^2."},
-    {"directions", "Directions", ParamType::Int, 4, 1, 16, "",
+    {"directions", "Directions", ParamType::Int, 4, 1, 16, "", ParamRole::Cost,
      "Screen directions per pixel, rotated per pixel: more lowers noise at a linear cost."},
-    {"steps", "Steps", ParamType::Int, 4, 1, 16, "",
+    {"steps", "Steps", ParamType::Int, 4, 1, 16, "", ParamRole::Cost,
      "Taps along each direction, the first jittered per pixel: more finds thinner and nearer occluders."},
-    {"angle_bias", "Angle bias", ParamType::Float, 10.0, 0.0, 60.0, "deg",
+    {"angle_bias", "Angle bias", ParamType::Float, 10.0, 0.0, 60.0, "deg", ParamRole::Quality,
      "Angle above the tangent a horizon must rise to occlude: removes self-occlusion of facets, weakens shallow creases."},
-    {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "",
+    {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "", ParamRole::Intensity,
      "Scales the occlusion: 0 turns AO off, higher darkens."},
     PixelLevelPyramid::kParam,
 };
@@ -53,8 +53,7 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = true,
-    .create = create_pass<Hbao>, .destroy = destroy_pass,
-    .intensity_param = "intensity"};
+    .create = create_pass<Hbao>, .destroy = destroy_pass};
 
 }  // namespace
 

@@ -15,21 +15,21 @@ constexpr const char* kCombineModes[] = {"weighted", "hoang_low"};
 constexpr double kStudyWeights[] = {1.0, 0.5, 0.3, 0.3, 0.3};
 
 constexpr ParamInfo kParams[] = {
-    {"levels", "Levels", ParamType::Int, 5, 1, 8, "",
+    {"levels", "Levels", ParamType::Int, 5, 1, 8, "", ParamRole::Cost,
      "Resolution levels, each half the size of the one above; 1 runs the base alone at full resolution."},
-    {"combine", "Combine", ParamType::Enum, 0, 0, 1, "",
+    {"combine", "Combine", ParamType::Enum, 0, 0, 1, "", ParamRole::Quality,
      "weighted sums per-level occlusion times its weight (the study); hoang_low combines the maximum and the "
      "mean of the levels (the paper).",
      kCombineModes, std::size(kCombineModes)},
-    {"weights", "Level weights", ParamType::FloatList, 0, 0.0, 4.0, "",
+    {"weights", "Level weights", ParamType::FloatList, 0, 0.0, 4.0, "", ParamRole::Quality,
      "weighted mode: occlusion weight of each level, finest first; the last repeats for further levels.",
      nullptr, 0, kStudyWeights, std::size(kStudyWeights)},
-    {"blur", "Blur levels", ParamType::Bool, 1, 0, 1, "",
+    {"blur", "Blur levels", ParamType::Bool, 1, 0, 1, "", ParamRole::Quality,
      "Blurs every level but the finest (depth-aware) before it is upsampled."},
-    {"merge_threshold", "Merge threshold", ParamType::Float, 0.05, 0.0, 1.0, "",
+    {"merge_threshold", "Merge threshold", ParamType::Float, 0.05, 0.0, 1.0, "", ParamRole::Quality,
      "Pyramid: a 2x2 block this close to planar (relative, in 1/z) merges to its centre, else keeps its second "
      "nearest depth."},
-    {"depth_tolerance", "Upsampling depth tolerance", ParamType::Float, 0.1, 0.001, 1.0, "",
+    {"depth_tolerance", "Upsampling depth tolerance", ParamType::Float, 0.1, 0.001, 1.0, "", ParamRole::Quality,
      "Relative depth difference at which a coarse texel stops contributing to a fine pixel."},
 };
 

@@ -7,17 +7,17 @@ namespace {
 using namespace aolab;
 
 constexpr ParamInfo kParams[] = {
-    {"radius", "Radius", ParamType::Float, 10.0, 0.01, 100.0, "m",
+    {"radius", "Radius", ParamType::Float, 10.0, 0.01, 100.0, "m", ParamRole::Radius,
      "World-space radius: occluders farther than this do not count; the pyramid keeps large radii cheap."},
-    {"samples", "Samples", ParamType::Int, 8, 1, 64, "", "Taps per pixel: more lowers noise at a linear cost."},
-    {"turns", "Spiral turns", ParamType::Int, 3, 1, 32, "",
+    {"samples", "Samples", ParamType::Int, 8, 1, 64, "", ParamRole::Cost, "Taps per pixel: more lowers noise at a linear cost."},
+    {"turns", "Spiral turns", ParamType::Int, 3, 1, 32, "", ParamRole::Quality,
      "Turns of the tap spiral; best coprime with the sample count (3 for 8, 7 for 16)."},
-    {"levels", "Pyramid levels", ParamType::Int, 5, 1, 8, "",
+    {"levels", "Pyramid levels", ParamType::Int, 5, 1, 8, "", ParamRole::Cost,
      "Depth pyramid levels including full resolution; 1 reads full resolution only (slow at large radii)."},
-    {"sigma", "Intensity (sigma)", ParamType::Float, 1.0, 0.0, 10.0, "", "Scales the occlusion sum."},
-    {"beta", "Bias (beta)", ParamType::Float, 0.01, 0.0, 1.0, "m",
+    {"sigma", "Intensity (sigma)", ParamType::Float, 1.0, 0.0, 10.0, "", ParamRole::Intensity, "Scales the occlusion sum."},
+    {"beta", "Bias (beta)", ParamType::Float, 0.01, 0.0, 1.0, "m", ParamRole::Quality,
      "Height a tap must rise above the tangent plane to occlude: removes self-occlusion on flat surfaces."},
-    {"k", "Contrast (k)", ParamType::Float, 1.0, 0.1, 8.0, "", "Exponent on the result."},
+    {"k", "Contrast (k)", ParamType::Float, 1.0, 0.1, 8.0, "", ParamRole::Quality, "Exponent on the result."},
 };
 
 constexpr SlotInfo kInputs[] = {{"depth", Format::R32F, 1.0f, false, "Linear view depth."}};
@@ -49,8 +49,7 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = true,
-    .create = create_pass<Sao>, .destroy = destroy_pass,
-    .intensity_param = "sigma"};
+    .create = create_pass<Sao>, .destroy = destroy_pass};
 
 }  // namespace
 

@@ -8,13 +8,13 @@ namespace {
 using namespace aolab;
 
 constexpr ParamInfo kParams[] = {
-    {"radius", "Radius", ParamType::Float, 0.5, 0.005, 20.0, "m",
+    {"radius", "Radius", ParamType::Float, 0.5, 0.005, 20.0, "m", ParamRole::Radius,
      "World-space radius of the kernel hemisphere; the range check fades occluders farther in depth than this."},
-    {"samples", "Samples", ParamType::Int, 16, 1, 64, "", "Kernel points per pixel: more lowers noise at a linear cost."},
-    {"bias", "Bias", ParamType::Float, 0.025, 0.0, 1.0, "m",
+    {"samples", "Samples", ParamType::Int, 16, 1, 64, "", ParamRole::Cost, "Kernel points per pixel: more lowers noise at a linear cost."},
+    {"bias", "Bias", ParamType::Float, 0.025, 0.0, 1.0, "m", ParamRole::Quality,
      "Depth by which the scene must lie in front of a kernel point to occlude it: removes self-occlusion, "
      "weakens shallow creases."},
-    {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "",
+    {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "", ParamRole::Intensity,
      "Scales the occluded fraction: 0 turns AO off, higher darkens."},
     PixelLevelPyramid::kParam,
 };
@@ -50,8 +50,7 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = true,
-    .create = create_pass<Ssao>, .destroy = destroy_pass,
-    .intensity_param = "intensity"};
+    .create = create_pass<Ssao>, .destroy = destroy_pass};
 
 }  // namespace
 

@@ -7,10 +7,10 @@ namespace {
 using namespace aolab;
 
 constexpr ParamInfo kParams[] = {
-    {"alpha", "Alpha", ParamType::Float, 0.1, 0.01, 1.0, "",
+    {"alpha", "Alpha", ParamType::Float, 0.1, 0.01, 1.0, "", ParamRole::Quality,
      "Weight of the new frame once the history is long: lower is smoother and slower to follow; "
      "until then the frames are averaged equally."},
-    {"depth_tolerance", "Depth tolerance", ParamType::Float, 0.02, 0.001, 1.0, "",
+    {"depth_tolerance", "Depth tolerance", ParamType::Float, 0.02, 0.001, 1.0, "", ParamRole::Quality,
      "Relative depth difference at which a reprojected history texel is rejected as another surface."},
 };
 

@@ -13,19 +13,19 @@ namespace {
 using namespace aolab;
 
 constexpr ParamInfo kParams[] = {
-    {"radius", "Radius", ParamType::Float, 0.05, 0.005, 20.0, "m",
+    {"radius", "Radius", ParamType::Float, 0.05, 0.005, 20.0, "m", ParamRole::Radius,
      "World-space reach of the horizon search (taps farther from the point do not count): larger darkens whole floors."},
-    {"samples", "Samples", ParamType::Int, 8, 2, 64, "",
+    {"samples", "Samples", ParamType::Int, 8, 2, 64, "", ParamRole::Cost,
      "Depth taps per pixel, as samples / (2 steps) mirrored direction pairs (rounded down, at least one)."},
-    {"steps", "Steps", ParamType::Int, 2, 1, 4, "",
+    {"steps", "Steps", ParamType::Int, 2, 1, 4, "", ParamRole::Cost,
      "Taps per side of each direction pair: more finds horizons behind closer ones, fewer pairs for the same samples."},
-    {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "",
+    {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "", ParamRole::Intensity,
      "Scales the occlusion, 1 - (1 - AO^power) * intensity: 0 turns AO off, higher darkens."},
-    {"power", "Power (contrast)", ParamType::Float, 1.0, 0.1, 8.0, "",
+    {"power", "Power (contrast)", ParamType::Float, 1.0, 0.1, 8.0, "", ParamRole::Quality,
      "Exponent on the raw visibility: higher deepens dark regions more than light ones."},
-    {"bias", "Bias", ParamType::Float, 0.1, 0.0, 0.5, "",
+    {"bias", "Bias", ParamType::Float, 0.1, 0.0, 0.5, "", ParamRole::Quality,
      "Sine of the angle above the tangent a tap must rise to occlude: removes self-occlusion of facets, weakens shallow creases."},
-    {"jitter", "Step jitter", ParamType::Bool, 1, 0, 1, "",
+    {"jitter", "Step jitter", ParamType::Bool, 1, 0, 1, "", ParamRole::Quality,
      "Offsets the step distances per pixel: on trades the contour bands of fixed steps for noise a blur removes."},
     PixelLevelPyramid::kParam,
 };
@@ -72,8 +72,7 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = true,
-    .create = create_pass<Ue4>, .destroy = destroy_pass,
-    .intensity_param = "intensity"};
+    .create = create_pass<Ue4>, .destroy = destroy_pass};
 
 }  // namespace
 

@@ -17,11 +17,14 @@ class PixelLevelPyramid {
  public:
   // The parameter's declaration. Off by default: on llvmpipe the pyramid and the per-lane level
   // cost more than the cache misses they save (docs/results.md, "Fourth round").
+  // A choice of how the taps are read, not of what is estimated, so not tuned.
   static constexpr ParamInfo kParam{
-      "level_reach", "Full-resolution reach", ParamType::Float, 0.0, 0.0, 4096.0, "px",
-      "Radius in pixels up to which a pixel reads full-resolution depth: a wider disk reads all its taps from the "
-      "depth pyramid level on which it spans at most this many texels (fewer cache lines at large sizes); 0 builds "
-      "no pyramid."};
+      .id = "level_reach", .label = "Full-resolution reach", .type = ParamType::Float, .default_value = 0.0,
+      .min = 0.0, .max = 4096.0, .unit = "px", .role = ParamRole::Cost,
+      .doc = "Radius in pixels up to which a pixel reads full-resolution depth: a wider disk reads all its taps from "
+             "the depth pyramid level on which it spans at most this many texels (fewer cache lines at large sizes); "
+             "0 builds no pyramid.",
+      .tunable = false};
 
   // Levels including full resolution: a reach up to 8 `level_reach` is brought within it.
   static constexpr int kLevels = 4;

@@ -12,9 +12,17 @@
 namespace aolab {
 
 // Bump on any change to this header or to host.hpp that alters layout or behaviour.
-inline constexpr std::uint32_t kAbiVersion = 5;
+inline constexpr std::uint32_t kAbiVersion = 6;
 
 enum class ParamType : std::uint32_t { Float, Int, Bool, Enum, FloatList };
+
+// What a parameter is for, so that tools act on it without knowing its id.
+enum class ParamRole : std::uint32_t {
+  Quality,    // shapes the estimate: `aolab tune` searches it
+  Radius,     // the world-space AO radius (a Float in metres): references are traced at it
+  Intensity,  // raising it darkens the AO: `aolab check` tests that darkening is monotone in it
+  Cost,       // a sample, step, slice or level count: time against noise; tuned only when named
+};
 
 struct ParamInfo {
   const char* id;      // stable: configs and presets refer to it; never rename
@@ -24,11 +32,15 @@ struct ParamInfo {
   double min;            // inclusive; for FloatList it bounds every element
   double max;
   const char* unit;      // "m", "px", "" for none
+  ParamRole role;
   const char* doc;       // one sentence: what it changes in the image
   const char* const* choices = nullptr;  // Enum only
   std::uint32_t choice_count = 0;
   const double* default_list = nullptr;  // FloatList only
   std::uint32_t default_list_count = 0;
+  // False for a choice of backend or precision (where normals come from, when a pyramid is
+  // read), which is no quality parameter: `aolab tune` never searches it, even when named.
+  bool tunable = true;
 };
 
 // Texture formats of slots and pooled targets. Depth slots carry linear view depth (metres,
@@ -36,12 +48,21 @@ struct ParamInfo {
 // packHalf2x16 pairs); shaders sample it as usampler2D.
 enum class Format : std::uint32_t { R32F, R16F, RG16F, RGBA8, RGBA16F, RGBA32UI };
 
+// A parameter's value that makes an optional input required: the pass reads the input while the
+// Enum parameter `param` has the choice `choice` (for a Bool, "true" or "false").
+struct ParamCondition {
+  const char* param = nullptr;  // null: no condition
+  const char* choice = nullptr;
+};
+
 struct SlotInfo {
   const char* name;
   Format format;
   float scale;     // size as a fraction of the pipeline's output size
   bool optional;   // inputs only: the pass runs without it
   const char* doc;
+  // Optional inputs only: the config validator requires the input wired while this holds.
+  ParamCondition required_when = {};
 };
 
 class Host;
@@ -71,9 +92,6 @@ struct PluginDescriptor {
   // Reuses earlier frames (temporal accumulation): in a pipeline with such a pass the host sets
   // u_frame to the frame index, so the techniques before it vary their noise from frame to frame.
   bool accumulates_frames = false;
-  // The id of the parameter whose increase darkens the AO (a strength or intensity), or null;
-  // `aolab check` tests that darkening is monotone in it.
-  const char* intensity_param = nullptr;
 };
 
 using PluginEntryFn = const PluginDescriptor* (*)();

@@ -11,14 +11,14 @@ constexpr SlotInfo kOutputs[] = {{"ao", Format::R16F, 1.0f, false, "A constant t
 
 #ifndef TINT_V2
 constexpr ParamInfo kParams[] = {
-    {"strength", "Strength", ParamType::Float, 0.5, 0.0, 1.0, "", "The output, before the gain."},
-    {"gain", "Gain", ParamType::Float, 1.0, 0.0, 1.0, "", "Scales the output."}};
+    {"strength", "Strength", ParamType::Float, 0.5, 0.0, 1.0, "", ParamRole::Quality, "The output, before the gain."},
+    {"gain", "Gain", ParamType::Float, 1.0, 0.0, 1.0, "", ParamRole::Quality, "Scales the output."}};
 constexpr char kShader[] = "tint/tint_v1.frag";
 constexpr char kVersion[] = "1.0";
 #else
 constexpr ParamInfo kParams[] = {
-    {"strength", "Strength", ParamType::Float, 0.5, 0.0, 1.0, "", "The output, before the offset."},
-    {"offset", "Offset", ParamType::Float, 0.25, 0.0, 1.0, "", "Added to the output."}};
+    {"strength", "Strength", ParamType::Float, 0.5, 0.0, 1.0, "", ParamRole::Quality, "The output, before the offset."},
+    {"offset", "Offset", ParamType::Float, 0.25, 0.0, 1.0, "", ParamRole::Quality, "Added to the output."}};
 constexpr char kShader[] = "tint/tint_v2.frag";
 constexpr char kVersion[] = "2.0";
 #endif
