@@ -1,10 +1,13 @@
 #include "io/install_layout.hpp"
+#include "plugin/declaration_check.hpp"
 #include "plugin/plugin_loader.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdlib>
+#include <span>
 
 namespace aolab::test {
 namespace {
@@ -35,6 +38,44 @@ TEST(PluginLoader, FindsEveryBuiltPlugin) {
   }
   EXPECT_TRUE(registry.find("alchemy")->base_technique);
   EXPECT_FALSE(registry.find("blur")->base_technique);
+}
+
+TEST(PluginLoader, EveryBuiltPluginsDeclarationHoldsWhatTheToolsRelyOn) {
+  PluginRegistry registry;
+  LoadReport report;
+  load_plugins({AOLAB_BUILD_PLUGIN_DIR}, registry, report);
+  for (const PluginRegistry::Entry& entry : registry.entries())
+    EXPECT_EQ(declaration_problem(*entry.descriptor), std::nullopt) << entry.descriptor->id;
+}
+
+constexpr const char* kModes[] = {"plain", "edges"};
+
+PluginDescriptor declaring(std::span<const ParamInfo> params, std::span<const SlotInfo> inputs) {
+  return {.abi_version = kAbiVersion, .id = "bad", .version = "1", .summary = "",
+          .params = params.data(), .param_count = static_cast<std::uint32_t>(params.size()),
+          .inputs = inputs.data(), .input_count = static_cast<std::uint32_t>(inputs.size()),
+          .outputs = nullptr, .output_count = 0, .base_technique = true, .create = nullptr, .destroy = nullptr};
+}
+
+TEST(PluginLoader, ADeclarationTheToolsCannotUseIsNamed) {
+  const ParamInfo radius_px{"radius", "Radius", ParamType::Float, 4, 1, 16, "px", ParamRole::Radius, ""};
+  const ParamInfo radius_m{"reach", "Reach", ParamType::Float, 1, 0.1, 10, "m", ParamRole::Radius, ""};
+  const ParamInfo mode{"mode", "Mode", ParamType::Enum, 0, 0, 1, "", ParamRole::Quality, "", kModes, 2};
+  EXPECT_EQ(declaration_problem(declaring(std::array{radius_px}, {})),
+            "parameter 'radius' of role radius must be a float in metres (unit \"m\")");
+  EXPECT_EQ(declaration_problem(declaring(std::array{radius_m, radius_m}, {})),
+            "declares more than one parameter of role radius");
+  const SlotInfo by_choice{"depth", Format::R32F, 1.0f, true, "", {"mode", "edges"}};
+  EXPECT_EQ(declaration_problem(declaring(std::array{mode}, std::array{by_choice})), std::nullopt);
+  const SlotInfo unknown_choice{"depth", Format::R32F, 1.0f, true, "", {"mode", "bilateral"}};
+  EXPECT_EQ(declaration_problem(declaring(std::array{mode}, std::array{unknown_choice})),
+            "input 'depth' is required when mode = bilateral, which is not one of its choices");
+  const SlotInfo unknown_param{"depth", Format::R32F, 1.0f, true, "", {"filter", "edges"}};
+  EXPECT_EQ(declaration_problem(declaring(std::array{mode}, std::array{unknown_param})),
+            "input 'depth' is required when filter = edges, but the plugin declares no enum or bool parameter 'filter'");
+  const SlotInfo required{"depth", Format::R32F, 1.0f, false, "", {"mode", "edges"}};
+  EXPECT_EQ(declaration_problem(declaring(std::array{mode}, std::array{required})),
+            "input 'depth' is required when mode = edges, but it is not optional");
 }
 
 TEST(PluginLoader, ADuplicateIdKeepsTheFirst) {

@@ -1,6 +1,7 @@
 #include "plugin/plugin_loader.hpp"
 
 #include "io/install_layout.hpp"
+#include "plugin/declaration_check.hpp"
 
 #include <dlfcn.h>
 #include <unistd.h>
@@ -32,8 +33,8 @@ struct OpenedPlugin {
   const PluginDescriptor* descriptor = nullptr;  // null: a problem was reported, nothing is open
 };
 
-// Opens the library at `path` and checks its entry point and ABI version. Problems name `file`,
-// of which `path` may be a copy.
+// Opens the library at `path` and checks its entry point, ABI version and declaration. Problems
+// name `file`, of which `path` may be a copy.
 OpenedPlugin open_plugin(const fs::path& path, const fs::path& file, LoadReport& report) {
   const std::string name = file.string();
   void* library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -52,6 +53,11 @@ OpenedPlugin open_plugin(const fs::path& path, const fs::path& file, LoadReport&
     const std::string found = descriptor ? std::to_string(descriptor->abi_version) : "none";
     report.problems.push_back(name + ": plugin ABI version " + found + ", host ABI version " +
                               std::to_string(kAbiVersion) + "; plugin skipped (rebuild it against this SDK)");
+    dlclose(library);
+    return {};
+  }
+  if (const std::optional<std::string> problem = declaration_problem(*descriptor)) {
+    report.problems.push_back(name + ": plugin '" + descriptor->id + "': " + *problem + "; plugin skipped");
     dlclose(library);
     return {};
   }
