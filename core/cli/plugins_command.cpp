@@ -2,6 +2,7 @@
 #include "cli/usage_error.hpp"
 #include "io/install_layout.hpp"
 #include "io/json.hpp"
+#include "pipeline/descriptor_lookup.hpp"
 #include "plugin/plugin_loader.hpp"
 #include "shader/shader_search_path.hpp"
 
@@ -54,13 +55,24 @@ std::string range_text(const ParamInfo& param) {
   return "[" + format_number(param.min) + ", " + format_number(param.max) + "]";
 }
 
+// "cost", or "quality, not tuned" for a choice tune never searches.
+std::string role_text(const ParamInfo& param) {
+  return std::string(role_name(param.role)) + (param.tunable ? "" : ", not tuned");
+}
+
+std::string optional_text(const SlotInfo& slot) {
+  if (!slot.optional) return "";
+  const ParamCondition& condition = slot.required_when;
+  if (!condition.param) return ", optional";
+  return ", needed when " + std::string(condition.param) + " = " + condition.choice;
+}
+
 std::string slots_text(const SlotInfo* slots, std::uint32_t count) {
   std::string text;
   for (std::uint32_t i = 0; i < count; ++i) {
     text += (i ? ", " : "") + std::string(slots[i].name) + " (" + format_name(slots[i].format);
     if (slots[i].scale != 1.0f) text += ", x" + format_number(slots[i].scale);
-    if (slots[i].optional) text += ", optional";
-    text += ")";
+    text += optional_text(slots[i]) + ")";
   }
   return text.empty() ? "none" : text;
 }
@@ -74,9 +86,9 @@ void print_text(const PluginRegistry& plugins) {
               << "\n  outputs: " << slots_text(plugin.outputs, plugin.output_count) << "\n";
     for (std::uint32_t i = 0; i < plugin.param_count; ++i) {
       const ParamInfo& param = plugin.params[i];
-      char line[256];
-      std::snprintf(line, sizeof line, "  %-16s %-6s default %-8s %-22s %-4s ", param.id, type_name(param.type),
-                    default_text(param).c_str(), range_text(param).c_str(), param.unit);
+      char line[320];
+      std::snprintf(line, sizeof line, "  %-16s %-6s %-19s default %-8s %-22s %-4s ", param.id, type_name(param.type),
+                    role_text(param).c_str(), default_text(param).c_str(), range_text(param).c_str(), param.unit);
       std::cout << line << param.doc << "\n";
     }
   }
@@ -90,10 +102,11 @@ std::string cell(const std::string& text) {
 }
 
 void print_markdown(const PluginDescriptor& plugin) {
-  std::cout << "| parameter | type | default | range | unit | effect |\n|---|---|---|---|---|---|\n";
+  std::cout << "| parameter | type | role | default | range | unit | effect |\n|---|---|---|---|---|---|---|\n";
   for (std::uint32_t i = 0; i < plugin.param_count; ++i) {
     const ParamInfo& param = plugin.params[i];
-    std::cout << "| `" << param.id << "` | " << type_name(param.type) << " | " << cell(default_text(param)) << " | "
+    std::cout << "| `" << param.id << "` | " << type_name(param.type) << " | " << role_text(param) << " | "
+              << cell(default_text(param)) << " | "
               << cell(range_text(param)) << " | " << param.unit << " | " << cell(param.doc) << " |\n";
   }
   std::cout << "\nInputs: " << slots_text(plugin.inputs, plugin.input_count)
@@ -102,12 +115,15 @@ void print_markdown(const PluginDescriptor& plugin) {
 
 Json slots_json(const SlotInfo* slots, std::uint32_t count) {
   Json json = Json::array();
-  for (std::uint32_t i = 0; i < count; ++i)
+  for (std::uint32_t i = 0; i < count; ++i) {
     json.push_back({{"name", slots[i].name},
                     {"format", format_name(slots[i].format)},
                     {"scale", slots[i].scale},
                     {"optional", slots[i].optional},
                     {"doc", slots[i].doc}});
+    if (const ParamCondition& condition = slots[i].required_when; condition.param)
+      json.back()["required_when"] = {{"param", condition.param}, {"choice", condition.choice}};
+  }
   return json;
 }
 
@@ -130,7 +146,11 @@ void put_values(Json& json, const ParamInfo& param) {
 }
 
 Json param_json(const ParamInfo& param) {
-  Json json = {{"id", param.id}, {"label", param.label}, {"type", type_name(param.type)}};
+  Json json = {{"id", param.id},
+               {"label", param.label},
+               {"type", type_name(param.type)},
+               {"role", role_name(param.role)},
+               {"tunable", param.tunable}};
   put_values(json, param);
   json["unit"] = param.unit;
   json["doc"] = param.doc;
