@@ -2,61 +2,20 @@
 #include "test_support.hpp"
 
 #include "closed_forms.hpp"
+#include "analytic_checks.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <string>
 #include <vector>
 
 namespace aolab::test {
 namespace {
 
-std::string gtao_pipeline(const std::string& scene, const std::string& camera, const std::string& params,
-                          int width = 96, int height = 72) {
-  return "output: {width: " + std::to_string(width) + ", height: " + std::to_string(height) + "}\nscene: " + scene +
-         "\ncamera: " + camera +
-         "\npasses:\n  - {name: gbuffer, plugin: gbuffer}\n"
-         "  - {name: ao, plugin: gtao, params: " + params + ", inputs: {depth: gbuffer.depth, normal: gbuffer.normal}}\n";
+std::string gtao_pipeline(const std::string& scene, const std::string& camera, const std::string& params) {
+  return ao_pipeline("gtao", scene, camera, params);
 }
-
-// The reference's views of the analytic scenes (tests/reference_test.cpp).
-const std::string kCornerView = "{eye: [0, 2.2, 2.6], target: [0, 0, 0.9], fov_y_deg: 60}";
-const std::string kSphereView = "{eye: [0, 4, 3], target: [0, 0.5, 0], fov_y_deg: 60}";
-const std::string kTopDown = "{eye: [0, 6, 0], target: [0, 0, 0], up: [0, 0, -1], fov_y_deg: 60}";
-const std::string kOblique = "{eye: [0, 3, 8], target: [0, 0, 2], fov_y_deg: 60}";
-
-struct FloorError {
-  double mean_abs = 0;
-  double mean_signed = 0;  // AO - closed form: > 0 misses occlusion
-  int pixels = 0;
-};
-
-// |AO - closed form| over the floor pixels (y = 0) whose `coordinate` is below `reach`.
-FloorError floor_error(const PipelineRun& run, const std::function<double(glm::vec3)>& coordinate,
-                       const std::function<double(double)>& closed_form, double reach) {
-  const Image depth = run.read("gbuffer", "depth");
-  const Image ao = run.read("ao", "ao");
-  FloorError error;
-  for (int y = 0; y < depth.height; ++y)
-    for (int x = 0; x < depth.width; ++x) {
-      const glm::vec3 world = unproject(run, {x, y}, depth.at(x, y));
-      if (depth.at(x, y) >= run.renderer().camera().far || std::abs(world.y) > 1e-3f) continue;
-      const double at = coordinate(world);
-      if (at >= reach) continue;
-      const double difference = ao.at(x, y) - closed_form(at);
-      error.mean_abs += std::abs(difference);
-      error.mean_signed += difference;
-      ++error.pixels;
-    }
-  error.mean_abs /= error.pixels;
-  error.mean_signed /= error.pixels;
-  return error;
-}
-
-const auto kDistanceToTheWall = [](glm::vec3 p) { return static_cast<double>(p.z); };
-const auto kDistanceToTheContact = [](glm::vec3 p) { return std::hypot(static_cast<double>(p.x), static_cast<double>(p.z)); };
 
 // Per pixel, so the error includes the noise of the interleaved rotation (no blur). 4 slices of 4
 // steps a side reach 0.015 on the corner and 0.037 on the sphere; 3 x 3 gives 0.019 and 0.048,
@@ -65,7 +24,7 @@ TEST(Gtao, MatchesTheCornerClosedFormAcrossTheFloor) {
   const double radius = 1.5;
   auto run = make_run(gtao_pipeline("corner", kCornerView, "{radius: 1.5, slices: 4, steps: 4}"));
   run->render(1);
-  const FloorError error = floor_error(*run, kDistanceToTheWall, [&](double d) { return corner_visibility(d, radius); }, 1e9);
+  const FloorError error = floor_error(*run, distance_to_the_wall, [&](double d) { return corner_visibility(d, radius); }, 1e9);
   ASSERT_GT(error.pixels, 3000);
   EXPECT_LE(error.mean_abs, 0.05);
 }
@@ -75,7 +34,7 @@ TEST(Gtao, MatchesTheSphereOnPlaneClosedForm) {
   // and the closed form without a radius holds.
   auto run = make_run(gtao_pipeline("sphere_on_plane", kSphereView, "{radius: 3.5, slices: 4, steps: 4}"));
   run->render(1);
-  const FloorError error = floor_error(*run, kDistanceToTheContact, sphere_on_plane_visibility, 2.2);
+  const FloorError error = floor_error(*run, distance_to_the_contact, sphere_on_plane_visibility, 2.2);
   ASSERT_GT(error.pixels, 1000);
   EXPECT_LE(error.mean_abs, 0.05);
 }
@@ -88,7 +47,7 @@ TEST(Gtao, TakesTheHorizonWhereTheWallCrossesTheRadius) {
   auto run = make_run(gtao_pipeline("corner", "{eye: [0, 1.5, 4], target: [0, 0.5, 0], fov_y_deg: 50}",
                                     "{radius: 1.5, slices: 4, steps: 4}"));
   run->render(1);
-  const FloorError error = floor_error(*run, kDistanceToTheWall, [&](double d) { return corner_visibility(d, radius); }, 1e9);
+  const FloorError error = floor_error(*run, distance_to_the_wall, [&](double d) { return corner_visibility(d, radius); }, 1e9);
   ASSERT_GT(error.pixels, 2000);
   EXPECT_LE(error.mean_abs, 0.012);
   EXPECT_LE(std::abs(error.mean_signed), 0.004);
@@ -102,14 +61,6 @@ TEST(Gtao, KeepsAFlatPlaneUnoccludedAtAnyRadius) {
       run->render(1);
       EXPECT_GE(channel_stats(run->read("ao", "ao")).min, 0.98f) << camera << " radius " << radius;
     }
-}
-
-// The view-space bent normal of the pixel showing `world`, in world space.
-glm::vec3 bent_normal_at(const PipelineRun& run, glm::vec3 world) {
-  const Image bent = run.read("ao", "bent_normal");
-  const glm::ivec2 pixel = project(run, world);
-  const glm::vec3 view{bent.at(pixel.x, pixel.y, 0), bent.at(pixel.x, pixel.y, 1), bent.at(pixel.x, pixel.y, 2)};
-  return glm::inverse(glm::mat3(run.renderer().camera().view)) * view;
 }
 
 TEST(Gtao, BentNormalLeansAwayFromTheWall) {
@@ -139,7 +90,7 @@ TEST(Gtao, AoIsTheSameWhetherOrNotTheBentNormalIsRead) {
 double floor_mean(const std::vector<std::string>& overrides) {
   auto run = make_run(gtao_pipeline("sphere_on_plane", kSphereView, "{radius: 3.5, slices: 4, steps: 4}"), overrides);
   run->render(1);
-  const FloorError error = floor_error(*run, kDistanceToTheContact, [](double) { return 0.0; }, 2.2);
+  const FloorError error = floor_error(*run, distance_to_the_contact, [](double) { return 0.0; }, 2.2);
   return error.mean_signed;
 }
 

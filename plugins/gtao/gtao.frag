@@ -23,13 +23,10 @@
 #define STEPS 4
 #endif
 
-#include "common/view_space.glsl"
+#include "common/slices.glsl"
 #include "common/sampling.glsl"
 #include "common/input_texel.glsl"
-#include "common/texel.glsl"
-#include "common/depth_pyramid.glsl"
 
-uniform sampler2D u_depth;
 uniform sampler2D u_normal;
 uniform float u_radius;
 uniform float u_falloff;
@@ -42,36 +39,11 @@ layout(location = 0) out float o_ao;
 layout(location = 1) out vec4 o_bent_normal;
 #endif
 
-const float kPi = 3.14159265359;
-const float kHalfPi = 1.57079632679;
-
 void write(float visibility, vec3 bent_normal) {
   o_ao = visibility;
 #ifdef WRITE_BENT_NORMAL
   o_bent_normal = vec4(bent_normal, 0.0);
 #endif
-}
-
-// acos to within 7e-5 rad: a square root and a cubic (Abramowitz and Stegun 4.4.45) instead of the
-// library's longer polynomial; the error is far below what the taps resolve.
-float short_acos(float x) {
-  float a = min(abs(x), 1.0);
-  float angle = sqrt(1.0 - a) * (1.5707288 + a * (-0.2121144 + a * (0.0742610 - 0.0187293 * a)));
-  return x < 0.0 ? kPi - angle : angle;
-}
-
-// Where a tap's texel centre and depth put it in view space: view_position with its divisions
-// folded into a per-pixel scale and offset (view_space.glsl).
-struct Unprojection {
-  vec2 scale;
-  vec2 offset;
-};
-
-Unprojection unprojection(vec2 size) {
-  vec2 focal = vec2(u_projection[0][0], u_projection[1][1]);
-  vec2 skew = vec2(u_projection[2][0], u_projection[2][1]);
-  vec2 scale = 2.0 / (size * focal);
-  return Unprojection(scale, (skew - 1.0) / focal + 0.5 * scale);
 }
 
 // The sine of the highest horizon's elevation above the tangent on the side of `direction`,
@@ -93,17 +65,10 @@ float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 c
   float previous_distance = 0.0;
   float previous_sine = 0.0;
   for (int j = 0; j < STEPS; ++j) {
-    float reach = max(1.0, radius_pixels * (float(j) + offset) / float(STEPS));
-    // Clamped as floats: a huge radius near the camera must not overflow the integer conversion.
-    ivec2 tap = ivec2(clamp(center_pixel + reach * direction, vec2(0.0), last));
-#ifdef FULL_RESOLUTION
-    ivec2 source = tap;
-    float tap_depth = texel_at(u_depth, tap).r;
-#else
+    float tap_depth;
     ivec2 source;
-    float tap_depth = pyramid_depth(tap, reach, source);
-#endif
-    vec3 delta = vec3(tap_depth * (vec2(source) * to_view.scale + to_view.offset), -tap_depth) - center;
+    vec3 delta =
+        tap_delta(center, center_pixel, direction, step_reach(j, radius_pixels, offset), to_view, last, tap_depth, source);
     float distance_squared = dot(delta, delta);
     float inverse_distance = inversesqrt(max(distance_squared, 1e-30));
     float tap_distance = distance_squared * inverse_distance;
@@ -139,33 +104,20 @@ void main() {
   vec2 last = depth_size - 1.0;
   Unprojection to_view = unprojection(depth_size);
   vec2 center_pixel = vec2(pixel) + 0.5;
-  vec3 center = vec3(depth * (vec2(pixel) * to_view.scale + to_view.offset), -depth);
+  vec3 center = view_point(pixel, depth, to_view);
   vec3 view = normalize(-center);
   float radius_pixels = pixels_in_input(u_radius, depth, depth_size);
   vec2 noise = interleaved_4x4_pair(interleaved_4x4(ivec2(gl_FragCoord.xy)));  // rotation, step offset
-  // The slices' directions: the first from the rotation, each next one pi / SLICES further.
-  float first_angle = kPi * noise.x / float(SLICES);
-  vec2 direction = vec2(cos(first_angle), sin(first_angle));
-  const float kSliceAngle = kPi / float(SLICES);
-  const mat2 kNextSlice = mat2(cos(kSliceAngle), sin(kSliceAngle), -sin(kSliceAngle), cos(kSliceAngle));
+  vec2 direction = first_slice_direction(noise.x);
 
   float visible = 0.0;
   float open = 0.0;
   vec3 bent_change = vec3(0.0);
   for (int k = 0; k < SLICES; ++k, direction = kNextSlice * direction) {
-    // The slice's unit vector perpendicular to v on the side of +d, and its normal.
-    vec3 screen = vec3(direction, 0.0);
-    vec3 side = normalize(screen - dot(screen, view) * view);
-    vec3 axis = cross(side, view);
-    vec3 projected_normal = normal - dot(normal, axis) * axis;
-    float normal_length = length(projected_normal);
-    float inverse_normal_length = 1.0 / max(normal_length, 1e-3);
-    float cos_gamma = clamp(dot(projected_normal, view) * inverse_normal_length, 0.0, 1.0);
-    float sin_gamma = clamp(dot(projected_normal, side) * inverse_normal_length, -1.0, 1.0);
-    float gamma = sign(sin_gamma) * short_acos(cos_gamma);
-    float forward = horizon_sine(center, normal, inverse_normal_length, center_pixel, direction, radius_pixels,
+    Slice slice = slice_along(direction, view, normal);
+    float forward = horizon_sine(center, normal, slice.inverse_normal_length, center_pixel, direction, radius_pixels,
                                  noise.y, to_view, last);
-    float backward = horizon_sine(center, normal, inverse_normal_length, center_pixel, -direction, radius_pixels,
+    float backward = horizon_sine(center, normal, slice.inverse_normal_length, center_pixel, -direction, radius_pixels,
                                   noise.y, to_view, last);
     // Elevations e = asin(sine) = pi/2 - acos(sine); cos(2 e) and sin(2 e) from the sine itself.
     float elevation_forward = kHalfPi - short_acos(forward);
@@ -173,17 +125,19 @@ void main() {
     vec2 cos_double = 1.0 - 2.0 * vec2(forward, backward) * vec2(forward, backward);
     vec2 sin_double = 2.0 * vec2(forward, backward) * sqrt(max(1.0 - vec2(forward, backward) * vec2(forward, backward), 0.0));
     // 4 (a(h1) + a(h2)) with h2 = gamma + pi/2 - e+ and h1 = gamma - pi/2 + e-.
-    float four_arcs = cos_gamma * (cos_double.x + cos_double.y) + sin_gamma * (sin_double.x - sin_double.y) +
-                      2.0 * cos_gamma + (4.0 * gamma + 2.0 * (elevation_backward - elevation_forward)) * sin_gamma;
-    float arc = normal_length * 0.25 * four_arcs;
-    float open_arc = normal_length * (cos_gamma + gamma * sin_gamma);
+    float four_arcs = slice.cos_gamma * (cos_double.x + cos_double.y) + slice.sin_gamma * (sin_double.x - sin_double.y) +
+                      2.0 * slice.cos_gamma +
+                      (4.0 * slice.gamma + 2.0 * (elevation_backward - elevation_forward)) * slice.sin_gamma;
+    float arc = slice.normal_length * 0.25 * four_arcs;
+    float open_arc = slice.normal_length * (slice.cos_gamma + slice.gamma * slice.sin_gamma);
     visible += arc;
     open += open_arc;
 #ifdef WRITE_BENT_NORMAL
     // The arc's bisector, less what the open half-disk would give (along n_p), so that an open
     // surface bends nothing whatever the slices.
-    float middle = gamma + 0.5 * (elevation_backward - elevation_forward);
-    bent_change += arc * (cos(middle) * view + sin(middle) * side) - open_arc * (cos_gamma * view + sin_gamma * side);
+    float middle = slice.gamma + 0.5 * (elevation_backward - elevation_forward);
+    bent_change += arc * (cos(middle) * view + sin(middle) * slice.side) -
+                   open_arc * (slice.cos_gamma * view + slice.sin_gamma * slice.side);
 #endif
   }
   float visibility = open > 1e-6 ? clamp(visible / open, 0.0, 1.0) : 1.0;
