@@ -27,6 +27,7 @@ const Expected kScenes[] = {
     {"corner", 4, {-50, 0, 0}, {50, 50, 50}, {"front", "oblique"}},
     {"sphere_on_plane", 2 + 2 * 48 * (2 * 48 - 2), {-100, 0, -100}, {100, 2, 100}, {"side", "above"}},
     {"thin", 610, {-20, 0, -20}, {20, 3, 20}, {"front", "close"}},
+    {"poles", 590, {-20, 0, -20}, {20, 3, 20}, {"front", "close"}},
     {"steps", 100, {-20, -6, -40}, {20, 6, 10}, {"front", "side"}},
     {"edge", 14, {-20, 0, -20}, {20, 2, 20}, {"main", "reveal"}},
     // The study's scenes; its Table 1 has about 10k, 16k and 26k triangles.
@@ -79,7 +80,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, BuiltinScene, ::testing::ValuesIn(kScenes),
 
 TEST(BuiltinScenes, NamesInOrder) {
   EXPECT_EQ(builtin_scene_names(), (std::vector<std::string>{"default", "plane", "box", "corner", "sphere_on_plane", "thin",
-                                                             "steps", "edge", "forge", "creature", "village", "bunny"}));
+                                                             "poles", "steps", "edge", "forge", "creature", "village", "bunny"}));
 }
 
 // Bounds of a scene's meshes other than its ground (and street).

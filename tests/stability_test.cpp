@@ -91,7 +91,7 @@ TEST_P(StabilityOfEveryTechnique, RunsThroughEveryCaseWithFiniteNumbers) {
     }
   EXPECT_EQ(runs, (std::vector<std::string>{"halo-edge", "halo-forge", "screen_edge-edge", "screen_edge-forge",
                                             "screen_edge-edge_guard_band", "screen_edge-forge_guard_band",
-                                            "thin-front", "grazing_floor-5deg", "grazing_floor-15deg",
+                                            "thin-front", "thin_occluder-poles", "grazing_floor-5deg", "grazing_floor-15deg",
                                             "grazing_floor-30deg", "radius-1", "banding-plane",
                                             "sky-plane"}));
   EXPECT_EQ(technique["cases"]["sky"]["plane"]["nonfinite"].as<double>(), 0.0);

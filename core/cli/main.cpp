@@ -72,11 +72,11 @@ commands:
       Measures each technique's stability against the ray-traced reference (traced for every
       frame, cached): jitter (N frames, default 16, at Halton(2,3) sub-pixel offsets) and orbit (N
       frames turned 0.25 degrees each about the view's target) at SCENE/NAME (default forge/front),
-      and the failure cases at their own scenes: halo, screen_edge, thin, grazing_floor, radius
-      (forge/front at each R, default 0.1,0.3,1,3,10,30,100 m), banding and sky. Default size
-      320x180, 256 reference rays. Writes DIR/stability.json, DIR/stability.csv, DIR/images/ (the
-      worst frame of each measure beside its reference) and DIR/charts/stability-*.png (default
-      DIR: out/stability); see docs/stability.md.
+      and the failure cases at their own scenes: halo, screen_edge, thin, thin_occluder,
+      grazing_floor, radius (forge/front at each R, default 0.1,0.3,1,3,10,30,100 m), banding and
+      sky. Default size 320x180, 256 reference rays. Writes DIR/stability.json,
+      DIR/stability.csv, DIR/images/ (the worst frame of each measure beside its reference) and
+      DIR/charts/stability-*.png (default DIR: out/stability); see docs/stability.md.
       writes the charts and DIR/report.html (see report). --backend and --device as for run;
       each row's clock column says whether <pass>.primary_ms is GPU time (gpu) or wall time (wall).
   bench merge DIR... --out DIR [--no-report]

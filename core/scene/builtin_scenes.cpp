@@ -9,8 +9,9 @@ namespace aolab {
 
 const std::vector<SceneDefinition>& builtin_scenes() {
   static const std::vector<SceneDefinition> scenes{
-      contact_scene(), plane_scene(),  box_scene(),    corner_scene(),   sphere_on_plane_scene(), thin_scene(),
-      steps_scene(),   edge_scene(),   forge_scene(),  creature_scene(), village_scene(),         bunny_scene()};
+      contact_scene(), plane_scene(), box_scene(),    corner_scene(),  sphere_on_plane_scene(), thin_scene(),
+      poles_scene(),   steps_scene(), edge_scene(),   forge_scene(),   creature_scene(),        village_scene(),
+      bunny_scene()};
   return scenes;
 }
 

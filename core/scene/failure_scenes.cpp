@@ -1,5 +1,5 @@
 // Scenes built to make screen-space AO fail in known ways: geometry thinner than the depth buffer
-// can hold (thin), large depth discontinuities (steps), and occluders outside the view (edge).
+// can hold (thin, poles), large depth discontinuities (steps), and occluders outside the view (edge).
 #include "scene/mesh_ops.hpp"
 #include "scene/primitives.hpp"
 #include "scene/test_scenes.hpp"
@@ -23,6 +23,15 @@ std::vector<Mesh> thin_geometry() {
   for (float height : {0.25f, 0.8f}) append(fence, make_box({4.2f, 0.05f, 0.03f}), placement({0, height, 0.975f}));
   return {placed("floor", kTestFloorAlbedo, make_plane({40, 40})),
           placed("wall", kWallAlbedo, make_box({10, 3, 0.2f}), placement({0, 1.5f, -3.1f})), poles, fence};
+}
+
+// Nine poles 5 cm across, 0.4 m apart and 0.4 m in front of a wall: within an AO radius of 1 m of
+// the wall, yet light passes between them and the wall.
+std::vector<Mesh> poles_geometry() {
+  Mesh poles{"poles", {}, {}, {}, {0.35f, 0.35f, 0.38f}};
+  for (int i = -4; i <= 4; ++i) append(poles, make_cylinder(0.025f, 2.4f, 16), placement({i * 0.4f, 1.2f, 0.4f}));
+  return {placed("floor", kTestFloorAlbedo, make_plane({40, 40})),
+          placed("wall", kWallAlbedo, make_box({8, 3, 0.2f}), placement({0, 1.5f, -0.1f})), poles};
 }
 
 // Six steps up to a landing whose far edge drops 6 m to lower ground that runs to a far wall.
@@ -60,6 +69,14 @@ SceneDefinition thin_scene() {
           {{"front", {{0, 1.2f, 5}, {0, 1, -3}, 50}}, {"close", {{0.8f, 0.9f, 2.4f}, {0, 0.7f, -1}, 50}}},
           {},
           thin_geometry};
+}
+
+SceneDefinition poles_scene() {
+  return {"poles",
+          "thin poles 0.4 m in front of a wall",
+          {{"front", {{0, 1.2f, 4}, {0, 1.1f, 0}, 50}}, {"close", {{0.7f, 1.0f, 2.2f}, {0, 1.0f, 0}, 50}}},
+          {},
+          poles_geometry};
 }
 
 SceneDefinition steps_scene() {

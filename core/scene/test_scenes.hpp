@@ -1,6 +1,6 @@
 // Scenes for checking techniques: small, exact geometry whose ambient occlusion is known in closed
 // form (plane, corner, sphere_on_plane), contact creases (default, box), and the cases screen-space
-// AO is known to get wrong (thin, steps, edge). docs/scenes.md gives each one's exact geometry.
+// AO is known to get wrong (thin, poles, steps, edge). docs/scenes.md gives each one's exact geometry.
 #pragma once
 
 #include "scene/scene_definition.hpp"
@@ -17,6 +17,7 @@ SceneDefinition box_scene();
 SceneDefinition corner_scene();
 SceneDefinition sphere_on_plane_scene();
 SceneDefinition thin_scene();
+SceneDefinition poles_scene();
 SceneDefinition steps_scene();
 SceneDefinition edge_scene();
 

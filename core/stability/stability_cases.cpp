@@ -100,6 +100,17 @@ StabilityCase thin_case() {
           }};
 }
 
+// Thin occluders a little in front of a surface: the error over what lies behind them, where a
+// depth buffer shows the occluders but not the open gap behind them.
+StabilityCase thin_occluder_case() {
+  return {"thin_occluder",
+          {{"poles", at_view("poles", "front")}},
+          [](PipelineRun& run, const StabilitySettings& settings, FrameImages& images, const StepDone&) {
+            images = frame_with_reference(run, settings);
+            return error_numbers(images, behind_thin_parts(gbuffer_depth(run), run.renderer().camera()));
+          }};
+}
+
 // The floor seen from `degrees` above it, looking at the origin: visibility is 1 everywhere.
 CaseRun grazing_run(float degrees) {
   const float height = kGrazingDistance * std::sin(glm::radians(degrees));
@@ -211,8 +222,8 @@ Numbers flicker_numbers(const Flicker& flicker, const std::string& prefix) {
 }
 
 std::vector<StabilityCase> stability_cases(const PipelineConfig& technique, const std::vector<float>& radii) {
-  return {halo_case(), screen_edge_case(), thin_case(), grazing_floor_case(), radius_case(technique, radii),
-          banding_case(), sky_case()};
+  return {halo_case(),          screen_edge_case(), thin_case(),    thin_occluder_case(), grazing_floor_case(),
+          radius_case(technique, radii), banding_case(), sky_case()};
 }
 
 int case_steps(const StabilityCase& stability_case, const StabilitySettings& settings) {
