@@ -119,7 +119,7 @@ TEST(StabilityCommand, BadInputFailsAtOnceWithOneLine) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Stability, StabilityOfEveryTechnique,
-                         testing::Values("alchemy", "sao", "ue4", "mssao", "gtao", "hbao", "ssao", "temporal"));
+                         testing::Values("alchemy", "sao", "ue4", "mssao", "gtao", "hbao", "ssao", "temporal", "vbao"));
 
 }  // namespace
 }  // namespace aolab::test

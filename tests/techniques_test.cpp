@@ -42,6 +42,8 @@ const Technique kTechniques[] = {
      {0.25, 0.5, 1.0}},
     {"mssao_gtao", "{name: ao, plugin: mssao, base: {plugin: gtao, params: {radius: {R}}}, " + kGeometry + "}",
      "ao.base.radius", 0.5, true, {0.25, 0.5, 1.0}},
+    {"vbao", "{name: ao, plugin: vbao, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", 0.5, true,
+     {0.25, 0.5, 1.0}},
     {"hbao", "{name: ao, plugin: hbao, params: {radius: {R}}, " + kGeometry + "}", "ao.radius", 0.5, true,
      {0.25, 1.0, 2.0}},
     {"mssao_hbao", "{name: ao, plugin: mssao, base: {plugin: hbao, params: {radius: {R}}}, " + kGeometry + "}",
