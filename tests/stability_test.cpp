@@ -89,7 +89,7 @@ TEST_P(StabilityOfEveryTechnique, RunsThroughEveryCaseWithFiniteNumbers) {
     }
   EXPECT_EQ(runs, (std::vector<std::string>{"halo-edge", "halo-forge", "screen_edge-edge", "screen_edge-forge",
                                             "screen_edge-edge_guard_band", "screen_edge-forge_guard_band",
-                                            "thin-front", "grazing_floor-5deg", "grazing_floor-15deg",
+                                            "thin-front", "thin_occluder-poles", "grazing_floor-5deg", "grazing_floor-15deg",
                                             "grazing_floor-30deg", "radius-1", "banding-plane",
                                             "sky-plane"}));
   EXPECT_EQ(technique.at("cases").at("sky").at("plane").at("nonfinite"), 0);
@@ -117,7 +117,7 @@ TEST(StabilityCommand, BadInputFailsAtOnceWithOneLine) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Stability, StabilityOfEveryTechnique,
-                         testing::Values("alchemy", "sao", "ue4", "mssao", "gtao", "hbao", "ssao", "temporal"));
+                         testing::Values("alchemy", "sao", "ue4", "mssao", "gtao", "hbao", "ssao", "temporal", "vbao"));
 
 }  // namespace
 }  // namespace aolab::test
