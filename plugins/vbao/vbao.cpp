@@ -15,32 +15,32 @@ constexpr const char* kRoundings[] = {"touched", "half", "covered"};
 constexpr const char* kThicknessDirections[] = {"view", "normal"};
 
 constexpr ParamInfo kParams[] = {
-    {"radius", "Radius", ParamType::Float, 0.5, 0.005, 20.0, "m",
+    {"radius", "Radius", ParamType::Float, 0.5, 0.005, 20.0, "m", ParamRole::Radius,
      "World-space reach of the taps: occluders farther from the point do not count."},
-    {"slices", "Slices", ParamType::Int, 1, 1, 16, "",
+    {"slices", "Slices", ParamType::Int, 1, 1, 16, "", ParamRole::Cost,
      "Planes through the view vector per pixel, rotated per pixel: more lowers noise at a linear cost."},
-    {"steps", "Steps", ParamType::Int, 4, 1, 16, "",
+    {"steps", "Steps", ParamType::Int, 4, 1, 16, "", ParamRole::Cost,
      "Depth taps on each side of a slice: more finds thinner and nearer occluders; taps = 2 slices steps."},
-    {"levels", "Pyramid levels", ParamType::Int, 1, 1, 8, "",
+    {"levels", "Pyramid levels", ParamType::Int, 1, 1, 8, "", ParamRole::Cost,
      "Depth pyramid levels including full resolution: taps 16 px or farther read coarser levels; 1 reads "
      "full resolution only and builds no pyramid (faster on llvmpipe, as for gtao)."},
-    {"thickness", "Thickness", ParamType::Float, 0.2, 0.01, 10.0, "m",
+    {"thickness", "Thickness", ParamType::Float, 0.2, 0.01, 10.0, "m", ParamRole::Quality,
      "Depth along the view behind each tap that counts as solid: light passes behind thinner occluders; "
      "large takes the depth buffer as a height field."},
-    {"thickness_along", "Thickness along", ParamType::Enum, 1, 0, 1, "",
+    {"thickness_along", "Thickness along", ParamType::Enum, 1, 0, 1, "", ParamRole::Quality,
      "view: every tap is thickness deep along the view ray (the paper's constant thickness); normal: a "
      "slab thickness deep along the tap's own normal, so surfaces seen edge-on (a floor from a wall) are "
      "deeper along the view, at one more fetch per tap.",
      kThicknessDirections, std::size(kThicknessDirections)},
-    {"weighting", "Sector weighting", ParamType::Enum, 0, 0, 1, "",
+    {"weighting", "Sector weighting", ParamType::Enum, 0, 0, 1, "", ParamRole::Quality,
      "cosine: the 32 sectors hold equal shares of the cosine-weighted slice integral, as the reference "
      "weights directions; uniform: equal angles, the paper's form (no cosine weight).",
      kWeightings, std::size(kWeightings)},
-    {"rounding", "Sector rounding", ParamType::Enum, 1, 0, 2, "",
+    {"rounding", "Sector rounding", ParamType::Enum, 1, 0, 2, "", ParamRole::Quality,
      "Which sectors a tap's interval sets: touched (any overlap), half (at least half covered) or "
      "covered (wholly inside).",
      kRoundings, std::size(kRoundings)},
-    {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "",
+    {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "", ParamRole::Intensity,
      "Scales the occlusion, 1 - (1 - AO) * intensity: 0 turns AO off, higher darkens."},
 };
 
@@ -99,8 +99,7 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = true,
-    .create = create_pass<Vbao>, .destroy = destroy_pass,
-    .intensity_param = "intensity"};
+    .create = create_pass<Vbao>, .destroy = destroy_pass};
 
 }  // namespace
 
