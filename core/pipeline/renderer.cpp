@@ -309,13 +309,8 @@ void Renderer::record_draw(const Frame& frame, ProgramId program, std::vector<st
   audit_.record_draw(timing_pass_ ? timing_pass_->name : "?", *frame.params->plugin, program, names);
 }
 
-void Renderer::fullscreen(const Frame& frame, ProgramId program, const DrawArgs& args) {
-  bind_targets(frame, args.targets, false);
-  GLint viewport[4];
-  glGetIntegerv(GL_VIEWPORT, viewport);
-  glUseProgram(programs_.gl_program(program));
-  std::vector<std::string> names = set_standard_uniforms(program, frame, viewport[2], viewport[3]);
-
+void Renderer::bind_inputs(const Frame& frame, ProgramId program, const std::vector<NamedTexture>& textures,
+                           const std::vector<Uniform>& uniforms, std::vector<std::string>& names) {
   GLint unit = 0;
   auto bind_texture = [&](const NamedTexture& texture) {
     const GLint location = programs_.uniform_location(program, "u_" + texture.name);
@@ -324,10 +319,21 @@ void Renderer::fullscreen(const Frame& frame, ProgramId program, const DrawArgs&
     glUniform1i(location, unit++);
   };
   for (const NamedTexture& input : frame.inputs) bind_texture(input);
-  for (const NamedTexture& extra : args.textures) bind_texture(extra);
-  for (const Uniform& uniform : args.uniforms) set_uniform(programs_.uniform_location(program, uniform.name), uniform.value);
-  for (const NamedTexture& extra : args.textures) names.push_back("u_" + extra.name);
-  for (const Uniform& uniform : args.uniforms) names.push_back(uniform.name);
+  for (const NamedTexture& extra : textures) bind_texture(extra);
+  for (const NamedTexture& extra : textures) names.push_back("u_" + extra.name);
+  for (const Uniform& uniform : uniforms) {
+    set_uniform(programs_.uniform_location(program, uniform.name), uniform.value);
+    names.push_back(uniform.name);
+  }
+}
+
+void Renderer::fullscreen(const Frame& frame, ProgramId program, const DrawArgs& args) {
+  bind_targets(frame, args.targets, false);
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  glUseProgram(programs_.gl_program(program));
+  std::vector<std::string> names = set_standard_uniforms(program, frame, viewport[2], viewport[3]);
+  bind_inputs(frame, program, args.textures, args.uniforms, names);
   record_draw(frame, program, std::move(names));
 
   glDisable(GL_DEPTH_TEST);
@@ -335,13 +341,17 @@ void Renderer::fullscreen(const Frame& frame, ProgramId program, const DrawArgs&
   glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void Renderer::draw_scene(const Frame& frame, ProgramId program, std::span<const glm::vec4> clear_colors) {
-  bind_targets(frame, {}, true);
-  for (const NamedTexture& output : frame.outputs) {
-    const auto slot = static_cast<std::size_t>(slot_index(*frame.params->plugin, output.name));
-    const glm::vec4 clear = slot < clear_colors.size() ? clear_colors[slot] : glm::vec4(0.0f);
-    glClearBufferfv(GL_COLOR, static_cast<GLint>(slot), glm::value_ptr(clear));
-  }
+void Renderer::draw_scene(const Frame& frame, ProgramId program, const SceneDrawArgs& args) {
+  bind_targets(frame, args.targets, true);
+  auto clear_target = [&](std::size_t index) {
+    const glm::vec4 clear = index < args.clear_colors.size() ? args.clear_colors[index] : glm::vec4(0.0f);
+    glClearBufferfv(GL_COLOR, static_cast<GLint>(index), glm::value_ptr(clear));
+  };
+  if (!args.targets.empty())
+    for (std::size_t i = 0; i < args.targets.size(); ++i) clear_target(i);
+  else
+    for (const NamedTexture& output : frame.outputs)
+      clear_target(static_cast<std::size_t>(slot_index(*frame.params->plugin, output.name)));
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   const float far_depth = 1.0f;
@@ -350,6 +360,7 @@ void Renderer::draw_scene(const Frame& frame, ProgramId program, std::span<const
   glGetIntegerv(GL_VIEWPORT, viewport);
   glUseProgram(programs_.gl_program(program));
   std::vector<std::string> names = set_standard_uniforms(program, frame, viewport[2], viewport[3]);
+  bind_inputs(frame, program, args.textures, args.uniforms, names);
   names.push_back("u_albedo");
   record_draw(frame, program, std::move(names));
   scene_.draw(programs_.uniform_location(program, "u_albedo"));

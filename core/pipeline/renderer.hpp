@@ -66,7 +66,7 @@ class Renderer final : public Host {
   ProgramId program(std::string_view fragment_path, const std::vector<std::string>& defines,
                     std::string_view vertex_path) override;
   void fullscreen(const Frame& frame, ProgramId program, const DrawArgs& args) override;
-  void draw_scene(const Frame& frame, ProgramId program, std::span<const glm::vec4> clear_colors) override;
+  void draw_scene(const Frame& frame, ProgramId program, const SceneDrawArgs& args) override;
   Texture acquire(Format format, int width, int height, int levels) override {
     return pool_.acquire(format, width, height, levels);
   }
@@ -90,6 +90,10 @@ class Renderer final : public Host {
   // Returns the names of the uniforms it sets (whether the program uses them or not).
   std::vector<std::string> set_standard_uniforms(ProgramId program, const Frame& frame, int target_width,
                                                  int target_height);
+  // Binds the frame's inputs and `textures` as u_<name> samplers and sets `uniforms`; adds the
+  // names of the extra ones to `names`.
+  void bind_inputs(const Frame& frame, ProgramId program, const std::vector<NamedTexture>& textures,
+                   const std::vector<Uniform>& uniforms, std::vector<std::string>& names);
   void record_draw(const Frame& frame, ProgramId program, std::vector<std::string> names);
 
   const PipelineConfig& config_;

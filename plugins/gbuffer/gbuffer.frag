@@ -19,11 +19,9 @@ layout(location = 2) out vec4 o_albedo;
 layout(location = 3) out vec4 o_color;
 #endif
 
-// Facing the camera, so two-sided surfaces shade alike from both sides.
-vec3 view_normal() {
-  vec3 normal = normalize(v_view_normal);
-  return dot(normal, v_view_position) > 0.0 ? -normal : normal;
-}
+#include "gbuffer/facing_normal.glsl"
+
+vec3 view_normal() { return facing_normal(v_view_position, v_view_normal); }
 
 void main() {
 #ifdef WRITE_DEPTH

@@ -120,6 +120,17 @@ struct DrawArgs {
   std::vector<Uniform> uniforms = {};
 };
 
+// One scene draw. Empty `targets` means the frame's outputs, where output slot i writes fragment
+// location i; `clear_colors[i]` clears target i (output slot i), zero where absent. Inputs,
+// `textures` and `uniforms` are bound as for a full-screen draw: a second geometry pass reads the
+// first one's outputs this way (the G-buffer peels its second depth layer against the first).
+struct SceneDrawArgs {
+  std::vector<glm::vec4> clear_colors = {};
+  std::vector<NamedTexture> textures = {};
+  std::vector<Texture> targets = {};
+  std::vector<Uniform> uniforms = {};
+};
+
 struct PassSetup {
   std::string name;  // the pass's name in the pipeline
   const ParamValues* params = nullptr;
@@ -155,9 +166,9 @@ class Host {
   virtual ProgramId program(std::string_view fragment_path, const std::vector<std::string>& defines = {},
                             std::string_view vertex_path = "common/fullscreen.vert") = 0;
   virtual void fullscreen(const Frame& frame, ProgramId program, const DrawArgs& args = {}) = 0;
-  // Rasterizes the scene into the frame's outputs with depth testing, after clearing output i to
-  // clear_colors[i] (zero where absent). Sets u_view, u_projection and, per mesh, u_albedo.
-  virtual void draw_scene(const Frame& frame, ProgramId program, std::span<const glm::vec4> clear_colors) = 0;
+  // Rasterizes the scene with a less-than depth test on a depth buffer of its own, cleared with the
+  // targets. Sets the uniforms a full-screen draw sets and, per mesh, u_albedo.
+  virtual void draw_scene(const Frame& frame, ProgramId program, const SceneDrawArgs& args) = 0;
 
   // Render targets from a pool keyed on format, size and mip levels; release when done.
   virtual Texture acquire(Format format, int width, int height, int levels = 1) = 0;

@@ -12,7 +12,7 @@
 namespace aolab {
 
 // Bump on any change to this header or to host.hpp that alters layout or behaviour.
-inline constexpr std::uint32_t kAbiVersion = 5;
+inline constexpr std::uint32_t kAbiVersion = 6;
 
 enum class ParamType : std::uint32_t { Float, Int, Bool, Enum, FloatList };
 
