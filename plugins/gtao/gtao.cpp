@@ -26,6 +26,9 @@ constexpr ParamInfo kParams[] = {
     {"thickness", "Thickness heuristic", ParamType::Float, 0.0, 0.0, 1.0, "",
      "How far a lower tap pulls the horizon down: 0 takes the depth buffer as a height field (every "
      "occluder infinitely thick), higher treats occluders as thin."},
+    {"layer_thickness", "First layer's thickness", ParamType::Float, 1.0, 0.001, 10.0, "m",
+     "With depth2 wired: how deep a first-layer surface is taken to be where a second one lies behind "
+     "it; rays passing farther behind it, in front of the second, are open."},
     {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "",
      "Scales the occlusion, 1 - (1 - AO) * intensity: 0 turns AO off, higher darkens."},
 };
@@ -33,6 +36,9 @@ constexpr ParamInfo kParams[] = {
 constexpr SlotInfo kInputs[] = {
     {"depth", Format::R32F, 1.0f, false, "Linear view depth."},
     {"normal", Format::RGBA16F, 1.0f, false, "View-space normals."},
+    {"depth2", Format::R32F, 1.0f, true,
+     "Second depth layer (the G-buffer's depth2): when wired, the space between the layers is open and "
+     "second-layer surfaces within the radius occlude; read at full resolution."},
 };
 constexpr SlotInfo kOutputs[] = {
     {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."},
@@ -41,17 +47,18 @@ constexpr SlotInfo kOutputs[] = {
 };
 
 // Slices and steps are compiled in so the loops unroll (llvmpipe stops unrolling past about 24
-// taps with uniform bounds), and full resolution so that its fetches have a constant level; the
-// program cache builds each variant once.
+// taps with uniform bounds), full resolution so that its fetches have a constant level, and
+// whether depth2 is wired; the program cache builds each variant once.
 class Gtao final : public Pass {
  public:
   Gtao(Host& host, const PassSetup& setup) : host_(host), pyramid_(host) {
-    program_for(*setup.params, setup.uses_output("bent_normal"));
+    program_for(*setup.params, setup.uses_output("bent_normal"), false);
   }
 
   // A child run by a wrapper is handed only the outputs it is to write: absent means unread.
   void execute(Frame& frame) override {
-    const ProgramId program = program_for(*frame.params, static_cast<bool>(frame.output("bent_normal")));
+    const ProgramId program = program_for(*frame.params, static_cast<bool>(frame.output("bent_normal")),
+                                          static_cast<bool>(frame.input("depth2")));
     const int levels = frame.params->integer("levels");
     if (levels == 1) {
       host_.fullscreen(frame, program);
@@ -61,9 +68,10 @@ class Gtao final : public Pass {
   }
 
  private:
-  ProgramId program_for(const ParamValues& params, bool bent_normal) {
+  ProgramId program_for(const ParamValues& params, bool bent_normal, bool second_layer) {
     std::vector<std::string> defines{param_define(params, "slices"), param_define(params, "steps")};
     if (bent_normal) defines.emplace_back("WRITE_BENT_NORMAL");
+    if (second_layer) defines.emplace_back("SECOND_LAYER");
     if (params.integer("levels") == 1) defines.emplace_back("FULL_RESOLUTION");
     return host_.program("gtao/gtao.frag", defines);
   }

@@ -16,6 +16,15 @@
 // With the horizons written through e, cos(2 h - gamma) = -cos(gamma -+ 2 e) expands into cos and
 // sin of gamma (the projected normal's components) and of 2 e (from sin e), so a slice needs no
 // cos or sin, and gamma and e themselves come from a short acos.
+//
+// With SECOND_LAYER (depth2 wired), a tap whose pixel has a second surface behind the first is
+// no longer a height field there: its first-layer surface is a band of u_layer_thickness along the
+// tap's eye ray, the space from the band's back to the second surface is open, and the second
+// surface, within the radius, is the height field below. So a side has its horizon (everything
+// below it blocked) and one floating band of blocked elevations above it, whose arc is subtracted.
+// Bands of several taps that overlap merge; of two apart the wider is kept; a band that reaches
+// down to the horizon raises it. A tap with no second surface (sky behind the first) stays a
+// height field as without depth2.
 #ifndef SLICES
 #define SLICES 2
 #endif
@@ -31,6 +40,8 @@
 
 uniform sampler2D u_depth;
 uniform sampler2D u_normal;
+uniform sampler2D u_depth2;
+uniform float u_layer_thickness;
 uniform float u_radius;
 uniform float u_falloff;
 uniform float u_thickness;
@@ -44,6 +55,7 @@ layout(location = 1) out vec4 o_bent_normal;
 
 const float kPi = 3.14159265359;
 const float kHalfPi = 1.57079632679;
+const vec2 kNoBand = vec2(2.0, -2.0);  // (lower, upper) sines; empty while lower > upper
 
 void write(float visibility, vec3 bent_normal) {
   o_ao = visibility;
@@ -58,6 +70,34 @@ float short_acos(float x) {
   float a = min(abs(x), 1.0);
   float angle = sqrt(1.0 - a) * (1.5707288 + a * (-0.2121144 + a * (0.0742610 - 0.0187293 * a)));
   return x < 0.0 ? kPi - angle : angle;
+}
+
+// The sine of the elevation of `delta` above the tangent plane, as horizon_sine takes it.
+float slice_sine(vec3 delta, vec3 normal, float inverse_normal_length) {
+  return clamp(dot(delta, normal) * inversesqrt(max(dot(delta, delta), 1e-30)) * inverse_normal_length, -1.0, 1.0);
+}
+
+// Two blocked bands as one: their union where they overlap, else the wider.
+vec2 merged_band(vec2 kept, vec2 band) {
+  bool overlap = band.x <= kept.y && kept.x <= band.y;
+  vec2 wider = band.y - band.x > kept.y - kept.x ? band : kept;
+  return overlap ? vec2(min(kept.x, band.x), max(kept.y, band.y)) : wider;
+}
+
+// 4 a(h) of the side toward sigma (+1: +d, -1: -d) whose horizon is at sine `sine` above the
+// tangent: the cosine-weighted arc from the view vector down to it.
+float four_arc(float sine, float sigma, float cos_gamma, float sin_gamma, float gamma) {
+  float elevation = kHalfPi - short_acos(sine);
+  float sin_double = 2.0 * sine * sqrt(max(1.0 - sine * sine, 0.0));
+  return cos_gamma * (2.0 - 2.0 * sine * sine) + sigma * sin_gamma * sin_double +
+         2.0 * (gamma + sigma * (kHalfPi - elevation)) * sin_gamma;
+}
+
+// 4 times the cosine-weighted arc a floating band hides on the side toward sigma.
+float four_band_arc(vec2 band, float sigma, float cos_gamma, float sin_gamma, float gamma) {
+  return band.x < band.y ? four_arc(band.x, sigma, cos_gamma, sin_gamma, gamma) -
+                               four_arc(band.y, sigma, cos_gamma, sin_gamma, gamma)
+                         : 0.0;
 }
 
 // Where a tap's texel centre and depth put it in view space: view_position with its divisions
@@ -82,9 +122,10 @@ Unprojection unprojection(vec2 size) {
 // falloff, where a tap beyond the radius follows one inside it, the sine interpolated between them
 // to the radius (linearly in distance) counts too: a wall or floor that reaches past the radius has
 // its highest point within it there, between two taps. Unless FULL_RESOLUTION, far taps read
-// coarse pyramid levels (common/depth_pyramid.glsl). The loop has no branch.
+// coarse pyramid levels (common/depth_pyramid.glsl). The loop has no branch. With SECOND_LAYER,
+// `band` is the side's floating band above the horizon (kNoBand for none).
 float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 center_pixel, vec2 direction,
-                   float radius_pixels, float offset, Unprojection to_view, vec2 last) {
+                   float radius_pixels, float offset, Unprojection to_view, vec2 last, out vec2 band) {
   float inverse_fade = 1.0 / max(u_falloff * u_radius, 1e-20);
   float nearest_squared = 1e-12 * u_radius * u_radius;
   float horizon = 0.0;
@@ -92,6 +133,7 @@ float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 c
   bool previous_inside = false;
   float previous_distance = 0.0;
   float previous_sine = 0.0;
+  band = kNoBand;
   for (int j = 0; j < STEPS; ++j) {
     float reach = max(1.0, radius_pixels * (float(j) + offset) / float(STEPS));
     // Clamped as floats: a huge radius near the camera must not overflow the integer conversion.
@@ -113,9 +155,26 @@ float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 c
     // Sky, and a tap clamped back onto the centre texel at the border, tell nothing.
     bool surface = tap_depth < u_far && distance_squared > nearest_squared;
     bool inside = surface && weight > 0.0;
-    float lowered = tap_sine > horizon ? tap_sine : mix(horizon, tap_sine, u_thickness);
-    horizon = inside ? lowered : horizon;
-    bool leaves = surface && !inside && previous_inside;
+    bool layered = false;
+    float candidate = tap_sine;  // what the tap offers the horizon, and whether it counts
+    bool counts = inside;
+#ifdef SECOND_LAYER
+    float second_depth = texel_at(u_depth2, tap).r;
+    layered = surface && second_depth < u_far;
+    vec3 tap_point = delta + center;  // points farther along its eye ray scale with their depth
+    float back_sine = weight * slice_sine(tap_point * (1.0 + u_layer_thickness / tap_depth) - center, normal,
+                                          inverse_normal_length);
+    vec3 second_delta = tap_point * (second_depth / tap_depth) - center;
+    float second_distance = length(second_delta);
+    float second_weight = clamp((u_radius - second_distance) * inverse_fade, 0.0, 1.0);
+    band = inside && layered ? merged_band(band, vec2(back_sine, tap_sine)) : band;
+    candidate = layered ? second_weight * slice_sine(second_delta, normal, inverse_normal_length) : candidate;
+    counts = layered ? second_weight > 0.0 : counts;
+#endif
+    float lowered = candidate > horizon ? candidate : mix(horizon, candidate, u_thickness);
+    horizon = counts ? lowered : horizon;
+    inside = inside && !layered;  // a height-field tap, whose radius crossing counts
+    bool leaves = surface && !layered && !inside && previous_inside;
     float toward = (u_radius - previous_distance) / max(tap_distance - previous_distance, 1e-30);
     crossing_horizon = leaves ? mix(previous_sine, sine, toward) : crossing_horizon;
     previous_inside = inside;
@@ -123,7 +182,10 @@ float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 c
     previous_sine = sine;
   }
   horizon = u_falloff == 0.0 ? max(horizon, crossing_horizon) : horizon;  // the last crossing
-  return max(horizon, 0.0);  // the hemisphere about n_p
+  horizon = max(horizon, 0.0);  // the hemisphere about n_p
+  horizon = band.x <= horizon ? max(horizon, band.y) : horizon;
+  band = vec2(max(band.x, horizon), band.y);
+  return horizon;
 }
 
 void main() {
@@ -163,10 +225,11 @@ void main() {
     float cos_gamma = clamp(dot(projected_normal, view) * inverse_normal_length, 0.0, 1.0);
     float sin_gamma = clamp(dot(projected_normal, side) * inverse_normal_length, -1.0, 1.0);
     float gamma = sign(sin_gamma) * short_acos(cos_gamma);
+    vec2 forward_band, backward_band;
     float forward = horizon_sine(center, normal, inverse_normal_length, center_pixel, direction, radius_pixels,
-                                 noise.y, to_view, last);
+                                 noise.y, to_view, last, forward_band);
     float backward = horizon_sine(center, normal, inverse_normal_length, center_pixel, -direction, radius_pixels,
-                                  noise.y, to_view, last);
+                                  noise.y, to_view, last, backward_band);
     // Elevations e = asin(sine) = pi/2 - acos(sine); cos(2 e) and sin(2 e) from the sine itself.
     float elevation_forward = kHalfPi - short_acos(forward);
     float elevation_backward = kHalfPi - short_acos(backward);
@@ -175,6 +238,10 @@ void main() {
     // 4 (a(h1) + a(h2)) with h2 = gamma + pi/2 - e+ and h1 = gamma - pi/2 + e-.
     float four_arcs = cos_gamma * (cos_double.x + cos_double.y) + sin_gamma * (sin_double.x - sin_double.y) +
                       2.0 * cos_gamma + (4.0 * gamma + 2.0 * (elevation_backward - elevation_forward)) * sin_gamma;
+#ifdef SECOND_LAYER
+    four_arcs -= four_band_arc(forward_band, 1.0, cos_gamma, sin_gamma, gamma) +
+                 four_band_arc(backward_band, -1.0, cos_gamma, sin_gamma, gamma);
+#endif
     float arc = normal_length * 0.25 * four_arcs;
     float open_arc = normal_length * (cos_gamma + gamma * sin_gamma);
     visible += arc;
