@@ -10,7 +10,7 @@ build=${2:-build-fuzz}
 scripts/configure-instrumented.sh "$build"
 cmake --build "$build" --target aolab_fuzzers --parallel "$(nproc)"
 source scripts/sanitizer-env.sh
-for target in pipeline_yaml scene_yaml gltf obj pfm sweep; do
+for target in pipeline_yaml scene_yaml gltf obj pfm sweep cache_entry; do
   found="$build/fuzz/found-$target"
   mkdir -p "$found"
   echo "fuzz: $target for ${seconds} s"

@@ -3,8 +3,6 @@
 #include "gl/texture_format.hpp"
 #include "pipeline/content_hash.hpp"
 
-#include <cstdlib>
-#include <iostream>
 #include <span>
 #include <stdexcept>
 
@@ -51,19 +49,6 @@ std::optional<float> radius_in(const ParamValues& params) {
   return params.real("radius");
 }
 
-// Written beside its final name and renamed, so an interrupted run never leaves half a file. A
-// cache that cannot be written costs the next run a trace, not this run its result.
-void store_or_warn(const std::filesystem::path& file, const Image& image) {
-  try {
-    std::filesystem::create_directories(file.parent_path());
-    const std::filesystem::path partial = file.string() + ".partial";
-    write_pfm(partial, image);
-    std::filesystem::rename(partial, file);
-  } catch (const std::exception& error) {
-    std::cerr << "aolab: warning: the reference was not cached: " << error.what() << "\n";
-  }
-}
-
 }  // namespace
 
 std::optional<float> ao_radius(const PipelineConfig& config) {
@@ -75,20 +60,11 @@ std::optional<float> ao_radius(const PipelineConfig& config) {
   return std::nullopt;
 }
 
-std::filesystem::path reference_cache_dir() {
-  if (const char* dir = std::getenv("AOLAB_CACHE_DIR"); dir && *dir) return std::filesystem::path(dir) / "reference";
-  if (const char* dir = std::getenv("XDG_CACHE_HOME"); dir && *dir)
-    return std::filesystem::path(dir) / "aolab" / "reference";
-  if (const char* home = std::getenv("HOME"); home && *home)
-    return std::filesystem::path(home) / ".cache" / "aolab" / "reference";
-  return std::filesystem::temp_directory_path() / "aolab" / "reference";
-}
-
 ReferenceRequest reference_request(const PipelineRun& run, const ReferenceSettings& settings,
                                    const std::filesystem::path& cache_dir) {
   ReferenceRequest request{run.scene(), run.renderer().camera(), gbuffer_depth(run), settings, {}};
   if (!cache_dir.empty())
-    request.cache_file = cache_dir / (cache_key(request.scene, request.camera, request.depth, settings) + ".pfm");
+    request.cache_file = cache_entry_file(cache_dir, cache_key(request.scene, request.camera, request.depth, settings));
   return request;
 }
 
@@ -97,13 +73,16 @@ RunReference resolve_reference(const ReferenceRequest& request, const ReferenceP
   reference.settings = request.settings;
   reference.depth = request.depth;
   reference.cache_file = request.cache_file;
-  if (!request.cache_file.empty() && std::filesystem::exists(request.cache_file)) {
-    reference.visibility = read_pfm(request.cache_file);
-    reference.from_cache = true;
-    return reference;
-  }
+  const EntryLabel label =
+      entry_label(request.cache_file.stem().string(), request.settings, request.depth.width, request.depth.height);
+  if (!request.cache_file.empty())
+    if (std::optional<Image> cached = load_cached(request.cache_file, label)) {
+      reference.visibility = std::move(*cached);
+      reference.from_cache = true;
+      return reference;
+    }
   reference.visibility = trace_reference(request.scene, request.camera, request.depth, request.settings, progress);
-  if (!request.cache_file.empty()) store_or_warn(request.cache_file, reference.visibility);
+  if (!request.cache_file.empty()) store_cached(request.cache_file, label, reference.visibility);
   return reference;
 }
 

@@ -5,6 +5,7 @@
 #include "metrics/error_metrics.hpp"
 #include "pipeline/pipeline_run.hpp"
 #include "reference/reference_ao.hpp"
+#include "reference/reference_cache.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -16,9 +17,6 @@ namespace aolab {
 // The world-space radius of the pipeline's AO pass (a wrapper's base counts): the default
 // reference radius. Empty when no pass has a `radius` parameter.
 std::optional<float> ao_radius(const PipelineConfig& config);
-
-// AOLAB_CACHE_DIR, else $XDG_CACHE_HOME/aolab, else $HOME/.cache/aolab; references under reference/.
-std::filesystem::path reference_cache_dir();
 
 struct RunReference {
   ReferenceSettings settings;
@@ -42,7 +40,8 @@ struct ReferenceRequest {
 // thickness and its march step), in `cache_dir` (empty: no cache).
 ReferenceRequest reference_request(const PipelineRun& run, const ReferenceSettings& settings,
                                    const std::filesystem::path& cache_dir);
-// Reads the request's cache file, or traces and stores it on a miss. Needs no GL context.
+// Reads the request's cache entry, or traces and stores it on a miss (a bad entry is set aside with
+// a warning and counts as one). Needs no GL context.
 RunReference resolve_reference(const ReferenceRequest& request, const ReferenceProgress& progress = {});
 
 // resolve_reference(reference_request(...)).

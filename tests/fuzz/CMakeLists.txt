@@ -1,6 +1,6 @@
 # libFuzzer targets, one per file format aolab reads (AOLAB_FUZZ=ON, clang). scripts/fuzz.sh
 # builds and runs them on corpus/<target>/ with <target>.dict.
-set(fuzz_targets pipeline_yaml scene_yaml gltf obj pfm sweep)
+set(fuzz_targets pipeline_yaml scene_yaml gltf obj pfm sweep cache_entry)
 get_property(plugin_targets GLOBAL PROPERTY AOLAB_PLUGIN_TARGETS)
 add_library(aolab_fuzz_support STATIC fuzz_support.cpp)
 target_include_directories(aolab_fuzz_support PUBLIC ${CMAKE_SOURCE_DIR}/core)
