@@ -19,5 +19,6 @@ int recommend_command(std::span<const std::string> args);
 int new_plugin_command(std::span<const std::string> args);
 int check_command(std::span<const std::string> args);
 int stability_command(std::span<const std::string> args);
+int cache_command(std::span<const std::string> args);
 
 }  // namespace aolab

@@ -58,7 +58,8 @@ commands:
       screen are open); it is marched every PX pixels (default 0.5).
       Writes DIR/reference.pfm (visibility, sky = -1) and .png, DIR/depth.pfm and DIR/camera.json.
       Falloffs other than none give obscurance instead of occlusion. Results are cached in
-      $AOLAB_CACHE_DIR (default ~/.cache/aolab); --no-cache traces anew. --backend and --device
+      $AOLAB_CACHE_DIR (default ~/.cache/aolab), checked on every read: a bad entry is set aside
+      and traced again (see cache); --no-cache traces anew. --backend and --device
       pick the GL backend that renders the G-buffer, as for run.
   bench SWEEP.yaml [--out DIR] [--quick] [--shard I/N] [--no-report] [--backend B] [--device N]
       Renders every combination of the sweep (techniques x scenes and views x sizes x parameter
@@ -103,6 +104,14 @@ commands:
       Prints the most accurate technique and parameters whose AO pass and blur fit B ms, from the
       results.jsonl of bench folders and the evaluations.jsonl of tune folders (at the largest
       size among them; errors and times are means over the views of a setting).
+  cache [--verify | --prune [--max-size SIZE] [--older-than DAYS] | --clear]
+      Lists the reference cache ($AOLAB_CACHE_DIR/reference, default ~/.cache/aolab/reference): its
+      entries, their total size and the least and most recent use. --verify checks every entry
+      (header, size, checksum, every value a visibility or the sky marker) and names the bad ones,
+      exit code 1 if any. --prune removes bad entries set aside by a run and stale files, then
+      entries unused for more than DAYS days, then the least recently used until the rest fit
+      SIZE (bytes, or with K, M, G or T: 500M, 2G). --clear removes every entry. Other aolab
+      processes may use the cache meanwhile: they find an entry whole or not at all.
   scenes [--json] | scenes --export SCENE FILE.glb
       Lists the built-in scenes with their triangle counts, bounds, views and camera paths;
       --export writes any scene (a built-in name or a scene, glTF or OBJ file) as binary glTF.
@@ -176,7 +185,8 @@ int main(int argc, char** argv) {
     if (command == "new-plugin") return aolab::new_plugin_command(rest);
     if (command == "check") return aolab::check_command(rest);
     if (command == "stability") return aolab::stability_command(rest);
-    throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, stability, tune, recommend, plugins, scenes, new-plugin, check)");
+    if (command == "cache") return aolab::cache_command(rest);
+    throw aolab::UsageError("unknown command '" + command + "' (commands: run, view, reference, compare, bench, report, stability, tune, recommend, cache, plugins, scenes, new-plugin, check)");
   } catch (const aolab::ConfigError& error) {
     std::cerr << aolab::one_line(error.what()) << "\n";
     return 2;
