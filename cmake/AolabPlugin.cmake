@@ -23,6 +23,9 @@ function(aolab_add_plugin name)
     LIBRARY_OUTPUT_DIRECTORY ${AOLAB_PLUGIN_OUTPUT_DIR}
     CXX_VISIBILITY_PRESET hidden)
   aolab_warnings(${target})
+  # GCC gives some template statics (std::to_string's digit table) STB_GNU_UNIQUE binding, with
+  # which glibc never unloads the library: a plugin replaced by a reload could not be closed.
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
   if(TARGET aolab)
     add_dependencies(aolab ${target})
   endif()

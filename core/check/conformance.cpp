@@ -1,8 +1,7 @@
 #include "check/conformance.hpp"
 
+#include "io/private_folder.hpp"
 #include "scene/builtin_scenes.hpp"
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -65,7 +64,7 @@ class TechniqueRuns {
  public:
   TechniqueRuns(const PluginRegistry& plugins, std::string ao)
       : plugins_(plugins), ao_(std::move(ao)),
-        file_(fs::temp_directory_path() / ("aolab_check_" + std::to_string(getpid()) + ".yaml")) {}
+        file_(private_folder() / "check.yaml") {}
   ~TechniqueRuns() {
     std::error_code ignored;
     fs::remove(file_, ignored);

@@ -67,6 +67,7 @@ int scaled(int size, float scale) { return std::max(1, static_cast<int>(std::lro
 
 struct Renderer::LivePass {
   const PluginDescriptor* plugin = nullptr;
+  PluginLibrary library;  // open while the pass is alive, even once a reload has replaced it
   PassSetup setup;
   Frame frame;
   Pass* pass = nullptr;
@@ -80,7 +81,8 @@ struct Renderer::LivePass {
 
 class Renderer::Child final : public ChildPass {
  public:
-  Child(Renderer& host, const PluginDescriptor& plugin, const ParamValues& params) : plugin_(plugin), params_(params) {
+  Child(Renderer& host, const PluginDescriptor& plugin, PluginLibrary library, const ParamValues& params)
+      : plugin_(plugin), library_(std::move(library)), params_(params) {
     params_.plugin = &plugin_;
     setup_.name = std::string("child:") + plugin.id;
     setup_.params = &params_;
@@ -108,6 +110,7 @@ class Renderer::Child final : public ChildPass {
 
  private:
   const PluginDescriptor& plugin_;
+  PluginLibrary library_;
   ParamValues params_;
   PassSetup setup_;
   Pass* pass_ = nullptr;
@@ -135,6 +138,7 @@ void Renderer::create_live_passes(const PassGraph& graph) {
     const PassConfig& pass_config = config_.passes[node.pass];
     auto live = std::make_unique<LivePass>();
     live->plugin = pass_config.descriptor;
+    live->library = plugins_.library_of(*live->plugin);
     live->setup = {pass_config.name, &pass_config.params, node.used_outputs, {}, nullptr};
     if (pass_config.base) {
       live->setup.base_plugin = pass_config.base->plugin;
@@ -413,7 +417,7 @@ Texture Renderer::inspected(const std::string& label) { return inspected_[label]
 std::unique_ptr<ChildPass> Renderer::create_child(std::string_view plugin_id, const ParamValues& params) {
   const PluginDescriptor* plugin = plugins_.find(plugin_id);
   if (!plugin) throw std::invalid_argument("create_child: unknown plugin '" + std::string(plugin_id) + "'");
-  return std::make_unique<Child>(*this, *plugin, params);
+  return std::make_unique<Child>(*this, *plugin, plugins_.library_of(*plugin), params);
 }
 
 }  // namespace aolab

@@ -1,9 +1,9 @@
 #include "plugin/plugin_loader.hpp"
 
 #include "io/install_layout.hpp"
+#include "io/private_folder.hpp"
 
 #include <dlfcn.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -28,7 +28,7 @@ std::vector<fs::path> plugin_search_path() {
 namespace {
 
 struct OpenedPlugin {
-  void* library = nullptr;
+  PluginLibrary library;
   const PluginDescriptor* descriptor = nullptr;  // null: a problem was reported, nothing is open
 };
 
@@ -36,15 +36,15 @@ struct OpenedPlugin {
 // of which `path` may be a copy.
 OpenedPlugin open_plugin(const fs::path& path, const fs::path& file, LoadReport& report) {
   const std::string name = file.string();
-  void* library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!library) {
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
     report.problems.push_back(name + ": cannot load plugin: " + dlerror());
     return {};
   }
-  auto entry = reinterpret_cast<PluginEntryFn>(dlsym(library, kPluginEntrySymbol));
+  PluginLibrary library(handle, dlclose);  // closed on every early return
+  auto entry = reinterpret_cast<PluginEntryFn>(dlsym(handle, kPluginEntrySymbol));
   if (!entry) {
     report.problems.push_back(name + ": not an aolab plugin (no " + kPluginEntrySymbol + " symbol)");
-    dlclose(library);
     return {};
   }
   const PluginDescriptor* descriptor = entry();
@@ -52,19 +52,18 @@ OpenedPlugin open_plugin(const fs::path& path, const fs::path& file, LoadReport&
     const std::string found = descriptor ? std::to_string(descriptor->abi_version) : "none";
     report.problems.push_back(name + ": plugin ABI version " + found + ", host ABI version " +
                               std::to_string(kAbiVersion) + "; plugin skipped (rebuild it against this SDK)");
-    dlclose(library);
     return {};
   }
-  return {library, descriptor};
+  return {std::move(library), descriptor};
 }
 
 // glibc's dlopen hands back the library already loaded from the same path (or file), so a rebuilt
-// one is opened from a copy under a name of its own.
+// one is opened from a copy under a name of its own, in the process's private folder: in the shared
+// temp folder another user could plant a link there, or swap the file before it is opened.
 fs::path fresh_copy(const fs::path& file) {
   static int counter = 0;
-  const fs::path copy = fs::temp_directory_path() / ("aolab_reload_" + std::to_string(getpid()) + "_" +
-                                                     std::to_string(counter++) + "_" + file.filename().string());
-  fs::copy_file(file, copy, fs::copy_options::overwrite_existing);
+  const fs::path copy = private_folder() / (std::to_string(counter++) + "_" + file.filename().string());
+  fs::copy_file(file, copy);
   return copy;
 }
 
@@ -73,12 +72,9 @@ fs::path fresh_copy(const fs::path& file) {
 void load_plugin(const fs::path& file, PluginRegistry& registry, LoadReport& report) {
   const OpenedPlugin plugin = open_plugin(file, file, report);
   if (!plugin.descriptor) return;
-  if (!registry.add(*plugin.descriptor, file)) {
+  if (!registry.add(*plugin.descriptor, file, plugin.library))
     report.problems.push_back(file.string() + ": plugin '" + plugin.descriptor->id + "' already loaded from " +
                               registry.entry(plugin.descriptor->id)->file.string() + "; this copy skipped");
-    dlclose(plugin.library);
-  }
-  // A registered plugin's library stays loaded for the life of the process.
 }
 
 bool reload_plugin(const fs::path& file, PluginRegistry& registry, LoadReport& report) {
@@ -98,11 +94,9 @@ bool reload_plugin(const fs::path& file, PluginRegistry& registry, LoadReport& r
   if (std::string_view(plugin.descriptor->id) != loaded->descriptor->id) {
     report.problems.push_back(file.string() + ": now declares plugin '" + plugin.descriptor->id + "', not '" +
                               loaded->descriptor->id + "'; reload skipped");
-    dlclose(plugin.library);
     return false;
   }
-  registry.replace(*plugin.descriptor);
-  // The previous library stays loaded: passes created from it may still be alive.
+  registry.replace(*plugin.descriptor, plugin.library);  // the previous library closes with its last pass
   return true;
 }
 
