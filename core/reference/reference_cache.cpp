@@ -11,7 +11,6 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <stdexcept>
 
 namespace aolab {
@@ -27,9 +26,13 @@ constexpr auto kAbandonedWriteAge = std::chrono::hours(24);
 
 // The whole file, or none when it cannot be opened (it vanished: a miss).
 std::optional<std::string> read_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) return std::nullopt;
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  std::string bytes(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));  // shorter if truncated meanwhile: decoding says so
+  return bytes;
 }
 
 std::string key_of(const fs::path& file) { return file.stem().string(); }
