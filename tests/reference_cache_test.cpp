@@ -7,9 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <thread>
 
 namespace aolab::test {
 namespace {
@@ -158,6 +160,28 @@ TEST_F(ReferenceCache, PruneKeepsTheMostRecentlyUsedEntriesWithinTheSize) {
   EXPECT_EQ(cleared.exit_code, 0) << cleared.output;
   EXPECT_TRUE(contains(cleared.output, "removed 2 files")) << cleared.output;
   EXPECT_TRUE(files_in(entries_).empty());
+}
+
+// Runs sharing the cache while it is cleared over and over: each finds an entry whole or not at
+// all, so none warns and every one gives the cold trace's bytes.
+TEST_F(ReferenceCache, RunsSharingTheCacheStaySoundWhileItIsCleared) {
+  const auto [cold_run, cold] = reference();
+  std::atomic<int> running = 4;
+  std::vector<std::pair<CommandResult, Image>> results(4);
+  std::vector<std::thread> runs;
+  for (auto& result : results)
+    runs.emplace_back([&] {
+      result = reference();
+      --running;
+    });
+  int clears = 0;
+  for (; running > 0; ++clears) EXPECT_EQ(run_cli("cache --clear").exit_code, 0);
+  for (std::thread& run : runs) run.join();
+  EXPECT_GT(clears, 0);
+  for (const auto& [run, traced] : results) {
+    EXPECT_FALSE(contains(run.output, "warning")) << run.output;
+    EXPECT_EQ(traced.pixels, cold.pixels);
+  }
 }
 
 TEST_F(ReferenceCache, BadArgumentsAreOneLineWithExitCode2) {
