@@ -1,6 +1,7 @@
 // The reference cache trusts nothing it reads: planted bad entries are set aside and traced again,
 // and `aolab cache` lists, verifies, prunes and clears. Each test has a cache folder of its own.
 #include "image/image.hpp"
+#include "metrics/error_metrics.hpp"
 #include "reference/cache_entry.hpp"
 #include "reference/reference_cache.hpp"
 #include "test_support.hpp"
@@ -110,6 +111,22 @@ TEST_F(ReferenceCache, AnOlderAolabsEntryIsNeverReadAndIsReplacedOnce) {
   EXPECT_FALSE(contains(run.output, "cache hit")) << run.output;
   EXPECT_EQ(traced.pixels, cold.pixels);
   EXPECT_FALSE(fs::exists(legacy));
+}
+
+// The screen-space limit is cached beside the reference: neither is ever served for the other.
+TEST(CacheEntry, AReferenceIsNeverTakenForTheScreenSpaceLimit) {
+  const Image image{2, 1, 1, {0.5f, kNoGeometry}};
+  ReferenceSettings limit = kSettings;
+  limit.occluders = Occluders::ScreenSpace;
+  const EntryLabel reference_label = entry_label("00000000000000c0", kSettings, 2, 1);
+  const EntryLabel limit_label = entry_label("00000000000000c0", limit, 2, 1);
+  const std::string entry = encode_entry(reference_label, image);
+  const auto as_limit = decode_entry(entry, "00000000000000c0", &limit_label);
+  ASSERT_TRUE(std::holds_alternative<EntryProblem>(as_limit));
+  EXPECT_EQ(std::get<EntryProblem>(as_limit).what, "computed for another request (reference, size 2x1, rays 32)");
+  const auto as_reference = decode_entry(entry, "00000000000000c0", &reference_label);
+  ASSERT_TRUE(std::holds_alternative<Image>(as_reference));
+  EXPECT_EQ(std::get<Image>(as_reference).pixels, image.pixels);
 }
 
 TEST_F(ReferenceCache, AnEntryThatVanishedIsAMissWithoutAWarning) {
