@@ -199,6 +199,59 @@ TEST_F(LivePipelineTest, AConfigWhoseShaderDoesNotBuildIsReadAgainOnceTheShaderI
   EXPECT_NEAR(live->run().read("ao", "ao").at(24, 8), std::exp(-depth.at(24, 8) / 10.0f), 1e-3f);
 }
 
+TEST_F(LivePipelineTest, AReloadedConfigKeepsTheEditsItDidNotChange) {
+  auto live = make_live(kHeader + tint_pass("strength: 0.3, gain: 0.5"));
+  ParamValues params = live->run().config().passes[1].params;  // as the viewer's slider edits it
+  params.values[params.index_of("gain")] = {1.0};
+  live->run().set_params("ao", params);
+  EXPECT_NEAR(rendered_mean(*live), 0.3, 1e-3);
+
+  save_by_rename(config_, kHeader + tint_pass("strength: 0.6, gain: 0.5"));
+  const LivePipeline::Update kept = live->poll(kPatience);
+  EXPECT_TRUE(kept.rebuilt);
+  EXPECT_EQ(kept.dropped_edits, std::vector<std::string>{});
+  EXPECT_DOUBLE_EQ(live->run().config().passes[1].params.number("gain"), 1.0) << "the file left gain alone";
+  EXPECT_NEAR(rendered_mean(*live), 0.6, 1e-3);
+
+  params = live->run().config().passes[1].params;
+  params.values[params.index_of("strength")] = {0.2};
+  live->run().set_params("ao", params);
+  save_by_rename(config_, kHeader + tint_pass("strength: 0.8, gain: 0.5"));
+  const LivePipeline::Update overridden = live->poll(kPatience);
+  EXPECT_TRUE(overridden.rebuilt);
+  EXPECT_EQ(overridden.dropped_edits, std::vector<std::string>{"ao.strength (the file now says 0.8)"});
+  EXPECT_NEAR(rendered_mean(*live), 0.8, 1e-3) << "the file's strength, the window's gain";
+}
+
+TEST_F(LivePipelineTest, AnEditedSceneFileRendersTheNewGeometryAndKeepsTheCamera) {
+  const std::string floor = "instances:\n  - {name: floor, shape: plane, size: [20, 20]}\n";
+  const fs::path scene = write_file(folder_ / "scene.yaml", floor);
+  auto live = make_live("scene: scene.yaml\n" + kHeader + tint_pass("strength: 0.3"));
+  CameraConfig camera = live->run().config().camera;
+  camera.eye = {0, 3, 3};
+  live->run().set_camera(camera);
+  live->run().render(1);
+  const float floor_depth = live->run().read("gbuffer", "depth").at(24, 16);
+
+  save_by_rename(scene, floor + "  - {name: box, shape: box, size: [1, 1, 1], translate: [0, 0.5, 0]}\n");
+  const LivePipeline::Update update = live->poll(kPatience);
+  EXPECT_TRUE(contains(update.changed, scene));
+  EXPECT_EQ(update.errors, std::vector<std::string>{});
+  EXPECT_TRUE(update.rebuilt);
+  EXPECT_EQ(live->run().config().camera.eye, glm::vec3(0, 3, 3));
+  live->run().render(1);
+  const float box_depth = live->run().read("gbuffer", "depth").at(24, 16);
+  EXPECT_LT(box_depth, floor_depth - 0.4f) << "the box's face, 3.5 m away, hides the floor 4.2 m away";
+
+  save_by_rename(scene, "instances: [{shape: teapot}]\n");
+  const LivePipeline::Update broken = live->poll(kPatience);
+  EXPECT_FALSE(broken.rebuilt);
+  ASSERT_EQ(broken.errors.size(), 1u);
+  EXPECT_NE(broken.errors[0].find(scene.string()), std::string::npos) << broken.errors[0];
+  live->run().render(1);
+  EXPECT_FLOAT_EQ(live->run().read("gbuffer", "depth").at(24, 16), box_depth) << "the last good scene keeps rendering";
+}
+
 TEST_F(LivePipelineTest, ALibraryThatNowDeclaresAnotherPluginIsRefused) {
   const fs::path library = plugin_folder_ / "aolab_tint.so";
   auto live = make_live(kHeader + tint_pass("strength: 0.3"));

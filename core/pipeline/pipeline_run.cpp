@@ -22,6 +22,12 @@ void PipelineRun::reconfigure(const PluginRegistry& plugins, PipelineConfig conf
   if (next_scene) scene_ = std::move(*next_scene);
 }
 
+void PipelineRun::reload_scene(const PluginRegistry& plugins) {
+  Scene next_scene = load_scene(config_->scene);
+  renderer_ = std::make_unique<Renderer>(*config_, plugins, next_scene, programs_);
+  scene_ = std::move(next_scene);
+}
+
 void PipelineRun::render(int frames, int warmup_frames, const std::function<void(int)>& after_frame) {
   for (int i = 0; i < warmup_frames; ++i) renderer_->render_frame();
   renderer_->wait_for_timers();

@@ -36,6 +36,10 @@ class PipelineRun {
   // same scene, the loaded scene. Throws like the constructor, and then leaves the run as it was.
   void reconfigure(const PluginRegistry& plugins, PipelineConfig config);
 
+  // Loads the scene file again (it was edited) and rebuilds the renderer on it, keeping the config
+  // and the camera. Throws like the constructor, and then leaves the run as it was.
+  void reload_scene(const PluginRegistry& plugins);
+
   const PipelineConfig& config() const { return *config_; }
   // Edits that keep the pass graph (the viewer's): the camera, from the next frame on; and the
   // parameters of pass `pass` (its base's with `base`), which re-creates that pass alone. On a
