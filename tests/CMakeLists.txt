@@ -40,3 +40,18 @@ gtest_discover_tests(aolab_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # An install copied away from the build renders, and a plugin skeleton builds against it.
 add_test(NAME InstallStandsAlone COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(InstallStandsAlone PROPERTIES TIMEOUT 180)
+
+# The viewer in a window, frame by frame (under Xvfb): a process of its own, apart from the OSMesa
+# context of aolab_tests.
+file(GLOB window_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/window/*.cpp)
+add_executable(aolab_window_tests ${window_test_sources} test_support.cpp)
+target_include_directories(aolab_window_tests PRIVATE ${CMAKE_SOURCE_DIR}/core ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(aolab_window_tests PRIVATE aolab_core aolab_viewer glfw GTest::gtest GTest::gtest_main)
+target_compile_definitions(aolab_window_tests PRIVATE
+  AOLAB_TEST_PLUGIN_DIR="${AOLAB_TEST_PLUGIN_DIR}"
+  AOLAB_BUILD_PLUGIN_DIR="${AOLAB_PLUGIN_OUTPUT_DIR}"
+  AOLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  AOLAB_CLI="$<TARGET_FILE:aolab>")
+add_dependencies(aolab_window_tests aolab)
+aolab_warnings(aolab_window_tests)
+gtest_discover_tests(aolab_window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

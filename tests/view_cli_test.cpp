@@ -2,8 +2,11 @@
 // renders a few frames with its panels drawn, writes the window's PNG and exits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 
 #include "test_support.hpp"
 
@@ -87,6 +90,104 @@ TEST(ViewCli, ShowsTheLevelsMssaoInspects) {
   EXPECT_GT(difference(images[0], images[1], kPanelRight + 10, kWidth), 0.01);
   const Stats level2 = channel_stats(images[1], 0);
   EXPECT_GT(level2.variance, 1e-4) << "a coarse level is an image of its own, not the fallback";
+}
+
+// A comparison wide enough that each half has columns beside the panels.
+constexpr int kWideWidth = 1280, kWideHeight = 360, kDivider = kWideWidth / 2, kDividerMargin = 24;
+const std::string kSao = std::string(AOLAB_SOURCE_DIR) + "/configs/sao.yaml";
+
+Image final_of_run(const std::string& config, const std::string& options, const std::filesystem::path& dir) {
+  const CommandResult result = run_cli("run " + config + " --frames 1 --warmup 0 --out " + dir.string() + " " + options);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  return read_png(dir / "final.png");
+}
+
+// SAO at 2.6 times the configs/sao.yaml intensity: the final images differ enough that the
+// comparisons below can tell A's from B's.
+std::filesystem::path dark_sao(const std::filesystem::path& dir) {
+  std::ifstream file(kSao);
+  std::string yaml((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  yaml.replace(yaml.find("sigma: 3.792"), 12, "sigma: 10");
+  return write_file(dir / "dark_sao.yaml", yaml);
+}
+
+std::string compare(const std::filesystem::path& b, const std::string& options, const std::filesystem::path& screenshot) {
+  const CommandResult result =
+      run_cli("view " + kConfig + " --compare " + b.string() + " --size " + std::to_string(kWideWidth) + "x" +
+              std::to_string(kWideHeight) + " --screenshot " + screenshot.string() + " " + options);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  return result.output;
+}
+
+TEST(ViewCli, ComparesTwoPipelinesSplitAtTheDivider) {
+  require_display();
+  const std::filesystem::path dir = temp_dir();
+  const std::string output = compare(dark_sao(dir), "--frames 30", dir / "split.png");
+  EXPECT_NE(output.find("aolab view: ao ms: A "), std::string::npos) << "both passes' timings: " << output;
+  const std::string size = "--size " + std::to_string(kWideWidth) + "x" + std::to_string(kWideHeight);
+  const Image a = final_of_run(kConfig, size, dir / "a");
+  const Image b = final_of_run(dark_sao(dir).string(), size, dir / "b");
+  const Image window = read_png(dir / "split.png");
+  ASSERT_EQ(window.width, kWideWidth);
+  const int left = kPanelRight + 10, left_end = kDivider - kDividerMargin, right = kDivider + kDividerMargin;
+  const double left_from_a = difference(window, a, left, left_end), right_from_b = difference(window, b, right, kWideWidth);
+  EXPECT_LT(left_from_a, 1.0 / 255.0) << "A left of the divider";
+  EXPECT_LT(right_from_b, 1.0 / 255.0) << "B right of it";
+  EXPECT_GT(difference(a, b, left, left_end), 4 * left_from_a + 0.5 / 255.0) << "A's half is A's image, not B's";
+  EXPECT_GT(difference(a, b, right, kWideWidth), 4 * right_from_b + 0.5 / 255.0) << "B's half is B's image, not A's";
+}
+
+// What the display shader draws for a difference d (as the error view): white at 0, blue below,
+// red above, full colour at 0.5.
+float diverging(float d, int channel) {
+  const float t = std::clamp(d / 0.5f, -1.0f, 1.0f);
+  const float darker[] = {0.15f, 0.3f, 0.9f}, brighter[] = {0.85f, 0.15f, 0.1f};
+  return t < 0 ? 1.0f + (darker[channel] - 1.0f) * -t : 1.0f + (brighter[channel] - 1.0f) * t;
+}
+
+TEST(ViewCli, TheDifferenceViewShowsAMinusBInTheErrorColours) {
+  require_display();
+  const std::filesystem::path dir = temp_dir();
+  compare(dark_sao(dir), "--compare-view difference --frames 3", dir / "difference.png");
+  const std::string size = "--size " + std::to_string(kWideWidth) + "x" + std::to_string(kWideHeight);
+  const Image a = final_of_run(kConfig, size, dir / "a");
+  const Image b = final_of_run(dark_sao(dir).string(), size, dir / "b");
+  Image expected = a, white = a;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const auto grey = [&](const Image& image) { return (image.at(x, y, 0) + image.at(x, y, 1) + image.at(x, y, 2)) / 3.0f; };
+      for (int c = 0; c < 3; ++c) {
+        expected.at(x, y, c) = diverging(grey(a) - grey(b), c);
+        white.at(x, y, c) = 1.0f;
+      }
+    }
+  const Image window = read_png(dir / "difference.png");
+  EXPECT_LT(difference(window, expected, kPanelRight + 10, kWideWidth), 1.0 / 255.0);
+  EXPECT_GT(difference(expected, white, kPanelRight + 10, kWideWidth), 2.0 / 255.0) << "A and B differ somewhere";
+}
+
+// The number after `key` in `text`, or NaN.
+double number_after(const std::string& text, const std::string& key) {
+  const std::size_t at = text.find(key);
+  return at == std::string::npos ? std::nan("") : std::stod(text.substr(at + key.size()));
+}
+
+TEST(ViewCli, TheComparisonTableReadsEachRunsRmse) {
+  require_display();
+  const std::filesystem::path dir = temp_dir();
+  const std::string options = "--size 320x180 --set ao.radius=0.75";  // one radius: one reference for both
+  const CommandResult view = run_cli("view " + kConfig + " --compare " + kSao + " --show error --frames 3 " + options);
+  ASSERT_EQ(view.exit_code, 0) << view.output;
+  const std::size_t line = view.output.find("against the reference, RMSE: ");
+  ASSERT_NE(line, std::string::npos) << view.output;
+  const std::string rmse = view.output.substr(line, view.output.find('\n', line) - line);
+  const double a = number_after(rmse, ": A "), b = number_after(rmse, ", B ");
+  for (const auto& [config, table_rmse] : {std::pair{kConfig, a}, std::pair{kSao, b}}) {
+    const CommandResult run = run_cli("run " + config + " --reference --frames 1 --warmup 0 --out " + dir.string() + " " + options);
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const double run_rmse = number_after(run.output, "\nblur.ao");
+    EXPECT_NEAR(table_rmse, run_rmse, 0.0005 + 1e-9) << config << "\n" << view.output << run.output;
+  }
 }
 
 TEST(ViewCli, RefusesAnImageThePipelineDoesNotMake) {

@@ -1,16 +1,20 @@
 // The viewer's logic that needs no window: saving a config, swapping techniques, editing
-// parameters the way the sliders do, the camera controller, and cancelling a reference.
+// parameters the way the sliders do, edits carried over a reload, the camera controller,
+// cancelling a reference, the debounced render size and the comparison's tables.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <thread>
 
+#include "pipeline/config_edits.hpp"
 #include "pipeline/config_rebind.hpp"
 #include "pipeline/config_writer.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "test_support.hpp"
+#include "viewer/comparison_table.hpp"
 #include "viewer/orbit_camera.hpp"
 #include "viewer/reference_job.hpp"
+#include "viewer/render_size.hpp"
 #include "viewer/technique_switch.hpp"
 
 namespace aolab::test {
@@ -131,6 +135,108 @@ TEST(CarriedParams, ClampToTheNewRange) {
   const ParamValues carried = carried_params(old, *plugins().find("sao"));
   const ParamInfo& samples = carried.plugin->params[carried.index_of("samples")];
   EXPECT_LE(carried.number("samples"), samples.max);
+}
+
+// The window's edits on a file read again: what it did not change keeps them, what it changed wins.
+TEST(CarriedEdits, KeepWhatTheFileDidNotChangeAndNameWhatItOverrode) {
+  const PipelineConfig loaded = reload(kAlchemyPipeline);
+  PipelineConfig edited = loaded;
+  ParamValues& params = edited.passes[1].params;
+  params.values[params.index_of("radius")] = {0.3};
+  params.values[params.index_of("sigma")] = {2.0};
+  edited.camera.eye = {1, 2, 3};
+  edited.width = 80;
+  edited.height = 60;
+  std::string changed = kAlchemyPipeline;
+  changed.replace(changed.find("samples: 8"), 10, "samples: 6, sigma: 1.5");
+  const CarriedEdits carried = carry_edits(loaded, edited, reload(changed));
+  const ParamValues& result = carried.config.passes[1].params;
+  EXPECT_DOUBLE_EQ(result.number("radius"), 0.3) << "an edit the file did not touch is kept";
+  EXPECT_DOUBLE_EQ(result.number("sigma"), 1.5) << "the file's new value wins over the edit";
+  EXPECT_EQ(result.integer("samples"), 6) << "the file's other changes apply";
+  EXPECT_EQ(carried.config.camera.eye, glm::vec3(1, 2, 3));
+  EXPECT_EQ(carried.config.width, 80);
+  EXPECT_EQ(carried.dropped, std::vector<std::string>{"ao.sigma (the file now says 1.5)"});
+}
+
+TEST(CarriedEdits, KeepATechniqueSwitchWhileTheFileLeavesThePassAlone) {
+  const PipelineConfig loaded = reload(kAlchemyPipeline);
+  const PipelineConfig edited = with_technique(loaded, 1, *plugins().find("sao"), plugins());
+  std::string blur_changed = kAlchemyPipeline;
+  blur_changed.replace(blur_changed.find("plugin: blur,"), 13, "plugin: blur, params: {radius: 2},");
+  const CarriedEdits kept = carry_edits(loaded, edited, reload(blur_changed));
+  EXPECT_EQ(kept.config.passes[1].plugin, "sao");
+  EXPECT_EQ(kept.config.passes[2].params.integer("radius"), 2);
+  EXPECT_EQ(kept.dropped, std::vector<std::string>{});
+
+  std::string ao_changed = kAlchemyPipeline;
+  ao_changed.replace(ao_changed.find("radius: 0.7"), 11, "radius: 0.9");
+  const CarriedEdits dropped = carry_edits(loaded, edited, reload(ao_changed));
+  EXPECT_EQ(dropped.config.passes[1].plugin, "alchemy");
+  EXPECT_EQ(dropped.dropped, std::vector<std::string>{"ao: the switch to sao (the file changed the pass)"});
+}
+
+// A drag sends a new size every frame: none is taken up until the window keeps one for kSettle.
+TEST(RenderSize, FollowsTheWindowOnceADragSettles) {
+  using namespace std::chrono_literals;
+  RenderSize size({960, 540});
+  RenderSize::Clock::time_point now{};
+  for (int step = 1; step <= 20; ++step) {
+    now += 16ms;
+    EXPECT_EQ(size.update({960 + 16 * step, 540 + 9 * step}, now), std::nullopt) << "frame " << step << " of the drag";
+  }
+  now += RenderSize::kSettle - 1ms;
+  EXPECT_EQ(size.update({1280, 720}, now), std::nullopt);
+  now += 1ms;
+  EXPECT_EQ(size.update({1280, 720}, now), std::optional<glm::ivec2>(glm::ivec2(1280, 720)));
+  EXPECT_EQ(size.update({1280, 720}, now + 1s), std::nullopt) << "taken up once";
+
+  size.set_fraction(0.5f);
+  EXPECT_EQ(size.update({1280, 720}, now + 2s), std::nullopt);
+  EXPECT_EQ(size.update({1280, 720}, now + 3s), std::optional<glm::ivec2>(glm::ivec2(640, 360)));
+  size.set_fraction(0.0f);
+  EXPECT_FLOAT_EQ(size.fraction(), 0.1f);
+}
+
+TEST(ComparisonTable, ReadsBothErrorsToThreeDecimals) {
+  ErrorStats a, b;
+  a.rmse = 0.123456;
+  a.ssim = 0.98765;
+  a.bias = -0.0304;
+  b.rmse = 0.1004;
+  b.ssim = 0.5;
+  b.bias = 0.0121;
+  const std::vector<ComparisonRow> rows = error_rows(a, b);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].label, "RMSE");
+  EXPECT_EQ(rows[0].a, "0.123");
+  EXPECT_EQ(rows[0].b, "0.100");
+  EXPECT_EQ(rows[1].a, "0.988");
+  EXPECT_EQ(rows[2].a, "-0.030");
+  EXPECT_EQ(rows[2].b, "+0.012");
+  EXPECT_EQ(error_rows(a, std::nullopt)[0].b, "...") << "B's error is not measured yet";
+}
+
+TEST(ComparisonTable, ListsThePassesOfBoth) {
+  const auto history = [](std::vector<std::pair<std::string, double>> passes, double frame) {
+    FrameTimings timings;
+    timings.frame_ms = {frame};
+    for (const auto& [name, ms] : passes) timings.passes.push_back({name, "p", {ms}, {ms}, {}});
+    TimingHistory result;
+    result.add(timings);
+    return result;
+  };
+  const std::vector<ComparisonRow> rows = timing_rows(history({{"gbuffer", 1.5}, {"ao", 10.25}}, 12.0),
+                                                      history({{"gbuffer", 1.25}, {"ao", 20.0}, {"blur", 3.0}}, 25.0));
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].label, "frame");
+  EXPECT_EQ(rows[0].a, "12.00");
+  EXPECT_EQ(rows[2].label, "ao");
+  EXPECT_EQ(rows[2].a, "10.25");
+  EXPECT_EQ(rows[2].b, "20.00");
+  EXPECT_EQ(rows[3].label, "blur");
+  EXPECT_EQ(rows[3].a, "-") << "A has no blur";
+  EXPECT_EQ(rows[3].b, "3.00");
 }
 
 TEST(OrbitCamera, OrbitKeepsTheDistanceAndPanMovesBoth) {

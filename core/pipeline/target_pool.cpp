@@ -3,11 +3,18 @@
 #include "gl/texture_format.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <stdexcept>
 #include <string>
 
 namespace aolab {
+
+namespace {
+std::atomic<std::size_t> textures_created_in_process{0};
+}  // namespace
+
+std::size_t TargetPool::textures_created() { return textures_created_in_process.load(); }
 
 TargetPool::~TargetPool() {
   for (const Texture& texture : all_) glDeleteTextures(1, &texture.id);
@@ -33,6 +40,7 @@ Texture TargetPool::acquire(Format format, int width, int height, int levels) {
   glTextureParameteri(texture.id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTextureParameteri(texture.id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   all_.push_back(texture);
+  ++textures_created_in_process;
   for (int level = 0; level < levels; ++level) {
     const Texture image = texture.mip(level);
     bytes_allocated_ += gl_format(format).bytes_per_pixel * static_cast<std::size_t>(image.level_width()) *

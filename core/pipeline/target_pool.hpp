@@ -18,6 +18,8 @@ class TargetPool {
   Texture acquire(Format format, int width, int height, int levels = 1);
   void release(Texture texture);
   std::size_t bytes_allocated() const { return bytes_allocated_; }
+  // Textures created by every pool of the process so far: what a resize or a rebuild costs.
+  static std::size_t textures_created();
 
  private:
   std::vector<Texture> all_;

@@ -59,7 +59,7 @@ OutputDisplay::OutputDisplay(ProgramCache& programs)
 OutputDisplay::~OutputDisplay() { glDeleteVertexArrays(1, &vertex_array_); }
 
 void OutputDisplay::draw(const DisplayChoice& choice, const Camera& camera, int width, int height, glm::vec2 image_band,
-                         Texture reference) {
+                         const SecondImage& second) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, width, height);
   glDisable(GL_DEPTH_TEST);
@@ -67,9 +67,11 @@ void OutputDisplay::draw(const DisplayChoice& choice, const Camera& camera, int 
   const auto location = [&](const char* name) { return programs_.uniform_location(program_, name); };
   glBindTextureUnit(0, choice.texture.id);
   glUniform1i(location("u_image"), 0);
-  glBindTextureUnit(1, reference.id);
-  glUniform1i(location("u_reference"), 1);
+  glBindTextureUnit(1, second.texture.id);
+  glUniform1i(location("u_second"), 1);
+  glUniform2f(location("u_second_band"), second.band.x, second.band.y);
   glUniform1i(location("u_mode"), static_cast<int>(choice.mode));
+  glUniform1i(location("u_channels"), static_cast<int>(gl_format(choice.texture.format).channels));
   glUniform2f(location("u_viewport_size"), static_cast<float>(width), static_cast<float>(height));
   glUniform2f(location("u_image_band"), image_band.x, image_band.y);
   glUniform1f(location("u_near"), camera.near);

@@ -11,7 +11,7 @@
 
 namespace aolab {
 
-enum class DisplayMode { Color, Visibility, Depth, Normal, TwoChannel, SignedError };
+enum class DisplayMode { Color, Visibility, Depth, Normal, TwoChannel, SignedError, Difference };
 
 // What the viewer can show: "final", every computed pass output, the images passes inspect, then
 // the reference and the error.
@@ -39,6 +39,13 @@ class UploadedImage {
   Texture texture_;
 };
 
+// What the SignedError and Difference modes compare the image with (the reference, B's image), and
+// the fraction of its size on each side that is guard band.
+struct SecondImage {
+  Texture texture;
+  glm::vec2 band{0.0f};
+};
+
 class OutputDisplay {
  public:
   explicit OutputDisplay(ProgramCache& programs);
@@ -47,10 +54,11 @@ class OutputDisplay {
   OutputDisplay& operator=(const OutputDisplay&) = delete;
 
   // Into the default framebuffer, filling a viewport of `width` x `height` pixels with the image
-  // less `image_band` (a fraction of its size) on each side: the guard band. `reference` is read
-  // by the SignedError mode only.
+  // less `image_band` (a fraction of its size) on each side: the guard band. SignedError shows the
+  // image less `second` (the reference), Difference the image less `second` (as grey values: the
+  // mean of the colour channels), both in the same diverging colours.
   void draw(const DisplayChoice& choice, const Camera& camera, int width, int height, glm::vec2 image_band,
-            Texture reference = {});
+            const SecondImage& second = {});
 
  private:
   ProgramCache& programs_;

@@ -6,12 +6,15 @@
 #include "pipeline/config_writer.hpp"
 #include "pipeline/run_report.hpp"
 #include "reference/run_accuracy.hpp"
+#include "viewer/comparison_table.hpp"
+#include "viewer/technique_switch.hpp"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
@@ -36,27 +39,71 @@ ReferenceSettings Viewer::reference_settings(const PipelineConfig& config) {
   return settings;
 }
 
-Viewer::Viewer(GlfwContext& window, LivePipeline& live, ViewerOptions options)
+Viewer::Viewer(GlfwContext& window, LivePipeline& live, ViewerOptions options, std::unique_ptr<LivePipeline> compared)
     : window_(window),
       live_(live),
       options_(std::move(options)),
+      sides_{Side{&live, {}, {}, {}, {}}},
+      render_size_({live.run().config().width, live.run().config().height}),
       imgui_(window.window()),
       display_programs_(ShaderSearchPath::standard()),
       display_(display_programs_),
       camera_(live.run().config().camera) {
   glfwSetInputMode(window.window(), GLFW_STICKY_KEYS, GLFW_TRUE);  // a tap between two slow frames still counts
-  render_pipeline();  // a first frame, so that the images passes inspect are known
-  pipeline_ms_.clear();
-  choices_ = display_choices(live_.run().renderer());
-  if (std::none_of(choices_.begin(), choices_.end(),
-                   [&](const DisplayChoice& c) { return c.label == options_.show; })) {
+  compare_with(std::move(compared));
+  render_pipelines();  // a first frame, so that the images passes inspect are known
+  for (Side& side : sides_) side.pipeline_ms.clear();
+  const std::vector<DisplayChoice>& choices = sides_.front().choices;
+  if (std::none_of(choices.begin(), choices.end(), [&](const DisplayChoice& c) { return c.label == options_.show; })) {
     std::string labels;
-    for (const DisplayChoice& choice : choices_) labels += (labels.empty() ? "" : ", ") + choice.label;
+    for (const DisplayChoice& choice : choices) labels += (labels.empty() ? "" : ", ") + choice.label;
     throw UsageError("--show " + options_.show + ": this pipeline shows " + labels);
   }
   shown_ = options_.show;
+  compare_view_ = options_.compare_view;
   const std::string default_save = (options_.out / "view.yaml").string();
   std::strncpy(save_path_, default_save.c_str(), sizeof(save_path_) - 1);
+}
+
+// B renders A's camera at A's size.
+void Viewer::compare_with(std::unique_ptr<LivePipeline> compared) {
+  if (compared) {
+    PipelineConfig config = compared->run().config();
+    config.width = live_.run().config().width;
+    config.height = live_.run().config().height;
+    config.camera = live_.run().config().camera;
+    compared->set_config(std::move(config));
+  }
+  sides_.resize(1);
+  compared_ = std::move(compared);
+  if (!compared_) return;
+  sides_.push_back(Side{compared_.get(), display_choices(compared_->run().renderer()), {}, {}, {}});
+  results_changed();
+}
+
+// B is A's config file, read again as it changes, with `technique` as pass `pass`.
+void Viewer::compare_with_technique(const PluginDescriptor& technique, int pass) {
+  const std::filesystem::path file = live_.run().config().file;
+  const std::string id = technique.id;
+  try {
+    compare_with(std::make_unique<LivePipeline>(
+        live_.plugins(), [load = options_.load_config, file, id, pass](const PluginRegistry& plugins) {
+          return with_technique(load(file, plugins), pass, *plugins.find(id), plugins);
+        }));
+    report("comparing with " + id);
+  } catch (const std::exception& error) {
+    report(std::string("cannot compare: ") + error.what());
+  }
+}
+
+void Viewer::compare_with_file(const std::filesystem::path& file) {
+  try {
+    compare_with(std::make_unique<LivePipeline>(
+        live_.plugins(), [load = options_.load_config, file](const PluginRegistry& plugins) { return load(file, plugins); }));
+    report("comparing with " + file.string());
+  } catch (const std::exception& error) {
+    report(std::string("cannot compare: ") + error.what());
+  }
 }
 
 int Viewer::run() {
@@ -64,17 +111,30 @@ int Viewer::run() {
     frame();
     if (options_.frames > 0 && frames_rendered_ >= options_.frames) break;
   }
-  if (options_.frames > 0) {
-    const double pipeline = median(pipeline_ms_), display = median(display_ms_), ui = median(ui_ms_);
-    std::cout << std::fixed << std::setprecision(2) << "aolab view: " << frames_rendered_ << " frames at "
-              << live_.run().config().width << "x" << live_.run().config().height << " (" << window_.renderer()
-              << "), medians: pipeline " << pipeline << " ms, display " << display << " ms, UI " << ui << " ms ("
-              << 100.0 * ui / (pipeline + display + ui) << " % of the frame)\n";
-    if (error_)
-      std::cout << std::setprecision(4) << "aolab view: final AO against the reference: RMSE " << error_->rmse
-                << ", SSIM " << error_->ssim << ", bias " << error_->bias << "\n";
-  }
+  if (options_.frames > 0) print_closing_report();
   return 0;
+}
+
+void Viewer::print_closing_report() const {
+  double pipelines = 0;
+  for (const Side& side : sides_) pipelines += median(side.pipeline_ms);
+  const double display = median(display_ms_), ui = median(ui_ms_);
+  const PipelineConfig& config = live_.run().config();
+  std::cout << std::fixed << std::setprecision(2) << "aolab view: " << frames_rendered_ << " frames at "
+            << config.width << "x" << config.height << " (" << window_.renderer() << "), medians: pipeline"
+            << (comparing() ? "s A+B " : " ") << pipelines << " ms, display " << display << " ms, UI " << ui
+            << " ms (viewer " << 100.0 * (display + ui) / (pipelines + display + ui) << " % of the frame)\n";
+  if (comparing()) {
+    for (const ComparisonRow& row : timing_rows(sides_[0].timings, sides_[1].timings))
+      std::cout << "aolab view: " << row.label << " ms: A " << row.a << ", B " << row.b << "\n";
+    if (sides_[0].error || sides_[1].error)
+      for (const ComparisonRow& row : error_rows(sides_[0].error, sides_[1].error))
+        std::cout << "aolab view: final AO against the reference, " << row.label << ": A " << row.a << ", B " << row.b
+                  << "\n";
+  } else if (const std::optional<ErrorStats>& error = sides_.front().error) {
+    std::cout << std::setprecision(4) << "aolab view: final AO against the reference: RMSE " << error->rmse
+              << ", SSIM " << error->ssim << ", bias " << error->bias << "\n";
+  }
 }
 
 void Viewer::frame() {
@@ -82,20 +142,20 @@ void Viewer::frame() {
   const float seconds = frames_rendered_ == 0 ? 0.0f : static_cast<float>(milliseconds(start - last_frame_) * 1e-3);
   last_frame_ = start;
   apply_file_changes();
+  follow_window_size();
 
   const Clock::time_point ui_start = Clock::now();
   imgui_.begin_frame();
   double ui_ms = milliseconds(Clock::now() - ui_start);
   handle_input(seconds);
   follow_camera_path();
-  render_pipeline();
-  choices_ = display_choices(live_.run().renderer());
+  render_pipelines();
   update_reference();
   if (frames_rendered_ + 1 == options_.frames) wait_for_reference();
-  measure_error();
+  measure_errors();
 
   const Clock::time_point display_start = Clock::now();
-  draw_image();
+  draw_images();
   glFinish();
   display_ms_.push_back(milliseconds(Clock::now() - display_start));
 
@@ -112,24 +172,44 @@ void Viewer::frame() {
 }
 
 void Viewer::apply_file_changes() {
-  const LivePipeline::Update update = live_.poll(std::chrono::milliseconds(0));
-  for (const std::filesystem::path& file : update.changed) report("changed " + file.string());
-  for (const std::string& error : update.errors) std::cerr << error << "\n";
-  if (!update.errors.empty())
-    errors_ = update.errors;
-  else if (update.rebuilt)
-    errors_.clear();
-  if (update.rebuilt) pipeline_changed();
+  for (Side& side : sides_) {
+    const LivePipeline::Update update = side.live->poll(std::chrono::milliseconds(0));
+    for (const std::filesystem::path& file : update.changed) report("changed " + file.string());
+    for (const std::string& edit : update.dropped_edits) report("the reloaded file overrides the edit of " + edit);
+    for (const std::string& error : update.errors) std::cerr << error << "\n";
+    if (!update.errors.empty())
+      errors_ = update.errors;
+    else if (update.rebuilt)
+      errors_.clear();
+    if (update.rebuilt) pipeline_changed(side);
+  }
 }
 
-void Viewer::pipeline_changed() {
+// A's camera is the window's; B follows it.
+void Viewer::pipeline_changed(Side& side) {
+  if (side.live == &live_)
+    set_camera(live_.run().config().camera);
+  else
+    side.live->run().set_camera(camera_.pose());
   camera_.set_pose(live_.run().config().camera);
   results_changed();
 }
 
 void Viewer::results_changed() {
-  error_.reset();
+  for (Side& side : sides_) side.error.reset();
   reference_checked_ = false;
+}
+
+// Both pipelines render at the window's size (or its fraction) once a resize has settled.
+void Viewer::follow_window_size() {
+  const std::optional<glm::ivec2> size = render_size_.update({window_width(), window_height()}, Clock::now());
+  if (!size) return;
+  for (Side& side : sides_) {
+    PipelineConfig config = side.live->run().config();
+    config.width = size->x;
+    config.height = size->y;
+    rebuild(side, std::move(config));
+  }
 }
 
 void Viewer::handle_input(float seconds) {
@@ -141,7 +221,7 @@ void Viewer::handle_input(float seconds) {
 
   bool moved = false;
   const glm::vec2 delta(io.MouseDelta.x, io.MouseDelta.y);
-  if (!io.WantCaptureMouse) {
+  if (!io.WantCaptureMouse && !drag_divider(io)) {
     const bool dragging = delta != glm::vec2(0.0f);
     if (dragging && (io.MouseDown[2] || (io.MouseDown[0] && io.KeyShift))) {
       camera_.pan(delta, static_cast<float>(window_height()));
@@ -172,6 +252,17 @@ void Viewer::handle_input(float seconds) {
   }
 }
 
+// A press within a few pixels of the divider drags it, until the button is released.
+bool Viewer::drag_divider(const ImGuiIO& io) {
+  constexpr float kGrab = 6.0f;
+  if (!comparing() || compare_view_ != CompareView::Split) return false;
+  const float width = static_cast<float>(window_width());
+  if (io.MouseClicked[0] && std::abs(io.MousePos.x - divider_ * width) <= kGrab) dragging_divider_ = true;
+  if (!io.MouseDown[0]) dragging_divider_ = false;
+  if (dragging_divider_) divider_ = std::clamp(io.MousePos.x / width, 0.0f, 1.0f);
+  return dragging_divider_;
+}
+
 void Viewer::follow_camera_path() {
   const std::vector<CameraPath>& paths = live_.run().scene().paths;
   if (!path_playing_ || path_ < 0 || path_ >= static_cast<int>(paths.size())) return;
@@ -187,23 +278,26 @@ void Viewer::follow_camera_path() {
 }
 
 void Viewer::set_camera(const CameraConfig& camera) {
-  live_.run().set_camera(camera);
+  for (Side& side : sides_) side.live->run().set_camera(camera);
   camera_moved_ = Clock::now();
   results_changed();
 }
 
-void Viewer::render_pipeline() {
-  Renderer& renderer = live_.run().renderer();
-  renderer.render_frame();
-  pipeline_ms_.push_back(renderer.timings().frame_ms.back());
-  timings_.add(renderer.timings());
+void Viewer::render_pipelines() {
+  for (Side& side : sides_) {
+    Renderer& renderer = side.live->run().renderer();
+    renderer.render_frame();
+    side.pipeline_ms.push_back(renderer.timings().frame_ms.back());
+    side.timings.add(renderer.timings());
+    side.choices = display_choices(renderer);
+  }
 }
 
 void Viewer::update_reference() {
   if (std::optional<RunReference> result = reference_job_.take_result()) {
     reference_ = std::move(*result);
     reference_image_.upload(reference_->visibility);
-    error_.reset();
+    for (Side& side : sides_) side.error.reset();
   }
   if (std::optional<std::string> error = reference_job_.take_error()) report("reference: " + *error);
   const bool wanted = shown_ == kReferenceChoice || shown_ == kErrorChoice;
@@ -227,61 +321,101 @@ bool Viewer::reference_is_current() const {
   return reference_ && reference_checked_ && reference_->cache_file == requested_file_;
 }
 
-void Viewer::measure_error() {
-  if (shown_ != kErrorChoice || error_ || !reference_is_current()) return;
-  const std::vector<AoImage> images = ao_images(live_.run());
-  if (images.empty()) return;
+// Each pipeline's final AO against the one reference, traced at A's radius.
+void Viewer::measure_errors() {
+  if (shown_ != kErrorChoice || !reference_is_current()) return;
   const Image& reference = reference_->visibility;
-  error_ = compare_ao(reference, images.back().visibility, geometry_mask(reference), &reference_->depth).all;
+  for (Side& side : sides_) {
+    if (side.error) continue;
+    const std::vector<AoImage> images = ao_images(side.live->run());
+    if (!images.empty())
+      side.error = compare_ao(reference, images.back().visibility, geometry_mask(reference), &reference_->depth).all;
+  }
 }
 
-DisplayChoice Viewer::shown_choice() const {
-  for (const DisplayChoice& choice : choices_)
+DisplayChoice Viewer::shown_choice(const Side& side) const {
+  for (const DisplayChoice& choice : side.choices)
     if (choice.label == shown_) return choice;
-  return choices_.front();
+  return side.choices.front();
 }
 
-void Viewer::draw_image() {
-  DisplayChoice choice = shown_choice();
-  const Camera& camera = live_.run().renderer().camera();
+void Viewer::draw_images() {
+  const int width = window_width();
+  if (!comparing() || compare_view_ == CompareView::A) {
+    draw_image(sides_[0], 0, width);
+  } else if (compare_view_ == CompareView::B) {
+    draw_image(sides_[1], 0, width);
+  } else if (compare_view_ == CompareView::Difference) {
+    draw_difference();
+  } else {
+    const int divider = static_cast<int>(std::lround(divider_ * static_cast<float>(width)));
+    draw_image(sides_[0], 0, divider);
+    draw_image(sides_[1], divider, width);
+  }
+}
+
+// The image shown, filling the window, drawn into columns [x0, x1) alone.
+void Viewer::draw_image(const Side& side, int x0, int x1) {
+  DisplayChoice choice = shown_choice(side);
+  PipelineRun& run = side.live->run();
   if (choice.inspected) {
-    choice.texture = live_.run().renderer().inspected(choice.label);
-    if (!choice.texture) choice = choices_.front();  // copied from the next frame on
+    choice.texture = run.renderer().inspected(choice.label);
+    if (!choice.texture) choice = side.choices.front();  // copied from the next frame on
   } else if (choice.label == kReferenceChoice || choice.label == kErrorChoice) {
     if (!reference_)
-      choice = choices_.front();  // until the first reference arrives
+      choice = side.choices.front();  // until the first reference arrives
     else if (choice.label == kReferenceChoice)
       choice.texture = reference_image_.texture();
     else
-      choice.texture = final_ao_texture();
+      choice.texture = final_ao_texture(side);
   }
   // The reference is of the visible frame; every other image covers the guard band too.
-  const glm::vec2 band =
-      choice.label == kReferenceChoice ? glm::vec2(0.0f) : live_.run().renderer().enlarged_frame().band_fraction();
-  display_.draw(choice, camera, window_width(), window_height(), band, reference_image_.texture());
+  const glm::vec2 band = choice.label == kReferenceChoice ? glm::vec2(0.0f) : run.renderer().enlarged_frame().band_fraction();
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x0, 0, std::max(x1 - x0, 0), window_height());
+  display_.draw(choice, run.renderer().camera(), window_width(), window_height(), band,
+                {reference_image_.texture(), glm::vec2(0.0f)});
+  glDisable(GL_SCISSOR_TEST);
 }
 
-Texture Viewer::final_ao_texture() const {
+// A - B of the image shown (of the final AO images for the reference and the error).
+void Viewer::draw_difference() {
+  const auto compared = [&](const Side& side) {
+    DisplayChoice choice = shown_choice(side);
+    if (choice.label == kReferenceChoice || choice.label == kErrorChoice) choice.texture = final_ao_texture(side);
+    if (choice.inspected) choice.texture = side.live->run().renderer().inspected(choice.label);
+    return choice;
+  };
+  DisplayChoice a = compared(sides_[0]);
+  const DisplayChoice b = compared(sides_[1]);
+  if (!a.texture || !b.texture) return;
+  a.mode = DisplayMode::Difference;
+  const Renderer& renderer = live_.run().renderer();
+  display_.draw(a, renderer.camera(), window_width(), window_height(), renderer.enlarged_frame().band_fraction(),
+                {b.texture, sides_[1].live->run().renderer().enlarged_frame().band_fraction()});
+}
+
+Texture Viewer::final_ao_texture(const Side& side) {
   Texture found;
-  for (const DisplayChoice& choice : choices_)
+  for (const DisplayChoice& choice : side.choices)
     if (choice.mode == DisplayMode::Visibility && choice.label.ends_with(".ao")) found = choice.texture;
   return found;
 }
 
-void Viewer::rebuild(PipelineConfig config) {
+void Viewer::rebuild(Side& side, PipelineConfig config) {
   try {
-    live_.set_config(std::move(config));
+    side.live->set_config(std::move(config));
     errors_.clear();
-    pipeline_changed();
+    pipeline_changed(side);
   } catch (const std::exception& error) {
     report(error.what());
     errors_ = {error.what()};
   }
 }
 
-void Viewer::edit_params(const std::string& pass, ParamValues params, bool base) {
+void Viewer::edit_params(Side& side, const std::string& pass, ParamValues params, bool base) {
   try {
-    live_.run().set_params(pass, std::move(params), base);
+    side.live->run().set_params(pass, std::move(params), base);
     errors_.clear();
     results_changed();
   } catch (const std::exception& error) {
@@ -304,9 +438,17 @@ void Viewer::save_screenshot(const std::filesystem::path& folder) {
   try {
     std::filesystem::create_directories(folder);
     write_window_png(folder / "window.png");
-    write_final_png(folder / "final.png", live_.run());
-    dump_outputs(folder, live_.run());
-    write_camera_json(folder / "camera.json", live_.run());
+    for (const Side& side : sides_) {
+      const std::filesystem::path side_folder = side.live == &live_ ? folder : folder / "B";
+      std::filesystem::create_directories(side_folder);
+      PipelineRun& run = side.live->run();
+      write_final_png(side_folder / "final.png", run);
+      dump_outputs(side_folder, run);
+      write_camera_json(side_folder / "camera.json", run);
+      run.renderer().render_frame();  // the history took the last frame's timings: one more, for timings.json
+      run.renderer().wait_for_timers();
+      write_timings_json(side_folder / "timings.json", run, RunSummary{window_.renderer(), 0});
+    }
     report("wrote " + (folder / "window.png").string() + " and every pass output");
   } catch (const std::exception& error) {
     report(std::string("cannot write the screenshot: ") + error.what());

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "scene/scene_loader.hpp"
+#include "viewer/comparison_table.hpp"
 #include "viewer/parameter_widgets.hpp"
 #include "viewer/technique_switch.hpp"
 #include "viewer/viewer.hpp"
@@ -45,82 +46,126 @@ int index_of(const std::vector<std::string>& names, std::string_view name) {
   return found == names.end() ? -1 : static_cast<int>(found - names.begin());
 }
 
+void comparison_table(const char* id, const char* title, const std::vector<ComparisonRow>& rows) {
+  if (!ImGui::BeginTable(id, 3, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame)) return;
+  ImGui::TableSetupColumn(title);
+  ImGui::TableSetupColumn("A");
+  ImGui::TableSetupColumn("B");
+  ImGui::TableHeadersRow();
+  for (const ComparisonRow& row : rows) {
+    ImGui::TableNextRow();
+    for (const std::string* cell : {&row.label, &row.a, &row.b}) {
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(cell->c_str());
+    }
+  }
+  ImGui::EndTable();
+}
+
+constexpr const char* kCompareViews[] = {"split", "A", "B", "A - B"};
+
 }  // namespace
 
 void Viewer::draw_ui() {
   error_overlay();
+  if (comparing() && compare_view_ == CompareView::Split) draw_divider();
   if (!ui_visible_) return;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Once);
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, static_cast<float>(window_height()) - 16.0f), ImGuiCond_Once);
   ImGui::Begin("aolab (F1 hides)");
   if (ImGui::CollapsingHeader("Pipeline", ImGuiTreeNodeFlags_DefaultOpen)) pipeline_panel();
-  if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) parameter_panel();
+  if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen))
+    for (Side& side : sides_) parameter_panel(side);
   if (ImGui::CollapsingHeader("Output", ImGuiTreeNodeFlags_DefaultOpen)) output_panel();
+  if (ImGui::CollapsingHeader("Compare", comparing() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) compare_panel();
   if (ImGui::CollapsingHeader("Camera")) camera_panel();
   if (ImGui::CollapsingHeader("Save")) save_panel();
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
   ImGui::End();
 }
 
+// A line down the window where A ends, with the names of both sides at its top.
+void Viewer::draw_divider() {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const float x = divider_ * static_cast<float>(window_width()), height = static_cast<float>(window_height());
+  const ImU32 colour = IM_COL32(255, 210, 60, 255);
+  draw->AddLine(ImVec2(x, 0.0f), ImVec2(x, height), colour, 2.0f);
+  draw->AddRectFilled(ImVec2(x - 4.0f, height * 0.5f - 16.0f), ImVec2(x + 4.0f, height * 0.5f + 16.0f), colour, 2.0f);
+  draw->AddText(ImVec2(x - 16.0f, 4.0f), colour, "A");
+  draw->AddText(ImVec2(x + 8.0f, 4.0f), colour, "B");
+}
+
 void Viewer::pipeline_panel() {
   const PipelineConfig& config = live_.run().config();
   ImGui::TextWrapped("%s", window_.renderer().c_str());
+  std::size_t target_bytes = 0;
+  for (const Side& side : sides_) target_bytes += side.live->run().renderer().target_bytes();
   ImGui::Text("%dx%d, render targets %.1f MiB", config.width, config.height,
-              static_cast<double>(live_.run().renderer().target_bytes()) / (1024.0 * 1024.0));
+              static_cast<double>(target_bytes) / (1024.0 * 1024.0));
+  if (float fraction = render_size_.fraction(); ImGui::SliderFloat("of the window", &fraction, 0.1f, 1.0f, "%.2f"))
+    render_size_.set_fraction(fraction);
   if (const EnlargedFrame& enlarged = live_.run().renderer().enlarged_frame(); enlarged.has_band())
     ImGui::Text("rendered %dx%d with the guard band", enlarged.width, enlarged.height);
-  ImGui::Text("frame %.1f ms, UI %.1f ms", last_or_zero(timings_.frame_ms()), ui_ms_.empty() ? 0.0 : ui_ms_.back());
-  plot("##frame", timings_.frame_ms());
-  for (const TimingHistory::Series& pass : timings_.passes()) {
+  const TimingHistory& timings = sides_.front().timings;
+  ImGui::Text("frame %.1f ms, UI %.1f ms", last_or_zero(timings.frame_ms()), ui_ms_.empty() ? 0.0 : ui_ms_.back());
+  plot("##frame", timings.frame_ms());
+  if (comparing()) {
+    comparison_table("##timings", "wall ms", timing_rows(sides_[0].timings, sides_[1].timings));
+    return;
+  }
+  for (const TimingHistory::Series& pass : timings.passes()) {
     ImGui::Text("%-10s %-8s wall %6.2f ms  GL %6.2f ms", pass.name.c_str(), pass.plugin.c_str(),
                 last_or_zero(pass.wall_ms), last_or_zero(pass.gl_ms));
     plot(("##" + pass.name).c_str(), pass.wall_ms);
   }
 }
 
-void Viewer::parameter_panel() {
-  const PipelineConfig& config = live_.run().config();
+void Viewer::parameter_panel(Side& side) {
+  const PipelineConfig& config = side.live->run().config();
+  ImGui::PushID(side.live);
+  if (comparing()) ImGui::TextDisabled("%s: %s", side.live == &live_ ? "A" : "B", config.file.filename().c_str());
   for (int i = 0; i < static_cast<int>(config.passes.size()); ++i) {
     const PassConfig& pass = config.passes[static_cast<std::size_t>(i)];
     ImGui::PushID(pass.name.c_str());
     const bool open = ImGui::TreeNodeEx(pass.name.c_str(), ImGuiTreeNodeFlags_DefaultOpen, "%s (%s)", pass.name.c_str(),
                                         pass.plugin.c_str());
-    if (open && is_technique_pass(pass) && technique_combos(i)) {  // the pipeline was rebuilt: `pass` is gone
+    if (open && is_technique_pass(pass) && technique_combos(side, i)) {  // the pipeline was rebuilt: `pass` is gone
       ImGui::TreePop();
       ImGui::PopID();
-      return;
+      break;
     }
     if (open) {
       ParamValues params = pass.params;
-      if (parameter_widgets(params)) edit_params(pass.name, std::move(params), false);
+      if (parameter_widgets(params)) edit_params(side, pass.name, std::move(params), false);
       if (pass.base) {
         ImGui::Separator();
         ImGui::Text("base: %s", pass.base->plugin.c_str());
-        ParamValues base = live_.run().config().passes[static_cast<std::size_t>(i)].base->params;
-        if (parameter_widgets(base)) edit_params(pass.name, std::move(base), true);
+        ParamValues base = side.live->run().config().passes[static_cast<std::size_t>(i)].base->params;
+        if (parameter_widgets(base)) edit_params(side, pass.name, std::move(base), true);
       }
       ImGui::TreePop();
     }
     ImGui::PopID();
   }
+  ImGui::PopID();
 }
 
-bool Viewer::technique_combos(int pass) {
-  const PipelineConfig& config = live_.run().config();
+bool Viewer::technique_combos(Side& side, int pass) {
+  const PipelineConfig& config = side.live->run().config();
   const PassConfig& current = config.passes[static_cast<std::size_t>(pass)];
-  const std::vector<const PluginDescriptor*> techniques = compatible_techniques(config, pass, live_.plugins());
+  const std::vector<const PluginDescriptor*> techniques = compatible_techniques(config, pass, side.live->plugins());
   const std::vector<std::string> names = ids_of(techniques);
   if (const int picked = combo("technique", names, index_of(names, current.plugin));
       picked >= 0 && names[picked] != current.plugin) {
-    rebuild(with_technique(config, pass, *techniques[static_cast<std::size_t>(picked)], live_.plugins()));
+    rebuild(side, with_technique(config, pass, *techniques[static_cast<std::size_t>(picked)], side.live->plugins()));
     return true;
   }
   if (!current.base) return false;
-  const std::vector<const PluginDescriptor*> bases = compatible_bases(config, pass, live_.plugins());
+  const std::vector<const PluginDescriptor*> bases = compatible_bases(config, pass, side.live->plugins());
   const std::vector<std::string> base_names = ids_of(bases);
   if (const int picked = combo("base", base_names, index_of(base_names, current.base->plugin));
       picked >= 0 && base_names[picked] != current.base->plugin) {
-    rebuild(with_base(config, pass, *bases[static_cast<std::size_t>(picked)]));
+    rebuild(side, with_base(config, pass, *bases[static_cast<std::size_t>(picked)]));
     return true;
   }
   return false;
@@ -128,7 +173,7 @@ bool Viewer::technique_combos(int pass) {
 
 void Viewer::output_panel() {
   std::vector<std::string> labels;
-  for (const DisplayChoice& choice : choices_) labels.push_back(choice.label);
+  for (const DisplayChoice& choice : sides_.front().choices) labels.push_back(choice.label);
   if (const int picked = combo("show", labels, index_of(labels, shown_)); picked >= 0) {
     shown_ = labels[static_cast<std::size_t>(picked)];
     reference_checked_ = false;
@@ -142,9 +187,38 @@ void Viewer::output_panel() {
     ImGui::TextUnformatted("waiting for the camera to rest");
   else if (!reference_is_current())
     ImGui::TextUnformatted("(for an earlier frame)");
-  if (shown_ == kErrorChoice && error_)
-    ImGui::Text("final AO: RMSE %.4f  SSIM %.3f  bias %+.4f\nblue: too dark, red: too bright (full at 0.5)",
-                error_->rmse, error_->ssim, error_->bias);
+  if (shown_ != kErrorChoice) return;
+  if (comparing()) {
+    comparison_table("##errors", "final AO", error_rows(sides_[0].error, sides_[1].error));
+    ImGui::TextUnformatted("both against A's reference");
+  } else if (const std::optional<ErrorStats>& error = sides_.front().error) {
+    ImGui::Text("final AO: RMSE %.4f  SSIM %.3f  bias %+.4f", error->rmse, error->ssim, error->bias);
+  }
+  ImGui::TextUnformatted("blue: too dark, red: too bright (full at 0.5)");
+}
+
+// B: another technique as A's AO pass, or another config file; and how the two are shown.
+void Viewer::compare_panel() {
+  if (comparing()) {
+    int view = static_cast<int>(compare_view_);
+    if (ImGui::Combo("view", &view, kCompareViews, IM_ARRAYSIZE(kCompareViews))) compare_view_ = static_cast<CompareView>(view);
+    if (compare_view_ == CompareView::Split) ImGui::SliderFloat("divider", &divider_, 0.0f, 1.0f, "%.2f");
+    if (compare_view_ == CompareView::Difference)
+      ImGui::TextUnformatted("A - B: red where A is brighter, blue where darker (full at 0.5)");
+    if (ImGui::Button("stop comparing")) compare_with(nullptr);
+    return;
+  }
+  const PipelineConfig& config = live_.run().config();
+  const auto technique_pass = std::find_if(config.passes.begin(), config.passes.end(), is_technique_pass);
+  if (technique_pass != config.passes.end()) {
+    const int pass = static_cast<int>(technique_pass - config.passes.begin());
+    const std::vector<const PluginDescriptor*> techniques = compatible_techniques(config, pass, live_.plugins());
+    if (const int picked = combo("with technique", ids_of(techniques), -1); picked >= 0)
+      compare_with_technique(*techniques[static_cast<std::size_t>(picked)], pass);
+  }
+  ImGui::InputText("##compare file", compare_path_, sizeof(compare_path_));
+  ImGui::SameLine();
+  if (ImGui::Button("with config")) compare_with_file(compare_path_);
 }
 
 void Viewer::camera_panel() {
@@ -180,7 +254,12 @@ void Viewer::camera_panel() {
     }
     path_ = -1;
     path_playing_ = false;
-    rebuild(std::move(config));
+    for (Side& side : sides_) {
+      PipelineConfig edited = side.live->run().config();
+      edited.scene = config.scene;
+      edited.camera = config.camera;
+      rebuild(side, std::move(edited));
+    }
     return;
   }
   const CameraConfig& pose = camera_.pose();

@@ -1,16 +1,18 @@
 #version 450 core
 // Shows one image in the viewer's window, scaled to fill it, in a way that suits what it holds.
 uniform sampler2D u_image;
-uniform sampler2D u_reference;  // error mode: the reference the image is compared with
+uniform sampler2D u_second;     // error mode: the reference; difference mode: the image subtracted
+uniform vec2 u_second_band;     // the guard band of u_second, as u_image_band
 uniform int u_mode;             // see DisplayMode in core/viewer/output_display.hpp
+uniform int u_channels;         // of u_image (and of u_second in difference mode)
 uniform vec2 u_viewport_size;
 uniform vec2 u_image_band;      // the fraction of u_image's size on each side that is not shown (guard band)
 uniform float u_near;
 uniform float u_far;
-uniform float u_error_range;    // error mode: the |estimate - reference| shown at full colour
+uniform float u_error_range;    // error and difference modes: the |difference| shown at full colour
 layout(location = 0) out vec4 o_color;
 
-const int kColor = 0, kVisibility = 1, kDepth = 2, kNormal = 3, kTwoChannel = 4, kSignedError = 5;
+const int kColor = 0, kVisibility = 1, kDepth = 2, kNormal = 3, kTwoChannel = 4, kSignedError = 5, kDifference = 6;
 const vec3 kSky = vec3(0.18, 0.2, 0.26);
 
 ivec2 texel_of(sampler2D image, vec2 band) {
@@ -25,6 +27,9 @@ vec3 diverging(float error) {
   return t < 0.0 ? mix(vec3(1.0), vec3(0.15, 0.3, 0.9), -t) : mix(vec3(1.0), vec3(0.85, 0.15, 0.1), t);
 }
 
+// The grey value of a texel: one channel as it is, colour as the mean of its channels.
+float grey(vec4 value) { return u_channels == 1 ? value.r : (value.r + value.g + value.b) / 3.0; }
+
 void main() {
   vec4 value = texelFetch(u_image, texel_of(u_image, u_image_band), 0);
   vec3 color;
@@ -38,9 +43,12 @@ void main() {
     color = value.rgb * 0.5 + 0.5;
   } else if (u_mode == kTwoChannel) {
     color = vec3(value.rg, 0.0);
-  } else {
-    float reference = texelFetch(u_reference, texel_of(u_reference, vec2(0.0)), 0).r;
+  } else if (u_mode == kSignedError) {
+    float reference = texelFetch(u_second, texel_of(u_second, u_second_band), 0).r;
     color = reference < 0.0 ? kSky : diverging(value.r - reference);
+  } else {
+    vec4 second = texelFetch(u_second, texel_of(u_second, u_second_band), 0);
+    color = diverging(grey(value) - grey(second));
   }
   o_color = vec4(color, 1.0);
 }
