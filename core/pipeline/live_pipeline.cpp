@@ -41,8 +41,7 @@ LivePipeline::Update LivePipeline::poll(std::chrono::milliseconds timeout) {
   };
   if (changed(run_->config().file) || std::any_of(config_shaders_.begin(), config_shaders_.end(), changed))
     reload_config(update);
-  else if (changed(run_->config().scene))
-    reload_scene(update);
+  if (changed(run_->config().scene)) reload_scene(update);
   reload_shaders(update);
   watch_sources();
   return update;

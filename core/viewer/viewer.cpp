@@ -18,6 +18,7 @@
 #include <cstring>
 #include <iomanip>
 #include <iostream>
+#include <stdexcept>
 #include <thread>
 
 namespace aolab {
@@ -88,7 +89,9 @@ void Viewer::compare_with_technique(const PluginDescriptor& technique, int pass)
   try {
     compare_with(std::make_unique<LivePipeline>(
         live_.plugins(), [load = options_.load_config, file, id, pass](const PluginRegistry& plugins) {
-          return with_technique(load(file, plugins), pass, *plugins.find(id), plugins);
+          const PluginDescriptor* plugin = plugins.find(id);
+          if (!plugin) throw std::runtime_error("plugin '" + id + "' is no longer loaded");
+          return with_technique(load(file, plugins), pass, *plugin, plugins);
         }));
     report("comparing with " + id);
   } catch (const std::exception& error) {
@@ -123,7 +126,8 @@ void Viewer::print_closing_report() const {
   std::cout << std::fixed << std::setprecision(2) << "aolab view: " << frames_rendered_ << " frames at "
             << config.width << "x" << config.height << " (" << window_.renderer() << "), medians: pipeline"
             << (comparing() ? "s A+B " : " ") << pipelines << " ms, display " << display << " ms, UI " << ui
-            << " ms (viewer " << 100.0 * (display + ui) / (pipelines + display + ui) << " % of the frame)\n";
+            << " ms (UI " << 100.0 * ui / (pipelines + display + ui) << " %, UI and display "
+            << 100.0 * (display + ui) / (pipelines + display + ui) << " % of the frame)\n";
   if (comparing()) {
     for (const ComparisonRow& row : timing_rows(sides_[0].timings, sides_[1].timings))
       std::cout << "aolab view: " << row.label << " ms: A " << row.a << ", B " << row.b << "\n";
