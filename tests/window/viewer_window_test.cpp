@@ -53,19 +53,27 @@ class ViewerWindowTest : public testing::Test {
     ASSERT_TRUE(display && *display) << "run under xvfb-run -a -s \"-screen 0 1280x800x24\"";
   }
 
-  // A window of the config's size, the pipeline live on it and the viewer, as `aolab view` makes them.
-  void open(const std::string& yaml) {
-    write_file(config_, yaml);
-    window_ = std::make_unique<GlfwContext>(960, 540);
+  static std::unique_ptr<LivePipeline> live_on(const fs::path& config) {
     PluginRegistry registry;
     LoadReport report;
     load_plugins({AOLAB_BUILD_PLUGIN_DIR}, registry, report);
-    live_ = std::make_unique<LivePipeline>(std::move(registry), [file = config_](const PluginRegistry& plugins) {
-      return load_pipeline(file, {}, plugins, builtin_scene_names());
+    return std::make_unique<LivePipeline>(std::move(registry), [config](const PluginRegistry& plugins) {
+      return load_pipeline(config, {}, plugins, builtin_scene_names());
     });
+  }
+
+  // A window of the config's size, the pipeline live on it and the viewer, as `aolab view` makes
+  // them; with `compared_yaml`, B beside it (--compare).
+  void open(const std::string& yaml, const std::string& compared_yaml = "") {
+    write_file(config_, yaml);
+    window_ = std::make_unique<GlfwContext>(960, 540);
+    live_ = live_on(config_);
+    std::unique_ptr<LivePipeline> compared;
+    if (!compared_yaml.empty()) compared = live_on(write_file(folder_ / "b.yaml", compared_yaml));
+    compared_ = compared.get();
     ViewerOptions options;
     options.out = folder_;
-    viewer_ = std::make_unique<Viewer>(*window_, *live_, options);
+    viewer_ = std::make_unique<Viewer>(*window_, *live_, options, std::move(compared));
     viewer_->frame();
   }
 
@@ -90,6 +98,7 @@ class ViewerWindowTest : public testing::Test {
   const fs::path config_ = folder_ / "pipeline.yaml";
   std::unique_ptr<GlfwContext> window_;
   std::unique_ptr<LivePipeline> live_;
+  LivePipeline* compared_ = nullptr;  // the viewer's
   std::unique_ptr<Viewer> viewer_;
 };
 
@@ -148,6 +157,25 @@ TEST_F(ViewerWindowTest, AnEditedSceneFileRendersTheNewGeometry) {
   const glm::ivec2 centre = project(live_->run(), {0.0f, 0.5f, 0.0f});
   EXPECT_LT(after.at(centre.x, centre.y), before.at(centre.x, centre.y) - 0.3f) << "the box is in front of the floor";
   EXPECT_EQ(live_->run().config().camera.eye, camera.eye) << "the camera stays where it was";
+}
+
+TEST_F(ViewerWindowTest, BFollowsAsCameraAndTheWindowsSize) {
+  std::string b = pipeline("samples: 6");
+  b.replace(b.find("eye: [2.2, 1.6, 2.6]"), 20, "eye: [4.0, 3.0, 4.0]");
+  open(pipeline("samples: 4"), b);
+  EXPECT_EQ(compared_->run().config().camera.eye, live_->run().config().camera.eye) << "B renders A's camera";
+
+  glfwSetWindowSize(window_->window(), 1280, 720);
+  ASSERT_TRUE(frames_until([&] { return compared_->run().config().width == 1280; }));
+  EXPECT_EQ(live_->run().config().width, 1280);
+  EXPECT_EQ(compared_->run().config().height, 720);
+
+  std::string moved = pipeline("samples: 4");
+  moved.replace(moved.find("eye: [2.2, 1.6, 2.6]"), 20, "eye: [2.0, 2.0, 3.0]");
+  save_by_rename(config_, moved);
+  ASSERT_TRUE(frames_until([&] { return live_->run().config().camera.eye == glm::vec3(2, 2, 3); }));
+  EXPECT_EQ(compared_->run().config().camera.eye, glm::vec3(2, 2, 3)) << "A's camera moves B's";
+  EXPECT_EQ(compared_->run().config().passes[1].params.integer("samples"), 6) << "B keeps its own parameters";
 }
 
 }  // namespace
