@@ -82,31 +82,30 @@ void Viewer::compare_with(std::unique_ptr<LivePipeline> compared) {
   results_changed();
 }
 
-// B is A's config file, read again as it changes, with `technique` as pass `pass`.
-void Viewer::compare_with_technique(const PluginDescriptor& technique, int pass) {
-  const std::filesystem::path file = live_.run().config().file;
-  const std::string id = technique.id;
+void Viewer::start_comparison(LivePipeline::ConfigLoader load_b, const std::string& what) {
   try {
-    compare_with(std::make_unique<LivePipeline>(
-        live_.plugins(), [load = options_.load_config, file, id, pass](const PluginRegistry& plugins) {
-          const PluginDescriptor* plugin = plugins.find(id);
-          if (!plugin) throw std::runtime_error("plugin '" + id + "' is no longer loaded");
-          return with_technique(load(file, plugins), pass, *plugin, plugins);
-        }));
-    report("comparing with " + id);
+    compare_with(std::make_unique<LivePipeline>(live_.plugins(), std::move(load_b)));
+    report("comparing with " + what);
   } catch (const std::exception& error) {
     report(std::string("cannot compare: ") + error.what());
   }
 }
 
+// B is A's config file, read again as it changes, with `technique` as pass `pass`.
+void Viewer::compare_with_technique(const PluginDescriptor& technique, int pass) {
+  const std::string id = technique.id;
+  start_comparison(
+      [load = options_.load_config, file = live_.run().config().file, id, pass](const PluginRegistry& plugins) {
+        const PluginDescriptor* plugin = plugins.find(id);
+        if (!plugin) throw std::runtime_error("plugin '" + id + "' is no longer loaded");
+        return with_technique(load(file, plugins), pass, *plugin, plugins);
+      },
+      id);
+}
+
 void Viewer::compare_with_file(const std::filesystem::path& file) {
-  try {
-    compare_with(std::make_unique<LivePipeline>(
-        live_.plugins(), [load = options_.load_config, file](const PluginRegistry& plugins) { return load(file, plugins); }));
-    report("comparing with " + file.string());
-  } catch (const std::exception& error) {
-    report(std::string("cannot compare: ") + error.what());
-  }
+  start_comparison([load = options_.load_config, file](const PluginRegistry& plugins) { return load(file, plugins); },
+                   file.string());
 }
 
 int Viewer::run() {

@@ -66,6 +66,7 @@ class Viewer {
 
   bool comparing() const { return sides_.size() == 2; }
   void compare_with(std::unique_ptr<LivePipeline> compared);  // nullptr: stop comparing
+  void start_comparison(LivePipeline::ConfigLoader load_b, const std::string& what);  // reports failures
   void compare_with_technique(const PluginDescriptor& technique, int pass);
   void compare_with_file(const std::filesystem::path& file);
   void apply_file_changes();

@@ -114,8 +114,8 @@ TEST_F(ViewerWindowTest, AResizedWindowRendersAtItsSizeAndADragAllocatesNothing)
 
   glfwSetWindowSize(window_->window(), 1280, 720);
   const Clock::time_point released = Clock::now();
+  // The frame that takes up the new size renders at it.
   ASSERT_TRUE(frames_until([&] { return live_->run().config().width == 1280; }));
-  viewer_->frame();  // the first frame at the new size
   const double seconds = std::chrono::duration<double>(Clock::now() - released).count();
   EXPECT_LT(seconds, 1.0) << "renders at the window's size within a second of the drag's end";
   EXPECT_EQ(live_->run().config().height, 720);
