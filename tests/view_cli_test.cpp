@@ -214,6 +214,12 @@ TEST(ViewCli, ABadConfigFailsBeforeAWindowOpens) {
   EXPECT_EQ(frames.exit_code, 2);
   EXPECT_NE(frames.output.find("--frames expects an integer from 1 to 100000, got '1000000'"), std::string::npos)
       << frames.output;
+  const CommandResult missing_b = run_cli("view " + kConfig + " --compare /nonexistent/b.yaml");
+  EXPECT_EQ(missing_b.exit_code, 2);
+  EXPECT_EQ(missing_b.output, "/nonexistent/b.yaml: error: cannot read file\n");
+  const CommandResult view_without_b = run_cli("view " + kConfig + " --compare-view difference");
+  EXPECT_EQ(view_without_b.exit_code, 2);
+  EXPECT_EQ(view_without_b.output, "aolab: --compare-view needs --compare CONFIG_B\n");
 }
 
 }  // namespace
