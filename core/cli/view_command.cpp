@@ -112,8 +112,12 @@ int view_command(std::span<const std::string> args) {
     with_file.config = file;
     return with_file.load("view", registry);
   };
-  Viewer viewer(*window, live, std::move(parsed.viewer), std::move(compared));
-  return viewer.run();
+  try {
+    Viewer viewer(*window, live, std::move(parsed.viewer), std::move(compared));
+    return viewer.run();
+  } catch (const ViewerOptionError& error) {
+    throw UsageError(error.what());
+  }
 }
 
 }  // namespace aolab

@@ -1,6 +1,5 @@
 #include "viewer/viewer.hpp"
 
-#include "cli/usage_error.hpp"
 #include "gl/readback.hpp"
 #include "image/image.hpp"
 #include "pipeline/config_writer.hpp"
@@ -58,7 +57,7 @@ Viewer::Viewer(GlfwContext& window, LivePipeline& live, ViewerOptions options, s
   if (std::none_of(choices.begin(), choices.end(), [&](const DisplayChoice& c) { return c.label == options_.show; })) {
     std::string labels;
     for (const DisplayChoice& choice : choices) labels += (labels.empty() ? "" : ", ") + choice.label;
-    throw UsageError("--show " + options_.show + ": this pipeline shows " + labels);
+    throw ViewerOptionError("--show " + options_.show + ": this pipeline shows " + labels);
   }
   shown_ = options_.show;
   compare_view_ = options_.compare_view;

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,12 @@ namespace aolab {
 // What the window shows of a comparison: A left of the divider and B right of it, either alone, or
 // A - B in the error view's colours.
 enum class CompareView { Split, A, B, Difference };
+
+// An option the pipeline cannot honour (a --show of an image it does not make): the command
+// line's mistake, which the command reports as one.
+struct ViewerOptionError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 struct ViewerOptions {
   int frames = 0;                                   // > 0: render this many frames, then exit
