@@ -136,7 +136,7 @@ TEST(TuneSearchSpace, AnUndeclaredParameterGetsADidYouMean) {
     EXPECT_EQ(message.substr(0, message.find(';')),
               "--params: error: no pass declares a parameter 'radus' (did you mean 'radius'?)");
     EXPECT_NE(message.find("; the parameters are radius, samples, sigma, beta, k, epsilon, levels, normal, "
-                           "blur.mode, blur.radius"),
+                           "gbuffer.min_separation, blur.mode, blur.radius"),
               std::string::npos)
         << message;
   }
