@@ -29,7 +29,9 @@ TEST_F(ReferenceCli, WritesTheReferenceItsDepthAndCameraThenHitsTheCache) {
   ASSERT_EQ(first.exit_code, 0) << first.output;
   EXPECT_NE(first.output.find("reference: 64x36, 32 rays of 1 m per pixel, falloff none"), std::string::npos)
       << first.output;
-  EXPECT_NE(first.output.find("M rays/s"), std::string::npos);
+  EXPECT_NE(first.output.find(" s (BVH build "), std::string::npos) << first.output;
+  EXPECT_NE(first.output.find(" s), "), std::string::npos) << first.output;
+  EXPECT_NE(first.output.find(" M rays/s after it"), std::string::npos) << first.output;
   for (const char* file : {"reference.pfm", "reference.png", "depth.pfm", "camera.json"})
     EXPECT_TRUE(fs::exists(out / file)) << file;
   const Image reference = read_pfm(out / "reference.pfm");

@@ -79,10 +79,11 @@ RunReference trace_with_progress(const PipelineRun& run, const ReferenceOptions&
     std::size_t geometry_pixels = 0;
     for (float value : reference.visibility.pixels) geometry_pixels += value != kNoGeometry;
     const double rays = static_cast<double>(geometry_pixels) * settings.rays;
+    const double tracing = seconds - reference.bvh_build_seconds;
     std::snprintf(summary, sizeof summary,
-                  "%s: %dx%d, %d rays of %g m per pixel, falloff %s: %.1f s, %.2f M rays/s", name,
-                  width, height, settings.rays, settings.radius, std::string(falloff_name(settings.falloff)).c_str(),
-                  seconds, rays / seconds * 1e-6);
+                  "%s: %dx%d, %d rays of %g m per pixel, falloff %s: %.1f s (BVH build %.2f s), %.2f M rays/s after it",
+                  name, width, height, settings.rays, settings.radius, std::string(falloff_name(settings.falloff)).c_str(),
+                  seconds, reference.bvh_build_seconds, rays / tracing * 1e-6);
   }
   std::cerr << summary << "\n";
   return reference;

@@ -4,13 +4,16 @@
 #include "reference/height_field_tracer.hpp"
 #include "reference/scene_tracer.hpp"
 
+#include <chrono>
 #include <memory>
 
 namespace aolab {
 
-Image trace_reference(const Scene& scene, const Camera& camera, const Image& depth, const ReferenceSettings& settings,
-                      const ReferenceProgress& progress) {
+TracedReference trace_reference(const Scene& scene, const Camera& camera, const Image& depth,
+                                const ReferenceSettings& settings, const ReferenceProgress& progress) {
+  const auto build_start = std::chrono::steady_clock::now();
   const RayScene rays(scene);
+  const std::chrono::duration<double> build = std::chrono::steady_clock::now() - build_start;
   const std::vector<std::optional<SurfacePoint>> points = surface_points(rays, camera, depth);
   std::optional<HeightField> field;
   if (settings.occluders == Occluders::ScreenSpace) field.emplace(points, camera, depth.width, depth.height);
@@ -26,7 +29,7 @@ Image trace_reference(const Scene& scene, const Camera& camera, const Image& dep
           visibility.at(x, y) = tracer->visibility(*point, pixel_rotation(x, y));
     };
   });
-  return visibility;
+  return {std::move(visibility), build.count()};
 }
 
 }  // namespace aolab

@@ -52,10 +52,15 @@ struct ReferenceSettings {
   float march_step_px = kDefaultMarchStepPx;  // ScreenSpace only
 };
 
+struct TracedReference {
+  Image visibility;
+  double bvh_build_seconds = 0;  // of the tracing's time, what building the scene's BVH took
+};
+
 // Visibility per pixel of `depth` (linear view depth, as the G-buffer writes it; >= camera.far
 // is sky), kNoGeometry on sky. `progress` may cancel by throwing (see trace_rows). Deterministic: the same inputs give the same bytes, whatever the
 // thread count. Uses every core.
-Image trace_reference(const Scene& scene, const Camera& camera, const Image& depth, const ReferenceSettings& settings,
-                      const ReferenceProgress& progress = {});
+TracedReference trace_reference(const Scene& scene, const Camera& camera, const Image& depth,
+                                const ReferenceSettings& settings, const ReferenceProgress& progress = {});
 
 }  // namespace aolab

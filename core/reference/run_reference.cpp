@@ -83,7 +83,9 @@ RunReference resolve_reference(const ReferenceRequest& request, const ReferenceP
       reference.from_cache = true;
       return reference;
     }
-  reference.visibility = trace_reference(request.scene, request.camera, request.depth, request.settings, progress);
+  TracedReference traced = trace_reference(request.scene, request.camera, request.depth, request.settings, progress);
+  reference.visibility = std::move(traced.visibility);
+  reference.bvh_build_seconds = traced.bvh_build_seconds;
   if (!request.cache_file.empty()) store_cached(request.cache_file, label, reference.visibility);
   return reference;
 }

@@ -23,6 +23,7 @@ struct RunReference {
   Image visibility;  // kNoGeometry on sky
   Image depth;       // the G-buffer depth it was traced for
   bool from_cache = false;
+  double bvh_build_seconds = 0;  // 0 when from the cache
   std::filesystem::path cache_file;
 };
 
