@@ -1,6 +1,7 @@
 // The command line's scene features, run as a user would: `aolab scenes`, --scene with a file,
 // --view, and bad scene files.
 #include "io/json.hpp"
+#include "scene/scene_loader.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -60,6 +61,44 @@ TEST(ScenesCli, ExportsABuiltinSceneAsGlbThatRunsAsAScene) {
                                     " --set camera.eye=[0,2,5] --set camera.target=[0,0,0] --set camera.fov_y_deg=50" +
                                     kSmallRun + (temp_dir() / "out").string());
   EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+TEST(ScenesCli, GeneratesAboutTheTrianglesAskedTheSameEachTime) {
+  // 64 tori of s x s/2 and a floor of 2: 10000 asks s = 12.5, rounded to the even 12.
+  const fs::path first = temp_dir() / "first.glb", second = temp_dir() / "second.glb";
+  const CommandResult generated = run_cli("scenes --generate 10000 " + first.string());
+  ASSERT_EQ(generated.exit_code, 0) << generated.output;
+  EXPECT_NE(generated.output.find("wrote " + first.string() + ": 9218 triangles in 2 meshes"), std::string::npos)
+      << generated.output;
+  ASSERT_EQ(run_cli("scenes --generate 10000 " + second.string()).exit_code, 0);
+  const Scene one = load_scene(first.string()), other = load_scene(second.string());
+  EXPECT_EQ(one.triangle_count(), 9218u);
+  ASSERT_EQ(one.meshes.size(), 2u);
+  ASSERT_EQ(other.meshes.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(one.meshes[i].positions, other.meshes[i].positions);
+    EXPECT_EQ(one.meshes[i].indices, other.meshes[i].indices);
+  }
+  const CommandResult smallest = run_cli("scenes --generate 2306 " + second.string());
+  EXPECT_NE(smallest.output.find(": 2306 triangles in 2 meshes"), std::string::npos) << smallest.output;
+}
+
+TEST(ScenesCli, GenerateRefusesBadCountsAndFiles) {
+  const std::string glb = (temp_dir() / "x.glb").string();
+  for (const char* count : {"2305", "16000001", "1e6", "-5"}) {
+    const CommandResult result = run_cli("scenes --generate " + std::string(count) + " " + glb);
+    EXPECT_EQ(result.exit_code, 2) << count;
+    EXPECT_NE(result.output.find("--generate expects an integer from 2306 to 16000000, got '" + std::string(count) + "'"),
+              std::string::npos)
+        << result.output;
+  }
+  const CommandResult gltf = run_cli("scenes --generate 5000 " + (temp_dir() / "x.gltf").string());
+  EXPECT_EQ(gltf.exit_code, 2);
+  EXPECT_NE(gltf.output.find("--generate writes binary glTF: give a FILE.glb, got '"), std::string::npos) << gltf.output;
+  const CommandResult folder = run_cli("scenes --generate 5000 /proc/x.glb");
+  EXPECT_EQ(folder.exit_code, 2);
+  EXPECT_NE(folder.output.find("cannot write '/proc/x.glb'"), std::string::npos) << folder.output;
+  EXPECT_FALSE(fs::exists(glb));
 }
 
 TEST(ScenesCli, RunFromAView) {

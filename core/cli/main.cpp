@@ -116,9 +116,11 @@ commands:
       entries unused for more than DAYS days, then the least recently used until the rest fit
       SIZE (bytes, or with K, M, G or T: 500M, 2G). --clear removes every entry. Other aolab
       processes may use the cache meanwhile: they find an entry whole or not at all.
-  scenes [--json] | scenes --export SCENE FILE.glb
+  scenes [--json] | scenes --export SCENE FILE.glb | scenes --generate TRIANGLES FILE.glb
       Lists the built-in scenes with their triangle counts, bounds, views and camera paths;
-      --export writes any scene (a built-in name or a scene, glTF or OBJ file) as binary glTF.
+      --export writes any scene (a built-in name or a scene, glTF or OBJ file) as binary glTF;
+      --generate writes a field of 64 tori on a floor of about TRIANGLES triangles (2306 to
+      16000000), the same file for the same count: for measuring how costs grow with triangles.
   plugins [--json | --markdown ID | --paths]
       Lists every plugin found with its declared parameters, inputs and outputs; --markdown
       prints one plugin's parameter table for the docs; --paths prints where this aolab reads

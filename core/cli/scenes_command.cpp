@@ -1,8 +1,10 @@
+#include "cli/argument_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
 #include "io/json.hpp"
 #include "io/output_path.hpp"
 #include "scene/builtin_scenes.hpp"
+#include "scene/generated_scene.hpp"
 #include "scene/glb_writer.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -101,15 +103,34 @@ void print_json(const std::vector<Listing>& listings) {
   std::cout << json_text(json);
 }
 
-int export_scene(const std::string& name, const std::string& file) {
-  if (!find_builtin_scene(name) && !scene_file_kind(name))
-    throw UsageError("unknown scene '" + name + "': give a built-in name (see 'aolab scenes') or a scene file");
+void check_writable(const std::string& file) {
   if (const std::optional<std::string> problem = file_problem(file))
     throw UsageError("cannot write '" + file + "': " + *problem);
-  const Scene scene = load_scene(name);
+}
+
+void write_scene(const Scene& scene, const std::string& file) {
   write_glb(scene, file);
   std::cout << "wrote " << file << ": " << scene.triangle_count() << " triangles in " << scene.meshes.size()
             << " meshes\n";
+}
+
+int export_scene(const std::string& name, const std::string& file) {
+  if (!find_builtin_scene(name) && !scene_file_kind(name))
+    throw UsageError("unknown scene '" + name + "': give a built-in name (see 'aolab scenes') or a scene file");
+  check_writable(file);
+  write_scene(load_scene(name), file);
+  return 0;
+}
+
+// Four times the largest scene measured (docs/results.md): the 4 M one peaks under 1 GiB.
+constexpr int kMaxGeneratedTriangles = 16'000'000;
+
+int generate_scene(const std::string& triangles, const std::string& file) {
+  const int count = parse_count("--generate", triangles, static_cast<int>(kMinGeneratedTriangles), kMaxGeneratedTriangles);
+  if (std::filesystem::path(file).extension() != ".glb")
+    throw UsageError("--generate writes binary glTF: give a FILE.glb, got '" + file + "'");
+  check_writable(file);
+  write_scene(make_generated_scene(static_cast<std::size_t>(count)), file);
   return 0;
 }
 
@@ -117,8 +138,9 @@ int export_scene(const std::string& name, const std::string& file) {
 
 int scenes_command(std::span<const std::string> args) {
   if (args.size() == 3 && args[0] == "--export") return export_scene(args[1], args[2]);
+  if (args.size() == 3 && args[0] == "--generate") return generate_scene(args[1], args[2]);
   if (args.size() > 1 || (args.size() == 1 && args[0] != "--json"))
-    throw UsageError("usage: aolab scenes [--json] | aolab scenes --export SCENE FILE.glb");
+    throw UsageError("usage: aolab scenes [--json] | aolab scenes --export SCENE FILE.glb | aolab scenes --generate TRIANGLES FILE.glb");
   const std::vector<Listing> listings = build_all();
   if (args.empty())
     print_text(listings);
