@@ -3,7 +3,7 @@
 
 #include "closed_forms.hpp"
 #include "analytic_checks.hpp"
-#include "reference/run_reference.hpp"
+#include "slat_wall.hpp"
 
 #include <gtest/gtest.h>
 
@@ -102,65 +102,18 @@ TEST(Gtao, FalloffAndThicknessLightenAsTheySay) {
   EXPECT_LT(floor_mean({"ao.intensity=2"}), base - 0.02);
 }
 
-// A slat 0.2 m tall and 0.05 m thick whose back face is 0.35 m in front of a wall, seen head-on
-// from 4 m with the radius reaching the wall behind it. As a height field the slat is solid down to
-// the wall; with depth2 (the wall, 0.2 m past the slat's front) rays pass between them.
-struct SlatWall {
-  std::unique_ptr<PipelineRun> one_layer, two_layers;
-  Image truth;
-};
-
-SlatWall slat_wall() {
-  const std::string scene = write_file(temp_dir() / "slat.yaml",
-                                       "instances:\n"
-                                       "  - {name: wall, shape: plane, size: [8, 8], rotate_deg: [90, 0, 0]}\n"
-                                       "  - {name: slat, shape: box, size: [4, 0.2, 0.05], translate: [0, 0, 0.4]}\n")
-                                .string();
-  const std::string head = "output: {width: 128, height: 96}\nscene: " + scene +
-                           "\ncamera: {eye: [0, 0, 4], target: [0, 0, 0], fov_y_deg: 40}\npasses:\n"
-                           "  - {name: gbuffer, plugin: gbuffer, params: {min_separation: 0.2}}\n"
-                           "  - {name: ao, plugin: gtao, params: {radius: 1, slices: 4, steps: 8, layer_thickness: 0.1}, "
-                           "inputs: {depth: gbuffer.depth, normal: gbuffer.normal";
-  SlatWall slat{make_run(head + "}}\n"), make_run(head + ", depth2: gbuffer.depth2}}\n"), {}};
-  slat.one_layer->render(1);
-  slat.two_layers->render(1);
-  slat.truth = reference_for_run(*slat.one_layer, {128, 1.0f, Falloff::None}, temp_dir()).visibility;
-  return slat;
-}
-
-struct WallMeans {
-  double one_layer = 0, two_layers = 0, truth = 0, two_layers_abs_error = 0;
-  int pixels = 0;
-};
-
-// Over the wall within 0.6 m above and below the slat, away from the wall's ends.
-WallMeans wall_means(const SlatWall& slat) {
-  const Image depth = slat.one_layer->read("gbuffer", "depth");
-  const Image one = slat.one_layer->read("ao", "ao");
-  const Image two = slat.two_layers->read("ao", "ao");
-  WallMeans means;
-  for (int y = 0; y < depth.height; ++y)
-    for (int x = 0; x < depth.width; ++x) {
-      const glm::vec3 world = unproject(*slat.one_layer, {x, y}, depth.at(x, y));
-      if (std::abs(world.z) > 1e-3f || std::abs(world.x) > 1.0f || std::abs(world.y) > 0.7f) continue;
-      means.one_layer += one.at(x, y);
-      means.two_layers += two.at(x, y);
-      means.truth += slat.truth.at(x, y);
-      means.two_layers_abs_error += std::abs(two.at(x, y) - slat.truth.at(x, y));
-      ++means.pixels;
-    }
-  for (double* mean : {&means.one_layer, &means.two_layers, &means.truth, &means.two_layers_abs_error}) *mean /= means.pixels;
-  return means;
-}
-
 TEST(Gtao, WithTheSecondLayerSeesTheSpaceBetweenTheLayersOpen) {
-  const WallMeans means = wall_means(slat_wall());
+  const std::string params = "{radius: 1, slices: 4, steps: 8, layer_thickness: 0.1}";
+  auto one_layer = slat_wall_run("gtao", params, false);
+  const Image truth = slat_wall_truth(*one_layer);
+  const WallMean one = wall_mean(*one_layer, truth);
+  const WallMean two = wall_mean(*slat_wall_run("gtao", params, true), truth);
   // Measured: truth 0.888, one layer 0.790, two layers 0.926 (the taps step over part of the slat).
-  ASSERT_GT(means.pixels, 1500);
-  EXPECT_LT(means.one_layer, means.truth - 0.08) << "as a height field the slat darkens the wall";
-  EXPECT_GT(means.two_layers, means.one_layer + 0.1);
-  EXPECT_NEAR(means.two_layers, means.truth, 0.05);
-  EXPECT_LE(means.two_layers_abs_error, 0.06) << means.two_layers_abs_error;
+  ASSERT_GT(one.pixels, 1500);
+  EXPECT_LT(one.visibility, one.truth - 0.08) << "as a height field the slat darkens the wall";
+  EXPECT_GT(two.visibility, one.visibility + 0.1);
+  EXPECT_NEAR(two.visibility, two.truth, 0.05);
+  EXPECT_LE(two.abs_error, 0.06) << two.abs_error;
 }
 
 }  // namespace
