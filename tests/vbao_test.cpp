@@ -1,12 +1,15 @@
 // Visibility-bitmask AO against the closed forms of the analytic scenes, behind a thin pole, its
-// variants, its bent normal and its parameters.
+// variants, its bent normal, its parameters and its second depth layer.
 #include "test_support.hpp"
 
 #include "analytic_checks.hpp"
 #include "closed_forms.hpp"
+#include "slat_wall.hpp"
+#include "reference/run_reference.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -145,6 +148,94 @@ TEST(Vbao, AoIsTheSameWhetherOrNotTheBentNormalIsRead) {
   with_bent->render(1);
   without->render(1);
   EXPECT_EQ(with_bent->read("ao", "ao").pixels, without->read("ao", "ao").pixels);
+}
+
+// The slat in front of the wall, against the 128-ray reference (4 x 8, R 1 m). Measured: truth
+// 0.888; one layer as a height field (10 m along the view) 0.790; with depth2 at 0.1 m 0.915
+// (mean |error| 0.029), the wall (on the shaded point's tangent plane) setting no sectors, so that
+// one layer at 0.1 m gives the same 0.915: thickness already opens what lies behind a tap, and
+// what the second layer adds is the occluders behind it (the next test).
+TEST(Vbao, WithTheSecondLayerTheSpaceBetweenTheLayersIsOpen) {
+  const std::string thick = "{radius: 1, slices: 4, steps: 8, thickness: 10, thickness_along: view}";
+  const std::string thin = "{radius: 1, slices: 4, steps: 8, thickness: 0.1, thickness_along: view}";
+  auto height_field = slat_wall_run("vbao", thick, false);
+  const Image truth = slat_wall_truth(*height_field);
+  const WallMean one = wall_mean(*height_field, truth);
+  const WallMean two = wall_mean(*slat_wall_run("vbao", thin, true), truth);
+  const WallMean thin_one = wall_mean(*slat_wall_run("vbao", thin, false), truth);
+  ASSERT_GT(one.pixels, 1500);
+  EXPECT_LT(one.visibility, one.truth - 0.08) << "as a height field the slat darkens the wall";
+  EXPECT_GT(two.visibility, one.visibility + 0.1);
+  EXPECT_NEAR(two.visibility, two.truth, 0.05);
+  EXPECT_LE(two.abs_error, 0.06) << two.abs_error;
+  EXPECT_NEAR(two.visibility, thin_one.visibility, 0.005);
+}
+
+// An ao_pipeline whose AO pass also reads the G-buffer's second layer, depth2 and normal2.
+std::string with_second_layer(std::string pipeline) {
+  const std::string inputs = "normal: gbuffer.normal";
+  return pipeline.replace(pipeline.find(inputs), inputs.size(), inputs + ", depth2: gbuffer.depth2, normal2: gbuffer.normal2");
+}
+
+// A box 1.8 m wide and 0.8 m tall on a floor under a tabletop 1.6 m wide at 1.5 m, seen from 6 m
+// above: the tabletop hides the box, and lies beyond the radius (1 m) of the floor beside it; the
+// box's top, the second layer there, is within it. Over the floor within 0.5 m of the box's sides.
+struct HiddenBox {
+  double one_layer = 0, two_layers = 0, truth = 0;
+  int pixels = 0;
+};
+
+HiddenBox floor_beside_the_hidden_box() {
+  const std::string scene = write_file(temp_dir() / "table.yaml",
+                                       "instances:\n"
+                                       "  - {name: floor, shape: plane, size: [8, 8]}\n"
+                                       "  - {name: top, shape: box, size: [1.6, 0.02, 1.6], translate: [0, 1.5, 0]}\n"
+                                       "  - {name: box, shape: box, size: [1.8, 0.8, 1.8], translate: [0, 0.4, 0]}\n")
+                                .string();
+  const std::string one_layer = ao_pipeline("vbao", scene, kTopDown, "{radius: 1, slices: 4, steps: 8, thickness: 1}", 128, 96);
+  auto one = make_run(one_layer);
+  auto two = make_run(with_second_layer(one_layer));
+  one->render(1);
+  two->render(1);
+  const Image truth = reference_for_run(*one, {128, 1.0f, Falloff::None}, temp_dir()).visibility;
+  const Image depth = one->read("gbuffer", "depth");
+  const Image one_ao = one->read("ao", "ao"), two_ao = two->read("ao", "ao");
+  HiddenBox box;
+  for (int y = 0; y < depth.height; ++y)
+    for (int x = 0; x < depth.width; ++x) {
+      const glm::vec3 world = unproject(*one, {x, y}, depth.at(x, y));
+      const float from_centre = std::max(std::abs(world.x), std::abs(world.z));
+      if (std::abs(world.y) > 1e-3f || from_centre > 1.4f) continue;  // the floor beside the box
+      box.one_layer += one_ao.at(x, y);
+      box.two_layers += two_ao.at(x, y);
+      box.truth += truth.at(x, y);
+      ++box.pixels;
+    }
+  for (double* mean : {&box.one_layer, &box.two_layers, &box.truth}) *mean /= box.pixels;
+  return box;
+}
+
+TEST(Vbao, WithTheSecondLayerOccludersHiddenBehindTheFirstCount) {
+  const HiddenBox box = floor_beside_the_hidden_box();
+  // Measured (4 x 8, R 1 m, thickness 1 m): truth 0.789, one layer 0.926, two layers 0.805.
+  ASSERT_GT(box.pixels, 500);
+  EXPECT_GT(box.one_layer, box.truth + 0.1) << "one layer sees only the tabletop, beyond the radius";
+  EXPECT_LT(box.two_layers, box.one_layer - 0.1);
+  EXPECT_NEAR(box.two_layers, box.truth, 0.03);
+}
+
+// On the corner no pixel has a second surface (sky behind the floor and the wall): wiring depth2
+// must leave every pixel as it is.
+TEST(Vbao, WithoutASecondSurfaceTheSecondLayerChangesNothing) {
+  const std::string one_layer = vbao_pipeline("corner", kCornerView, "{radius: 1.5, slices: 2, steps: 6}");
+  auto one = make_run(one_layer);
+  auto two = make_run(with_second_layer(one_layer));
+  one->render(1);
+  two->render(1);
+  EXPECT_EQ(channel_stats(two->read("gbuffer", "depth2")).min, two->renderer().camera().far);
+  const Image ao = one->read("ao", "ao");
+  EXPECT_LT(channel_stats(ao).min, 0.7f) << "the corner occludes";
+  EXPECT_EQ(ao.pixels, two->read("ao", "ao").pixels);
 }
 
 }  // namespace

@@ -44,11 +44,15 @@ constexpr ParamInfo kParams[] = {
      "Scales the occlusion, 1 - (1 - AO) * intensity: 0 turns AO off, higher darkens."},
 };
 
-// A second depth layer (`depth2`, optional) is to join these inputs once the G-buffer makes it:
-// its surfaces would cover sectors as the first layer's taps do (see side_sectors in vbao.frag).
 constexpr SlotInfo kInputs[] = {
     {"depth", Format::R32F, 1.0f, false, "Linear view depth."},
     {"normal", Format::RGBA16F, 1.0f, false, "View-space normals."},
+    {"depth2", Format::R32F, 1.0f, true,
+     "Second depth layer (the G-buffer's depth2): when wired, a tap's second surface within the radius "
+     "covers its own sectors, thickness deep, and the space between the layers is open; read at full resolution."},
+    {"normal2", Format::RGBA16F, 1.0f, true,
+     "The second layer's normals (the G-buffer's normal2): with depth2 and thickness along the normal, "
+     "its surfaces' thickness follows them; unwired, it is thickness along the view."},
 };
 constexpr SlotInfo kOutputs[] = {
     {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."},
@@ -56,17 +60,19 @@ constexpr SlotInfo kOutputs[] = {
      "View-space unit bent normal, the mean open direction (zero on sky); computed only when read."},
 };
 
-// As gtao: slices, steps, full resolution and the variant are compiled in (the loops unroll on
-// llvmpipe), each combination one program built once.
+// As gtao: slices, steps, full resolution, the variant and whether depth2 (and normal2) are wired
+// are compiled in (the loops unroll on llvmpipe), each combination one program built once.
 class Vbao final : public Pass {
  public:
   Vbao(Host& host, const PassSetup& setup) : host_(host), pyramid_(host) {
-    program_for(*setup.params, setup.uses_output("bent_normal"));
+    program_for(*setup.params, setup.uses_output("bent_normal"), false, false);
   }
 
   // A child run by a wrapper is handed only the outputs it is to write: absent means unread.
   void execute(Frame& frame) override {
-    const ProgramId program = program_for(*frame.params, static_cast<bool>(frame.output("bent_normal")));
+    const ProgramId program =
+        program_for(*frame.params, static_cast<bool>(frame.output("bent_normal")),
+                    static_cast<bool>(frame.input("depth2")), static_cast<bool>(frame.input("normal2")));
     const int levels = frame.params->integer("levels");
     if (levels == 1) {
       host_.fullscreen(frame, program);
@@ -76,12 +82,14 @@ class Vbao final : public Pass {
   }
 
  private:
-  ProgramId program_for(const ParamValues& params, bool bent_normal) {
+  ProgramId program_for(const ParamValues& params, bool bent_normal, bool second_layer, bool second_normal) {
     std::vector<std::string> defines{param_define(params, "slices"), param_define(params, "steps")};
     defines.push_back(param_define(params, "rounding"));
     if (params.choice("weighting") == std::string_view("cosine")) defines.emplace_back("COSINE_WEIGHTED");
     if (params.choice("thickness_along") == std::string_view("normal")) defines.emplace_back("THICKNESS_ALONG_NORMAL");
     if (bent_normal) defines.emplace_back("WRITE_BENT_NORMAL");
+    if (second_layer) defines.emplace_back("SECOND_LAYER");
+    if (second_layer && second_normal) defines.emplace_back("SECOND_LAYER_NORMAL");
     if (params.integer("levels") == 1) defines.emplace_back("FULL_RESOLUTION");
     return host_.program("vbao/vbao.frag", defines);
   }

@@ -14,6 +14,12 @@
 // cosine-weighted),
 //   AO = sum_k w_k (1 - popcount(bits_k) / 32) / sum_k w_k,
 //   output = saturate(1 - (1 - AO) * intensity).
+//
+// With SECOND_LAYER (depth2 wired), a tap whose pixel has a second surface behind the first has
+// two intervals: the first layer's, its back no deeper than the second surface, and the second
+// surface's own, as thick by the same rule (along normal2's normal with SECOND_LAYER_NORMAL,
+// along the view without it). The space between them is open because nothing sets its sectors.
+// A tap with no second surface (sky behind the first) covers what it covers with one layer.
 #ifndef SLICES
 #define SLICES 1
 #endif
@@ -29,6 +35,12 @@
 #include "common/input_texel.glsl"
 
 uniform sampler2D u_normal;
+#ifdef SECOND_LAYER
+uniform sampler2D u_depth2;
+#endif
+#ifdef SECOND_LAYER_NORMAL
+uniform sampler2D u_normal2;
+#endif
 uniform float u_radius;
 uniform float u_thickness;
 uniform float u_intensity;
@@ -100,19 +112,39 @@ uint sectors_of(vec2 sines, float toward, Slice slice) {
   return sectors_between(min(front, back), max(front, back));
 }
 
-// The sectors the taps on the side `toward` of a slice cover. A tap is a surface t deep along the
-// view (t = thickness, or thickness / |n_tap . v|, at most 20 times it, along the tap's normal): its
-// front D = P - C and its back D - t v. Their elevations above the slice's
-// tangent are measured as in gtao, sin e = X . n / (|X| |n_p|), exactly 0 for a tap on the tangent
-// plane even when rounding to texel centres moved it out of the slice. The back is always the
-// lower one (moving away from the eye lowers a tap), so the interval never wraps. A tap counts
-// while it is nearer than the radius. As in gtao, where a tap beyond the radius follows one inside
-// it, the interval interpolated between them to the radius (linearly in distance) counts too: a
-// surface that reaches past the radius has its farthest counted point there, between two taps.
-// A second depth layer would add its own surfaces' sectors here.
+// How deep along the view a tap's surface is: `thickness`, or along THICKNESS_ALONG_NORMAL a slab
+// that deep along the surface's normal read from `normals`, thickness / |n_tap . v|, at most 20
+// times it.
+float surface_thickness(sampler2D normals, ivec2 source, vec3 view) {
+#ifdef THICKNESS_ALONG_NORMAL
+  return u_thickness / max(abs(dot(texel_at(normals, source).xyz, view)), kLeastFacing);
+#else
+  return u_thickness;
+#endif
+}
+
+// A surface t deep along the view whose front is D = P - C: the sines of the elevations of its
+// front and of its back D - t v above the slice's tangent, sin e = X . n / (|X| |n_p|), and |D|.
+vec3 interval_sines(vec3 delta, float thickness, vec3 normal, vec3 view, Slice slice) {
+  float distance_squared = dot(delta, delta);
+  float back_squared = distance_squared - thickness * (2.0 * dot(delta, view) - thickness);
+  float above = dot(delta, normal);
+  vec2 inverse_distances = inversesqrt(max(vec2(distance_squared, back_squared), 1e-30));
+  vec2 sines = vec2(above, above - thickness * dot(view, normal)) * inverse_distances * slice.inverse_normal_length;
+  return vec3(sines, distance_squared * inverse_distances.x);
+}
+
+// The sectors the taps on the side `toward` of a slice cover. A tap is a surface
+// (surface_thickness) whose front and back elevations (interval_sines) are measured as in gtao,
+// exactly 0 for a tap on the tangent plane even when rounding to texel centres moved it out of
+// the slice. The back is always the lower one (moving away from the eye lowers a tap), so the
+// interval never wraps. A tap counts while it is nearer than the radius. As in gtao, where a tap
+// beyond the radius follows one inside it, the interval interpolated between them to the radius
+// (linearly in distance) counts too: a surface that reaches past the radius has its farthest
+// counted point there, between two taps. With SECOND_LAYER a tap's second surface covers its own
+// interval while it is nearer than the radius, and the first surface's back stops at it.
 uint side_sectors(vec3 center, vec3 normal, vec3 view, Slice slice, vec2 center_pixel, vec2 direction, float toward,
                   float radius_pixels, float offset, Unprojection to_view, vec2 last) {
-  float view_normal = dot(view, normal);
   float nearest_squared = 1e-12 * u_radius * u_radius;
   uint covered = 0u;
   bool previous_inside = false;
@@ -125,19 +157,25 @@ uint side_sectors(vec3 center, vec3 normal, vec3 view, Slice slice, vec2 center_
     ivec2 source;
     vec3 delta =
         tap_delta(center, center_pixel, direction, step_reach(j, radius_pixels, offset), to_view, last, tap_depth, source);
-#ifdef THICKNESS_ALONG_NORMAL
-    float thickness = u_thickness / max(abs(dot(texel_at(u_normal, source).xyz, view)), kLeastFacing);
-#else
-    float thickness = u_thickness;
-#endif
-    float distance_squared = dot(delta, delta);
-    float back_squared = distance_squared - thickness * (2.0 * dot(delta, view) - thickness);
-    float above = dot(delta, normal);
-    vec2 inverse_distances = inversesqrt(max(vec2(distance_squared, back_squared), 1e-30));
-    vec2 sines = vec2(above, above - thickness * view_normal) * inverse_distances * slice.inverse_normal_length;
-    float tap_distance = distance_squared * inverse_distances.x;
+    float thickness = surface_thickness(u_normal, source, view);
     // Sky, and a tap clamped back onto the centre texel at the border, tell nothing.
-    bool surface = tap_depth < u_far && distance_squared > nearest_squared;
+    bool surface = tap_depth < u_far && dot(delta, delta) > nearest_squared;
+#ifdef SECOND_LAYER
+    float second_depth = texel_at(u_depth2, source).r;
+    vec3 tap_point = delta + center;  // points farther along its eye ray scale with their depth
+    vec3 second_delta = tap_point * (second_depth / tap_depth) - center;
+    bool layered = surface && second_depth < u_far;
+    thickness = layered ? min(thickness, length(tap_point) * (second_depth / tap_depth - 1.0)) : thickness;
+#ifdef SECOND_LAYER_NORMAL
+    vec3 second = interval_sines(second_delta, surface_thickness(u_normal2, source, view), normal, view, slice);
+#else
+    vec3 second = interval_sines(second_delta, u_thickness, normal, view, slice);
+#endif
+    covered |= layered && second.z < u_radius ? sectors_of(second.xy, toward, slice) : 0u;
+#endif
+    vec3 first = interval_sines(delta, thickness, normal, view, slice);
+    vec2 sines = first.xy;
+    float tap_distance = first.z;
     bool inside = surface && tap_distance < u_radius;
     covered |= inside ? sectors_of(sines, toward, slice) : 0u;
     bool leaves = surface && !inside && previous_inside;
