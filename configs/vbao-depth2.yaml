@@ -2,7 +2,9 @@
 # the G-buffer peels the nearest surface more than min_separation behind the first, and each vbao tap
 # whose pixel has one covers two intervals, the first surface's and the second's, each `thickness`
 # deep by the same rule (along its normal, hence normal2), the space between them open. The AO pass
-# keeps vbao's defaults; min_separation is gtao-depth2.yaml's. The rest as in vbao.yaml.
+# keeps vbao's defaults; min_separation is gtao-depth2.yaml's. The most accurate setting measured on
+# forge/front, at many times the cost, is slices 2, steps 12, rounding touched, thickness 0.1
+# (docs/techniques/vbao.md#the-second-depth-layer). The rest as in vbao.yaml.
 output: {width: 1280, height: 720}
 scene: default
 camera: {eye: [5.5, 3.2, 6.5], target: [0, 0.6, 0], fov_y_deg: 50, near: 0.1, far: 100}
