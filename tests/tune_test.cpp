@@ -47,7 +47,8 @@ TEST(TuneSearchSpace, ComesFromTheDeclarations) {
   EXPECT_DOUBLE_EQ(radius.value_at(1), 100);
   EXPECT_NEAR(radius.unit_of(1), 0.5, 1e-12);
   const std::vector<std::string> requested = {"samples"};
-  const TuneParameter& samples = parameter(SearchSpace(load("alchemy.yaml"), requested, "--params"), "samples");
+  const SearchSpace with_samples(load("alchemy.yaml"), requested, "--params");
+  const TuneParameter& samples = parameter(with_samples, "samples");
   EXPECT_TRUE(samples.log_scale);
   EXPECT_EQ(samples.value_at(0.5), 8);  // sqrt(1 * 64), an integer
   EXPECT_EQ(samples.value_at(0.51), 8);
