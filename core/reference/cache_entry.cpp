@@ -82,8 +82,11 @@ EntryLabel entry_label(std::string_view key, const ReferenceSettings& settings, 
                       "\nsize " + std::to_string(width) + "x" + std::to_string(height) + "\nrays " +
                       std::to_string(settings.rays) + "\nradius " + number_text(settings.radius) + "\nfalloff " +
                       std::string(falloff_name(settings.falloff)) + "\n";
-  if (limit)
-    lines += "thickness " + number_text(settings.thickness) + "\nmarch_step_px " + number_text(settings.march_step_px) + "\n";
+  if (limit) {
+    lines += "thickness " + number_text(settings.thickness) + "\nmarch_step_px " + number_text(settings.march_step_px) +
+             "\nlayers " + std::to_string(settings.layers) + "\n";
+    if (settings.layers == 2) lines += "min_separation " + number_text(settings.min_separation) + "\n";
+  }
   return {lines};
 }
 

@@ -13,7 +13,8 @@
 namespace aolab {
 
 // What an entry was computed for, as its header's lines: the cache key, the product (reference or
-// screen-space-limit), the size, rays, radius, falloff and, for the limit, thickness and march step.
+// screen-space-limit), the size, rays, radius, falloff and, for the limit, thickness, march step,
+// layer count and, with two layers, the second layer's min_separation.
 // Two requests with equal labels want the same entry.
 struct EntryLabel {
   std::string lines;

@@ -13,16 +13,18 @@ constexpr float kContinuousDepth = 0.02f;
 
 }  // namespace
 
-HeightField::HeightField(const std::vector<std::optional<SurfacePoint>>& points, const Camera& camera, int width,
-                         int height)
-    : view_(camera.view), projection_(camera.projection), near_(camera.near), width_(width), height_(height),
-      planes_(points.size(), glm::vec4(0.0f)) {
+HeightField::HeightField(const std::vector<const SurfaceLayer*>& layers, const Camera& camera, int width, int height)
+    : view_(camera.view), projection_(camera.projection), near_(camera.near), width_(width), height_(height) {
   const glm::mat3 rotation(camera.view);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!points[i]) continue;
-    const glm::vec3 position = glm::vec3(camera.view * glm::vec4(points[i]->position, 1.0f));
-    const glm::vec3 normal = rotation * points[i]->normal;
-    planes_[i] = glm::vec4(normal, glm::dot(normal, position));
+  for (const SurfaceLayer* points : layers) {
+    Planes& planes = layers_.emplace_back(points->size(), glm::vec4(0.0f));
+    for (std::size_t i = 0; i < points->size(); ++i) {
+      const std::optional<SurfacePoint>& point = (*points)[i];
+      if (!point) continue;
+      const glm::vec3 position = glm::vec3(camera.view * glm::vec4(point->position, 1.0f));
+      const glm::vec3 normal = rotation * point->normal;
+      planes[i] = glm::vec4(normal, glm::dot(normal, position));
+    }
   }
 }
 
@@ -32,8 +34,8 @@ glm::vec2 HeightField::to_pixels(glm::vec3 view_point) const {
   return (ndc * 0.5f + 0.5f) * glm::vec2(width_, height_);
 }
 
-std::optional<float> HeightField::surface_depth(glm::vec3 point, int x, int y) const {
-  const glm::vec4 plane = planes_[static_cast<std::size_t>(y) * width_ + x];
+std::optional<float> HeightField::surface_depth(const Planes& layer, glm::vec3 point, int x, int y) const {
+  const glm::vec4 plane = layer[static_cast<std::size_t>(y) * width_ + x];
   const float side = glm::dot(glm::vec3(plane), point);
   // A visible plane has n . p < 0 along every eye ray that meets it; zero on sky.
   if (!(plane.w < 0.0f && side < 0.0f)) return std::nullopt;
@@ -41,9 +43,9 @@ std::optional<float> HeightField::surface_depth(glm::vec3 point, int x, int y) c
   return plane.w / side * -point.z;
 }
 
-float HeightField::depth_behind(glm::vec3 point, glm::vec2 pixel, int x, int y) const {
+float HeightField::depth_behind(const Planes& layer, glm::vec3 point, glm::vec2 pixel, int x, int y) const {
   const float depth = -point.z;
-  const std::optional<float> own = surface_depth(point, x, y);
+  const std::optional<float> own = surface_depth(layer, point, x, y);
   if (!own) return 0.0f;
   float behind = depth - *own;
   if (!(behind > 1e-5f * depth)) return 0.0f;  // in front, within float rounding
@@ -52,11 +54,18 @@ float HeightField::depth_behind(glm::vec3 point, glm::vec2 pixel, int x, int y) 
   const int side_y = pixel.y - static_cast<float>(y) < 0.5f ? y - 1 : y + 1;
   for (const glm::ivec2 neighbour : {glm::ivec2(side_x, y), glm::ivec2(x, side_y), glm::ivec2(side_x, side_y)}) {
     if (neighbour.x < 0 || neighbour.y < 0 || neighbour.x >= width_ || neighbour.y >= height_) continue;
-    const std::optional<float> other = surface_depth(point, neighbour.x, neighbour.y);
+    const std::optional<float> other = surface_depth(layer, point, neighbour.x, neighbour.y);
     // A plane that far from this one there is another surface: a silhouette, not a bend.
     if (other && std::abs(*other - *own) < kContinuousDepth * *own) behind = std::min(behind, depth - *other);
   }
   return behind > 1e-5f * depth ? behind : 0.0f;
+}
+
+bool HeightField::blocks(glm::vec3 point, glm::vec2 pixel, int x, int y, float thickness) const {
+  return std::any_of(layers_.begin(), layers_.end(), [&](const Planes& layer) {
+    const float behind = depth_behind(layer, point, pixel, x, y);
+    return behind > 0.0f && behind < thickness;
+  });
 }
 
 std::optional<float> HeightField::first_hit(glm::vec3 origin, glm::vec3 direction, float length, float thickness,
@@ -77,8 +86,7 @@ std::optional<float> HeightField::first_hit(glm::vec3 origin, glm::vec3 directio
     if (x < 0 || y < 0 || x >= width_ || y >= height_) return std::nullopt;
     const float inverse_w = glm::mix(1.0f / first_w, 1.0f / last_w, u);
     const glm::vec3 point = glm::mix(origin / first_w, last / last_w, u) / inverse_w;
-    const float behind = depth_behind(point, pixel, x, y);
-    if (behind > 0.0f && behind < thickness) return glm::distance(point, origin);
+    if (blocks(point, pixel, x, y, thickness)) return glm::distance(point, origin);
   }
   return std::nullopt;
 }

@@ -40,15 +40,16 @@ RayScene::~RayScene() {
   rtcReleaseDevice(device_);
 }
 
-std::optional<glm::vec3> RayScene::hit_normal(glm::vec3 origin, glm::vec3 direction, float max_distance) const {
+std::optional<RayScene::Hit> RayScene::nearest_hit(glm::vec3 origin, glm::vec3 direction, float near,
+                                                   float far) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit query{};
-  query.ray = {origin.x, origin.y, origin.z, 0.0f, direction.x, direction.y, direction.z, 0.0f, max_distance, 0xffffffffu, 0, 0};
+  query.ray = {origin.x, origin.y, origin.z, near, direction.x, direction.y, direction.z, 0.0f, far, 0xffffffffu, 0, 0};
   query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene_, &context, &query);
   if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-  return glm::normalize(glm::vec3(query.hit.Ng_x, query.hit.Ng_y, query.hit.Ng_z));
+  return Hit{query.ray.tfar, glm::normalize(glm::vec3(query.hit.Ng_x, query.hit.Ng_y, query.hit.Ng_z))};
 }
 
 }  // namespace aolab

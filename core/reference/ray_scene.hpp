@@ -21,8 +21,12 @@ class RayScene {
 
   RTCScene handle() const { return scene_; }
 
-  // The unit geometric normal, as wound, of the nearest triangle along a ray within max_distance.
-  std::optional<glm::vec3> hit_normal(glm::vec3 origin, glm::vec3 direction, float max_distance) const;
+  struct Hit {
+    float distance;     // along the ray, in units of its direction's length
+    glm::vec3 normal;   // unit, geometric, as wound
+  };
+  // The nearest triangle along a ray between distances `near` and `far`.
+  std::optional<Hit> nearest_hit(glm::vec3 origin, glm::vec3 direction, float near, float far) const;
 
  private:
   RTCDevice device_ = nullptr;

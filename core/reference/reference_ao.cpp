@@ -11,9 +11,17 @@ namespace aolab {
 Image trace_reference(const Scene& scene, const Camera& camera, const Image& depth, const ReferenceSettings& settings,
                       const ReferenceProgress& progress) {
   const RayScene rays(scene);
-  const std::vector<std::optional<SurfacePoint>> points = surface_points(rays, camera, depth);
+  const SurfaceLayer points = surface_points(rays, camera, depth);
   std::optional<HeightField> field;
-  if (settings.occluders == Occluders::ScreenSpace) field.emplace(points, camera, depth.width, depth.height);
+  if (settings.occluders == Occluders::ScreenSpace) {
+    std::vector<const SurfaceLayer*> layers{&points};
+    SurfaceLayer second;
+    if (settings.layers == 2) {
+      second = second_layer_points(rays, camera, depth, settings.min_separation);
+      layers.push_back(&second);
+    }
+    field.emplace(layers, camera, depth.width, depth.height);
+  }
   Image visibility{depth.width, depth.height, 1, std::vector<float>(depth.pixels.size(), kNoGeometry)};
 
   trace_rows(depth.height, progress, [&]() -> RowWork {

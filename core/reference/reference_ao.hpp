@@ -2,7 +2,7 @@
 // rasterized depth unprojected at the pixel centre, its normal the hit triangle's geometric normal;
 // N cosine-weighted rays of length R go out from just above the surface, against the scene's
 // triangles (the full reference) or against the depth buffer taken as a height field (the
-// screen-space limit: what a perfect screen-space method would output).
+// screen-space limit: what a perfect screen-space method would output, of one depth layer or two).
 #pragma once
 
 #include "image/image.hpp"
@@ -39,6 +39,9 @@ enum class Occluders {
 // projection. Its discretisation error is measured in docs/ground-truth.md (not yet converged).
 inline constexpr float kDefaultMarchStepPx = 0.5f;
 
+// The G-buffer's min_separation default, for a pipeline whose G-buffer declares none.
+inline constexpr float kDefaultMinSeparation = 0.3f;
+
 constexpr int kMaxReferenceRays = 1 << 20;  // per pixel; more would allocate gigabytes of directions
 
 struct ReferenceSettings {
@@ -50,6 +53,10 @@ struct ReferenceSettings {
   // this (metres of view depth); infinity: anything behind the surface blocks.
   float thickness = std::numeric_limits<float>::infinity();
   float march_step_px = kDefaultMarchStepPx;  // ScreenSpace only
+  // ScreenSpace only: the depth layers traced, 1 (the depth buffer) or 2 (with the G-buffer's
+  // depth2, the nearest surface at least min_separation metres of view depth behind the first).
+  int layers = 1;
+  float min_separation = kDefaultMinSeparation;  // with 2 layers
 };
 
 // Visibility per pixel of `depth` (linear view depth, as the G-buffer writes it; >= camera.far

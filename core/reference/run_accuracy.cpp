@@ -67,11 +67,15 @@ Json accuracy_json(const RunAccuracy& accuracy) {
         Json{{"pass", image.pass}, {"slot", image.slot}, {"error", comparison_json(image.comparison)}});
     if (image.against_limit) measured["error_vs_limit"] = comparison_json(*image.against_limit);
   }
-  if (accuracy.limit)
-    json["screen_space_limit"] = {{"thickness", thickness_name(accuracy.limit->settings.thickness)},
-                                  {"march_step_px", accuracy.limit->settings.march_step_px},
-                                  {"from_cache", accuracy.limit->from_cache},
-                                  {"error_vs_reference", comparison_json(accuracy.limit->comparison)}};
+  if (accuracy.limit) {
+    const ReferenceSettings& limit = accuracy.limit->settings;
+    Json& described = json["screen_space_limit"] = {{"thickness", thickness_name(limit.thickness)},
+                                                    {"march_step_px", limit.march_step_px},
+                                                    {"layers", limit.layers},
+                                                    {"from_cache", accuracy.limit->from_cache},
+                                                    {"error_vs_reference", comparison_json(accuracy.limit->comparison)}};
+    if (limit.layers == 2) described["min_separation_m"] = limit.min_separation;
+  }
   if (accuracy.final_vs_no_ao) json["final_vs_no_ao"] = different_pixels_json(*accuracy.final_vs_no_ao);
   if (accuracy.final_vs_reference) json["final_vs_reference"] = different_pixels_json(*accuracy.final_vs_reference);
   return json;
@@ -85,9 +89,15 @@ void print_accuracy_table(std::ostream& out, const RunAccuracy& accuracy) {
                 accuracy.reference_from_cache ? ", cached" : "");
   out << line;
   if (accuracy.limit) {
+    const ReferenceSettings& limit = accuracy.limit->settings;
+    char separation[64] = "";
+    if (limit.layers == 2)
+      std::snprintf(separation, sizeof separation, ", second %g m behind", static_cast<double>(limit.min_separation));
     std::snprintf(line, sizeof line,
-                  "  the screen-space limit (thickness %s%s) is what a perfect screen-space method would output\n",
-                  thickness_name(accuracy.limit->settings.thickness).c_str(), accuracy.limit->from_cache ? ", cached" : "");
+                  "  the screen-space limit (%d layer%s%s, thickness %s%s) is what a perfect screen-space method would "
+                  "output\n",
+                  limit.layers, limit.layers == 2 ? "s" : "", separation, thickness_name(limit.thickness).c_str(),
+                  accuracy.limit->from_cache ? ", cached" : "");
     out << line;
   }
   const MetricColumns columns = summary_metric_columns(8, 4);

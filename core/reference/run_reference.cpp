@@ -13,7 +13,7 @@ namespace {
 
 // Bump when the tracer changes what it computes, so stale cache entries are never read.
 constexpr std::string_view kReferenceVersion = "aolab-reference-1";
-constexpr std::string_view kScreenSpaceVersion = "aolab-screen-space-2";
+constexpr std::string_view kScreenSpaceVersion = "aolab-screen-space-3";
 
 std::string cache_key(const Scene& scene, const Camera& camera, const Image& depth, const ReferenceSettings& settings) {
   ContentHash hash;
@@ -35,6 +35,8 @@ std::string cache_key(const Scene& scene, const Camera& camera, const Image& dep
     hash.add_bytes(std::span(kScreenSpaceVersion));
     hash.add_value(settings.thickness);
     hash.add_value(settings.march_step_px);
+    hash.add_value(settings.layers);
+    if (settings.layers == 2) hash.add_value(settings.min_separation);
   }
   return hash.hex();
 }
@@ -59,6 +61,12 @@ std::optional<float> ao_radius(const PipelineConfig& config) {
     if (pass.base)
       if (auto radius = radius_in(pass.base->params)) return radius;
   }
+  return std::nullopt;
+}
+
+std::optional<float> second_layer_separation(const PipelineConfig& config) {
+  for (const PassConfig& pass : config.passes)
+    if (pass.params.plugin && pass.params.has("min_separation")) return pass.params.real("min_separation");
   return std::nullopt;
 }
 

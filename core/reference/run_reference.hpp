@@ -18,6 +18,10 @@ namespace aolab {
 // reference radius. Empty when no pass has a `radius` parameter.
 std::optional<float> ao_radius(const PipelineConfig& config);
 
+// The min_separation of the pipeline's G-buffer (the first pass declaring one): the second
+// layer's, as depth2 holds it. Empty when no pass declares one.
+std::optional<float> second_layer_separation(const PipelineConfig& config);
+
 struct RunReference {
   ReferenceSettings settings;
   Image visibility;  // kNoGeometry on sky
