@@ -107,6 +107,36 @@ TEST_F(ReferenceCli, TheScreenSpaceLimitIsAskedFor) {
       << alone.output;
 }
 
+TEST_F(ReferenceCli, TheTwoLayerLimitIsNamedInTheAccuracyReport) {
+  const fs::path out = temp_dir();
+  const CommandResult result = run_cli("run " + kConfig + kSmall + " --reference --limit --layers 2 --thickness 0.5 "
+                                       "--frames 1 --warmup 0 --out " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("two-layer screen-space limit: 64x36"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("the screen-space limit (2 layers, second 0.3 m behind, thickness 0.5 m)"), std::string::npos)
+      << result.output;
+  const Json limit = read_json_file(out / "timings.json").at("accuracy").at("screen_space_limit");
+  EXPECT_EQ(limit.at("layers"), 2);
+  EXPECT_NEAR(limit.at("min_separation_m").get<double>(), 0.3, 1e-6);
+}
+
+TEST_F(ReferenceCli, BadLayersAreOneLineErrors) {
+  const std::string reference = "reference " + kConfig + kSmall;
+  const auto expect_error = [](const std::string& arguments, const std::string& message) {
+    const CommandResult result = run_cli(arguments);
+    EXPECT_EQ(result.exit_code, 2) << arguments;
+    EXPECT_EQ(result.output, "aolab: " + message + "\n") << arguments;
+  };
+  expect_error(reference + " --screen-space --layers 3", "--layers expects an integer from 1 to 2, got '3'");
+  expect_error(reference + " --screen-space --layers two", "--layers expects an integer from 1 to 2, got 'two'");
+  expect_error(reference + " --layers 2 --thickness 0.5", "--layers sets the screen-space limit's layers: add --screen-space");
+  expect_error(reference + " --screen-space --layers 2",
+               "--layers 2 needs a finite --thickness: with an infinite one the first layer hides everything behind it, "
+               "and two layers are one");
+  expect_error("run " + kConfig + " --reference --layers 2 --thickness 0.5",
+               "--layers sets the screen-space limit's layers: add --limit");
+}
+
 // The test plugin depth_only computes AO with no radius at all.
 TEST_F(ReferenceCli, APipelineWithoutARadiusNeedsOne) {
   setenv("AOLAB_PLUGIN_PATH", AOLAB_TEST_PLUGIN_DIR, 1);

@@ -46,6 +46,11 @@ void add_accuracy_cells(ResultRow& row, const PipelineRun& run, const Combinatio
   if (spec.screen_space_limit) {
     ReferenceSettings limit_settings = settings;
     limit_settings.occluders = Occluders::ScreenSpace;
+    limit_settings.thickness = spec.limit_thickness;
+    limit_settings.layers = spec.limit_layers;
+    limit_settings.min_separation = second_layer_separation(run.config()).value_or(kDefaultMinSeparation);
+    row.set("ref.limit_thickness", std::isinf(spec.limit_thickness) ? "infinite" : format_number(spec.limit_thickness));
+    row.set("ref.limit_layers", spec.limit_layers);
     limit = reference_for_run(run, limit_settings, reference_cache_dir(), progress);
   }
   const RunAccuracy accuracy = measure_accuracy(run, reference, limit ? &*limit : nullptr);

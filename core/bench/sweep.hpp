@@ -6,6 +6,7 @@
 #include "reference/reference_ao.hpp"
 
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -62,6 +63,8 @@ struct ReferenceSpec {
   int rays = 256;
   Falloff falloff = Falloff::None;
   bool screen_space_limit = false;  // also the error against the limit: minutes per view at 720p
+  float limit_thickness = std::numeric_limits<float>::infinity();  // the limit's --thickness
+  int limit_layers = 1;                                            // the limit's --layers
   std::optional<double> radius;     // every row against this one radius, not its technique's own
 };
 

@@ -21,6 +21,8 @@ constexpr NumberRange kFrames{1, kMaxFrames, ""};
 constexpr NumberRange kWarmup{0, kMaxFrames, ""};
 constexpr NumberRange kRays{1, kMaxReferenceRays, ""};
 constexpr NumberRange kReferenceRadius{0.001, 1000, "m"};
+constexpr NumberRange kLimitThickness{0.001, 1000, "m"};
+constexpr NumberRange kLimitLayers{1, 2, ""};
 constexpr NumberRange kStabilityFrames{2, 1000, ""};
 constexpr int kMaxSize = 16384;
 constexpr int kMaxRangeValues = 1000;
@@ -186,9 +188,19 @@ SweepSeries read_series(const ConfigNode& node, const Sweep& sweep) {
 }
 
 void read_reference(const ConfigNode& node, ReferenceSpec& reference) {
-  node.expect_keys({"rays", "falloff", "limit", "radius"});
+  node.expect_keys({"rays", "falloff", "limit", "limit_thickness", "limit_layers", "radius"});
   if (std::optional<ConfigNode> radius = node.find("radius")) reference.radius = read_number(*radius, kReferenceRadius);
   if (std::optional<ConfigNode> limit = node.find("limit")) reference.screen_space_limit = read_bool(*limit);
+  if (std::optional<ConfigNode> thickness = node.find("limit_thickness")) {
+    if (!reference.screen_space_limit) thickness->fail("limit_thickness sets up the screen-space limit: add limit: true");
+    reference.limit_thickness = static_cast<float>(read_number(*thickness, kLimitThickness));
+  }
+  if (std::optional<ConfigNode> layers = node.find("limit_layers")) {
+    if (!reference.screen_space_limit) layers->fail("limit_layers sets up the screen-space limit: add limit: true");
+    reference.limit_layers = static_cast<int>(read_integer(*layers, kLimitLayers));
+    if (reference.limit_layers == 2 && std::isinf(reference.limit_thickness))
+      layers->fail("limit_layers 2 needs a finite limit_thickness (with an infinite one two layers are one)");
+  }
   if (std::optional<ConfigNode> rays = node.find("rays")) reference.rays = static_cast<int>(read_integer(*rays, kRays));
   if (std::optional<ConfigNode> falloff = node.find("falloff")) try {
       reference.falloff = parse_falloff(read_name(*falloff));

@@ -6,6 +6,7 @@
 #include "pipeline/config_values.hpp"
 #include "pipeline/content_hash.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <iterator>
 
@@ -24,6 +25,9 @@ std::string sweep_hash(const Sweep& sweep, std::span<const Combination> combinat
   hash.add(sweep.name).add(std::to_string(sweep.frames)).add(std::to_string(sweep.warmup));
   hash.add(std::to_string(sweep.reference.rays)).add(falloff_name(sweep.reference.falloff));
   if (sweep.reference.screen_space_limit) hash.add("screen-space limit");  // earlier sweeps keep their hash
+  if (!std::isinf(sweep.reference.limit_thickness))
+    hash.add("limit thickness " + format_number(sweep.reference.limit_thickness));
+  if (sweep.reference.limit_layers != 1) hash.add("limit layers " + std::to_string(sweep.reference.limit_layers));
   if (sweep.reference.radius) hash.add("reference radius " + format_number(*sweep.reference.radius));
   for (const std::string& measure : sweep.stability.measures) hash.add("stability " + measure);
   if (!sweep.stability.measures.empty()) hash.add(std::to_string(sweep.stability.frames));

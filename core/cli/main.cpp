@@ -17,7 +17,7 @@ constexpr const char* kUsage = R"(usage: aolab <command> [options]
 commands:
   run CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]... [--frames N]
              [--warmup N] [--dump] [--watch] [--strict] [--backend auto|osmesa|egl|glfw] [--device N]
-             [--reference [--rays N] [--radius R] [--falloff F] [--no-cache] [--limit [--thickness T]]]
+             [--reference [--rays N] [--radius R] [--falloff F] [--no-cache] [--limit [--thickness T] [--layers 1|2]]]
       Renders the pipeline headless and writes DIR/final.png and DIR/timings.json; --dump
       also writes every pass output as DIR/<pass>.<slot>.pfm and .png, and DIR/camera.json.
       SCENE is a built-in name or a scene, glTF or OBJ file; --view puts the camera at one of the
@@ -52,13 +52,16 @@ commands:
       window's PNG after the last one. "save config" and "screenshot" write to DIR (default out).
   reference CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]...
                    [--rays N] [--radius R] [--falloff none|linear|quadratic|smooth] [--no-cache]
-                   [--screen-space [--thickness T|infinite] [--march-step PX]] [--backend B] [--device N]
+                   [--screen-space [--thickness T|infinite] [--march-step PX] [--layers 1|2]]
+                   [--backend B] [--device N]
       Ray-traces the ground truth (Embree) for the pixels the pipeline's G-buffer produced: N
       cosine-weighted rays (default 256) of length R (default: the AO pass's radius) per pixel.
       --screen-space traces the same rays against the depth buffer as a height field instead: the
       screen-space limit, what a perfect screen-space method would output (a ray is blocked where
       it passes less than T metres behind the depth surface, default infinite; rays leaving the
-      screen are open); it is marched every PX pixels (default 0.5).
+      screen are open); it is marched every PX pixels (default 0.5). --layers 2 adds the
+      G-buffer's second layer (the nearest surface min_separation behind the first): a ray is
+      blocked less than T behind either layer, open between them (needs a finite T).
       Writes DIR/reference.pfm (visibility, sky = -1) and .png, DIR/depth.pfm and DIR/camera.json.
       Falloffs other than none give obscurance instead of occlusion. Results are cached in
       $AOLAB_CACHE_DIR (default ~/.cache/aolab), checked on every read: a bad entry is set aside

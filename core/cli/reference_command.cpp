@@ -28,6 +28,8 @@ ReferenceArgs parse_reference_args(std::span<const std::string> args) {
     else if (!parsed.pipeline.parse("reference", arg, reader) && !parsed.reference.parse(arg, reader))
       throw UsageError("unknown option '" + arg + "' for 'reference'");
   }
+  if (parsed.reference.layers != 1 && parsed.occluders != Occluders::ScreenSpace)
+    throw UsageError("--layers sets the screen-space limit's layers: add --screen-space");
   return parsed;
 }
 

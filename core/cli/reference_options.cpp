@@ -5,6 +5,7 @@
 #include "io/output_path.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>
@@ -38,7 +39,8 @@ bool ReferenceOptions::parse(const std::string& arg, ArgumentReader& reader) {
   } else if (arg == "--thickness") {
     const std::string& value = reader.value_of(arg);
     thickness = value == "infinite" ? std::numeric_limits<float>::infinity() : parse_positive(arg, value);
-  } else if (arg == "--march-step") march_step_px = parse_positive(arg, reader.value_of(arg));
+  } else if (arg == "--layers") layers = parse_count(arg, reader.value_of(arg), 1, 2);
+  else if (arg == "--march-step") march_step_px = parse_positive(arg, reader.value_of(arg));
   else if (arg == "--no-cache") cache = false;
   else return false;
   return true;
@@ -59,12 +61,25 @@ ReferenceSettings ReferenceOptions::settings(const PipelineConfig& config, Occlu
   const std::optional<float> chosen = radius ? radius : ao_radius(config);
   if (!chosen)
     throw UsageError(config.file.string() + ": no pass declares an AO radius (a parameter of role radius); give the reference's with --radius R");
-  return {rays, *chosen, falloff, occluders, thickness, march_step_px};
+  ReferenceSettings settings{rays, *chosen, falloff, occluders, thickness, march_step_px};
+  if (occluders == Occluders::ScreenSpace && layers == 2) {
+    if (std::isinf(thickness))
+      throw UsageError("--layers 2 needs a finite --thickness: with an infinite one the first layer hides everything "
+                       "behind it, and two layers are one");
+    const std::optional<float> separation = second_layer_separation(config);
+    if (!separation)
+      throw UsageError(config.file.string() + ": no pass declares min_separation (the G-buffer's second layer) for --layers 2");
+    settings.layers = 2;
+    settings.min_separation = *separation;
+  }
+  return settings;
 }
 
 RunReference trace_with_progress(const PipelineRun& run, const ReferenceOptions& options, Occluders occluders) {
   const ReferenceSettings settings = options.settings(run.config(), occluders);
-  const char* const name = occluders == Occluders::ScreenSpace ? "screen-space limit" : "reference";
+  const std::string name = occluders == Occluders::Scene ? "reference"
+                           : settings.layers == 2 ? "two-layer screen-space limit"
+                                                  : "screen-space limit";
   const auto start = std::chrono::steady_clock::now();
   ProgressBar bar(name);
   RunReference reference =
@@ -74,13 +89,13 @@ RunReference trace_with_progress(const PipelineRun& run, const ReferenceOptions&
   const int width = reference.depth.width, height = reference.depth.height;
   char summary[256];
   if (reference.from_cache) {
-    std::snprintf(summary, sizeof summary, "%s: cache hit, %s", name, reference.cache_file.string().c_str());
+    std::snprintf(summary, sizeof summary, "%s: cache hit, %s", name.c_str(), reference.cache_file.string().c_str());
   } else {
     std::size_t geometry_pixels = 0;
     for (float value : reference.visibility.pixels) geometry_pixels += value != kNoGeometry;
     const double rays = static_cast<double>(geometry_pixels) * settings.rays;
     std::snprintf(summary, sizeof summary,
-                  "%s: %dx%d, %d rays of %g m per pixel, falloff %s: %.1f s, %.2f M rays/s", name,
+                  "%s: %dx%d, %d rays of %g m per pixel, falloff %s: %.1f s, %.2f M rays/s", name.c_str(),
                   width, height, settings.rays, settings.radius, std::string(falloff_name(settings.falloff)).c_str(),
                   seconds, rays / seconds * 1e-6);
   }

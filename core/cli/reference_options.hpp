@@ -15,12 +15,14 @@ struct ReferenceOptions {
   Falloff falloff = Falloff::None;
   float thickness = std::numeric_limits<float>::infinity();  // the screen-space limit's
   float march_step_px = kDefaultMarchStepPx;
+  int layers = 1;  // the screen-space limit's: 2 adds the G-buffer's second layer
   bool cache = true;
 
-  // Takes --rays, --radius, --falloff, --thickness T|infinite, --march-step PX and --no-cache;
-  // false for any other argument.
+  // Takes --rays, --radius, --falloff, --thickness T|infinite, --march-step PX, --layers 1|2 and
+  // --no-cache; false for any other argument.
   bool parse(const std::string& arg, ArgumentReader& reader);
-  // Throws UsageError without a radius.
+  // Throws UsageError without a radius, and for a two-layer limit with an infinite thickness or a
+  // pipeline whose passes declare no min_separation (the second layer's is the pipeline's).
   ReferenceSettings settings(const PipelineConfig& config, Occluders occluders = Occluders::Scene) const;
   // The cache folder; empty with --no-cache, or with a warning when the folder cannot be written.
   std::filesystem::path cache_dir() const;

@@ -51,8 +51,10 @@ RunArgs parse_run_args(std::span<const std::string> args) {
   }
   if ((reference_option_given || parsed.with_limit) && !parsed.with_reference)
     throw UsageError(
-        "--rays, --radius, --falloff, --thickness, --march-step, --limit and --no-cache set up the reference: add "
-        "--reference");
+        "--rays, --radius, --falloff, --thickness, --march-step, --layers, --limit and --no-cache set up the reference: "
+        "add --reference");
+  if (parsed.reference.layers != 1 && !parsed.with_limit)
+    throw UsageError("--layers sets the screen-space limit's layers: add --limit");
   if (parsed.watch && parsed.with_reference)
     throw UsageError("--reference cannot be combined with --watch (tracing takes far longer than an edit)");
   return parsed;
