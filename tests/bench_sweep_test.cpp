@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <algorithm>
 
 namespace aolab::test {
@@ -122,6 +124,25 @@ TEST(BenchSweep, ReadsTheStabilityMeasures) {
             "jitter, orbit");
   EXPECT_EQ(error_of(kTechniques + "stability: {measures: [jitter], frames: 1}\n" + series),
             "sweep.yaml:2:41: error: stability.frames = 1 is out of range [2, 1000]");
+}
+
+TEST(BenchSweep, ReadsTheLimitsThicknessAndLayers) {
+  const std::string series = "series: [{name: a, scenes: {forge: [front]}, sizes: [64x36]}]\n";
+  const Sweep two = load_sweep(sweep_file(kTechniques + "reference: {limit: true, limit_thickness: 0.35, limit_layers: 2}\n" + series));
+  EXPECT_TRUE(two.reference.screen_space_limit);
+  EXPECT_EQ(two.reference.limit_thickness, 0.35f);
+  EXPECT_EQ(two.reference.limit_layers, 2);
+  const Sweep one = load_sweep(sweep_file(kTechniques + "reference: {limit: true}\n" + series));
+  EXPECT_TRUE(std::isinf(one.reference.limit_thickness));
+  EXPECT_EQ(one.reference.limit_layers, 1);
+  EXPECT_NE(plan(kTechniques + "reference: {limit: true, limit_thickness: 0.35, limit_layers: 2}\n" + series).identity.hash,
+            plan(kTechniques + "reference: {limit: true, limit_thickness: 0.35}\n" + series).identity.hash);
+  EXPECT_EQ(error_of(kTechniques + "reference: {limit: true, limit_layers: 2}\n" + series),
+            "sweep.yaml:2:40: error: limit_layers 2 needs a finite limit_thickness (with an infinite one two layers are one)");
+  EXPECT_EQ(error_of(kTechniques + "reference: {limit: true, limit_thickness: 0.3, limit_layers: 3}\n" + series),
+            "sweep.yaml:2:62: error: reference.limit_layers = 3 is out of range [1, 2]");
+  EXPECT_EQ(error_of(kTechniques + "reference: {limit_layers: 2}\n" + series),
+            "sweep.yaml:2:27: error: limit_layers sets up the screen-space limit: add limit: true");
 }
 
 TEST(BenchSweep, EachMistakeIsOneLocatedLine) {
