@@ -21,17 +21,21 @@ double nine_digits(double value) {
 
 // nlohmann writes a double by its shortest round trip; rounding first keeps float data at the
 // digits it has instead of the 17 of its widened double.
-Json for_writing(const Json& json) {
-  if (json.is_number_float()) {
-    const double value = json.get<double>();
-    if (!std::isfinite(value)) return nullptr;
-    if (value == std::trunc(value) && std::abs(value) < 1e15) return static_cast<std::int64_t>(value);
-    return nine_digits(value);
+void round_for_writing(Json& json) {
+  if (json.is_structured()) {
+    for (auto& item : json.items()) round_for_writing(item.value());
+    return;
   }
-  if (!json.is_structured()) return json;
-  Json copy = json;
-  for (auto& item : copy.items()) item.value() = for_writing(item.value());
-  return copy;
+  if (!json.is_number_float()) return;
+  const double value = json.get<double>();
+  if (!std::isfinite(value)) json = nullptr;
+  else if (value == std::trunc(value) && std::abs(value) < 1e15) json = static_cast<std::int64_t>(value);
+  else json = nine_digits(value);
+}
+
+Json for_writing(Json json) {
+  round_for_writing(json);
+  return json;
 }
 
 }  // namespace

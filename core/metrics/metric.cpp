@@ -106,19 +106,4 @@ std::optional<double> metric_error(const Metric& metric, double value) {
   return std::nullopt;
 }
 
-std::string metric_choices() {
-  std::string text;
-  const std::vector<Metric>& table = metrics();
-  for (std::size_t i = 0; i < table.size(); ++i)
-    text += (i == 0 ? "" : i + 1 == table.size() ? " or " : ", ") + table[i].id;
-  return text;
-}
-
-std::size_t metric_index(std::string_view id) {
-  const std::vector<Metric>& table = metrics();
-  for (std::size_t i = 0; i < table.size(); ++i)
-    if (table[i].id == id) return i;
-  throw std::invalid_argument("unknown metric '" + std::string(id) + "': expected " + metric_choices());
-}
-
 }  // namespace aolab

@@ -8,7 +8,6 @@
 #include <functional>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace aolab {
@@ -40,10 +39,6 @@ struct Metric {
 const std::vector<Metric>& metrics();
 // Declares one more (a test's, or a lab's own); returns its index. Ids are unique.
 std::size_t declare_metric(Metric metric);
-// The index of `id`; throws std::invalid_argument naming the choices.
-std::size_t metric_index(std::string_view id);
-// "rmse, mae, ... or nonfinite": the ids, for messages.
-std::string metric_choices();
 
 // The metric as an error to minimise: the value where lower is better, max - value where higher
 // is, |value| where nearer zero is; nothing for a metric that does not rank (std::nullopt).
