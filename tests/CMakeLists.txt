@@ -41,6 +41,9 @@ gtest_discover_tests(aolab_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 add_test(NAME InstallStandsAlone COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(InstallStandsAlone PROPERTIES TIMEOUT 180)
 
+# Every include of core/ runs up the order of the rooms in docs/architecture.md.
+add_test(NAME IncludesRunUpTheRooms COMMAND ${CMAKE_SOURCE_DIR}/scripts/include-graph.sh --check ${CMAKE_SOURCE_DIR})
+
 # The viewer in a window, frame by frame (under Xvfb): a process of its own, apart from the OSMesa
 # context of aolab_tests.
 file(GLOB window_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/window/*.cpp)

@@ -1,7 +1,7 @@
 // Bad input through the command line, as fuzzing found it (issue 16): each gets one clear line
 // naming the file or option and exit code 2, before any long work, and loses nothing already made.
 #include "bench/folder_lock.hpp"
-#include "pipeline/config_error.hpp"
+#include "io/config_error.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>

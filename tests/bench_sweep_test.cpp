@@ -2,7 +2,7 @@
 // anything renders.
 #include "bench/bench_run.hpp"
 #include "bench/sweep_file.hpp"
-#include "pipeline/config_error.hpp"
+#include "io/config_error.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // Acceptance tests for pipeline configs: what a valid file loads to, what --set changes, and the
 // exact error, with its file:line:column, for each way a config can be wrong.
-#include "pipeline/did_you_mean.hpp"
+#include "io/did_you_mean.hpp"
 #include "pipeline/pipeline_config.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // How a pipeline config names its scene and frames it: built-in names and scene files, the camera
 // taken from the scene's views, and what overrides it.
-#include "pipeline/config_error.hpp"
+#include "io/config_error.hpp"
 #include "pipeline/pipeline_config.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "test_support.hpp"

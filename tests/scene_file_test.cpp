@@ -1,6 +1,6 @@
 // Scene files: what each instance, view and path of a YAML scene gives, and the located error for
 // each way a scene file can be wrong.
-#include "pipeline/config_error.hpp"
+#include "io/config_error.hpp"
 #include "scene/mesh_ops.hpp"
 #include "scene/scene_file.hpp"
 #include "test_support.hpp"

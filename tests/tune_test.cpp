@@ -1,8 +1,8 @@
 // aolab tune and recommend: the search space read from the declarations, the space-filling start,
 // a small tune that must improve a bad start, its resume, and recommend's one line.
 #include "bench/result_row.hpp"
+#include "io/config_error.hpp"
 #include "io/json.hpp"
-#include "pipeline/config_error.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "test_support.hpp"
 #include "tune/search_space.hpp"

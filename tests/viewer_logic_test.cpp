@@ -9,13 +9,13 @@
 #include "pipeline/config_edits.hpp"
 #include "pipeline/config_rebind.hpp"
 #include "pipeline/config_writer.hpp"
+#include "pipeline/technique_switch.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "test_support.hpp"
 #include "viewer/comparison_table.hpp"
 #include "viewer/orbit_camera.hpp"
 #include "viewer/reference_job.hpp"
 #include "viewer/render_size.hpp"
-#include "viewer/technique_switch.hpp"
 
 namespace aolab::test {
 namespace {

@@ -1,7 +1,7 @@
 #include "bench/accuracy_cells.hpp"
 
 #include "bench/bench_images.hpp"
-#include "pipeline/config_values.hpp"
+#include "io/config_values.hpp"
 #include "reference/run_accuracy.hpp"
 
 #include <cmath>

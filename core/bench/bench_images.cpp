@@ -1,7 +1,7 @@
 #include "bench/bench_images.hpp"
 
+#include "io/config_values.hpp"
 #include "metrics/error_metrics.hpp"
-#include "pipeline/config_values.hpp"
 
 namespace aolab {
 namespace {

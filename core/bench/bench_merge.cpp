@@ -2,7 +2,7 @@
 
 #include "bench/results_store.hpp"
 #include "bench/sweep_identity.hpp"
-#include "pipeline/config_error.hpp"
+#include "io/config_error.hpp"
 
 #include <algorithm>
 #include <cstdlib>

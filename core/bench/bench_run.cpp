@@ -8,7 +8,7 @@
 #include "bench/sweep_check.hpp"
 #include "bench/sweep_file.hpp"
 #include "gl/context.hpp"
-#include "pipeline/config_values.hpp"
+#include "io/config_values.hpp"
 #include "pipeline/pipeline_run.hpp"
 #include "reference/run_reference.hpp"
 #include "scene/builtin_scenes.hpp"

@@ -1,6 +1,6 @@
 #include "bench/folder_lock.hpp"
 
-#include "pipeline/config_error.hpp"
+#include "io/config_error.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>

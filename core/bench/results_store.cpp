@@ -1,6 +1,6 @@
 #include "bench/results_store.hpp"
 
-#include "bench/durable_file.hpp"
+#include "io/durable_file.hpp"
 
 #include <algorithm>
 #include <fstream>

@@ -1,6 +1,6 @@
 #include "bench/row_cells.hpp"
 
-#include "pipeline/descriptor_lookup.hpp"
+#include "pipeline/technique_pass.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -32,13 +32,6 @@ std::string column_word(std::string name) {
   return name;
 }
 
-// The parameters of the technique a pass runs: the one that declares an AO radius, itself or its base.
-const ParamValues* technique_params(const PassConfig& pass) {
-  if (pass.base && find_role(*pass.base->params.plugin, ParamRole::Radius)) return &pass.base->params;
-  if (find_role(*pass.descriptor, ParamRole::Radius)) return &pass.params;
-  return nullptr;
-}
-
 bool is_number(const std::string& text) {
   char* end = nullptr;
   std::strtod(text.c_str(), &end);
@@ -55,12 +48,6 @@ std::string join(const std::vector<std::string>& names, const char* separator) {
 }
 
 }  // namespace
-
-int technique_pass(const PipelineConfig& config) {
-  for (std::size_t i = 0; i < config.passes.size(); ++i)
-    if (technique_params(config.passes[i])) return static_cast<int>(i);
-  return -1;
-}
 
 void add_identity_cells(ResultRow& row, const SweepIdentity& sweep, const Combination& combination,
                         const PipelineConfig& config, int frames, int warmup) {

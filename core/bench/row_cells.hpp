@@ -13,10 +13,6 @@
 
 namespace aolab {
 
-// The pass that runs the AO technique: the first with a `samples` or `radius` parameter, its own
-// or its base's. -1 when there is none.
-int technique_pass(const PipelineConfig& config);
-
 // sweep, sweep_hash, index, key, series, technique, config, scene, view, width, height, params,
 // param.<key> per override, frames, warmup, ao_pass, samples.
 void add_identity_cells(ResultRow& row, const SweepIdentity& sweep, const Combination& combination,

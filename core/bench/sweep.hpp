@@ -2,7 +2,7 @@
 // of measurements, each the product of scenes x views, sizes and a parameter grid.
 #pragma once
 
-#include "pipeline/source_location.hpp"
+#include "io/source_location.hpp"
 #include "reference/reference_ao.hpp"
 
 #include <filesystem>

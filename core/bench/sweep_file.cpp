@@ -1,11 +1,11 @@
 #include "bench/sweep_file.hpp"
 
-#include "pipeline/config_error.hpp"
-#include "pipeline/config_node.hpp"
-#include "pipeline/config_values.hpp"
-#include "pipeline/did_you_mean.hpp"
+#include "io/config_error.hpp"
+#include "io/config_node.hpp"
+#include "io/config_values.hpp"
+#include "io/did_you_mean.hpp"
+#include "io/yaml_file.hpp"
 #include "pipeline/pipeline_run.hpp"
-#include "pipeline/yaml_file.hpp"
 #include "scene/scene_loader.hpp"
 
 #include <algorithm>

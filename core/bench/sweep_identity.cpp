@@ -1,9 +1,9 @@
 #include "bench/sweep_identity.hpp"
 
-#include "bench/durable_file.hpp"
+#include "io/config_error.hpp"
+#include "io/config_values.hpp"
+#include "io/durable_file.hpp"
 #include "io/json.hpp"
-#include "pipeline/config_error.hpp"
-#include "pipeline/config_values.hpp"
 #include "pipeline/content_hash.hpp"
 
 #include <cmath>

@@ -1,8 +1,8 @@
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
 #include "gl/context.hpp"
+#include "io/config_error.hpp"
 #include "io/text_escape.hpp"
-#include "pipeline/config_error.hpp"
 #include "scene/scene_error.hpp"
 
 #include <iostream>

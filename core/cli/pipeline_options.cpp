@@ -1,7 +1,8 @@
 #include "cli/pipeline_options.hpp"
 
 #include "cli/usage_error.hpp"
-#include "pipeline/config_error.hpp"
+#include "io/config_error.hpp"
+#include "io/install_layout.hpp"
 #include "pipeline/config_overrides.hpp"
 #include "plugin/plugin_loader.hpp"
 #include "scene/builtin_scenes.hpp"

@@ -1,7 +1,7 @@
 #include "cli/argument_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
-#include "pipeline/config_values.hpp"
+#include "io/config_values.hpp"
 #include "tune/recommendation.hpp"
 
 #include <iostream>

@@ -84,7 +84,7 @@ void fail_if_strict(const RunArgs& args, int warnings) {
 // final.png, timings.json and, with --dump, every pass output; then the table.
 void write_outputs(PipelineRun& run, const RunArgs& args, const RunSummary& summary, const RunAccuracy* accuracy) {
   write_final_png(args.out / "final.png", run);
-  write_timings_json(args.out / "timings.json", run, summary, accuracy);
+  write_timings_json(args.out / "timings.json", run, summary, accuracy ? accuracy_json(*accuracy) : Json());
   if (args.dump) {
     dump_outputs(args.out, run);
     write_camera_json(args.out / "camera.json", run);

@@ -1,15 +1,15 @@
 #include "bench/report_script.hpp"
-#include "bench/row_cells.hpp"
 #include "cli/commands.hpp"
 #include "cli/output_folder.hpp"
 #include "cli/pipeline_options.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/reference_options.hpp"
 #include "cli/usage_error.hpp"
-#include "pipeline/config_values.hpp"
+#include "io/config_values.hpp"
+#include "pipeline/technique_pass.hpp"
+#include "pipeline/technique_switch.hpp"
 #include "tune/recommendation.hpp"
 #include "tune/tune_report.hpp"
-#include "viewer/technique_switch.hpp"
 
 #include <algorithm>
 #include <cstdio>

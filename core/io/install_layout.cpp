@@ -2,7 +2,10 @@
 
 #include <dlfcn.h>
 
+#include <cstdlib>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace aolab {
 namespace {
@@ -36,6 +39,17 @@ InstallLayout find_layout() {
 const InstallLayout& install_layout() {
   static const InstallLayout layout = find_layout();
   return layout;
+}
+
+std::vector<fs::path> plugin_search_path() {
+  std::vector<fs::path> folders;
+  if (const char* env = std::getenv("AOLAB_PLUGIN_PATH")) {
+    std::stringstream list(env);
+    for (std::string folder; std::getline(list, folder, ':');)
+      if (!folder.empty()) folders.push_back(fs::absolute(folder));
+  }
+  folders.push_back(install_layout().plugin_folder);
+  return folders;
 }
 
 }  // namespace aolab

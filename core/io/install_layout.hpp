@@ -22,4 +22,9 @@ struct InstallLayout {
 
 const InstallLayout& install_layout();
 
+// Where plugins are looked for, in order: AOLAB_PLUGIN_PATH (colon-separated), then the built-in
+// plugins' folder: the build's for a build-tree aolab, <prefix>/lib/aolab/plugins for an installed
+// one (see install_layout). Never the working directory.
+std::vector<std::filesystem::path> plugin_search_path();
+
 }  // namespace aolab

@@ -1,15 +1,15 @@
 // load_pipeline: the config file and its overrides, read into a PipelineConfig and validated.
 #include "pipeline/pipeline_config.hpp"
 
+#include "io/config_node.hpp"
+#include "io/config_values.hpp"
+#include "io/did_you_mean.hpp"
 #include "io/input_path.hpp"
-#include "pipeline/config_node.hpp"
+#include "io/source_map.hpp"
+#include "io/yaml_file.hpp"
 #include "pipeline/config_overrides.hpp"
-#include "pipeline/config_values.hpp"
-#include "pipeline/did_you_mean.hpp"
 #include "pipeline/input_wiring.hpp"
 #include "pipeline/pass_reader.hpp"
-#include "pipeline/source_map.hpp"
-#include "pipeline/yaml_file.hpp"
 #include "scene/scene_loader.hpp"
 
 #include <glm/geometric.hpp>

@@ -1,7 +1,7 @@
 #include "pipeline/config_overrides.hpp"
 
-#include "pipeline/config_error.hpp"
-#include "pipeline/did_you_mean.hpp"
+#include "io/config_error.hpp"
+#include "io/did_you_mean.hpp"
 
 #include <yaml-cpp/depthguard.h>
 

@@ -7,7 +7,7 @@
 // override ("--set ao.radius=500") instead of a file position.
 #pragma once
 
-#include "pipeline/source_map.hpp"
+#include "io/source_map.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "pipeline/config_values.hpp"
+#include "io/config_values.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace aolab {

@@ -1,8 +1,8 @@
 #include "pipeline/input_wiring.hpp"
 
-#include "pipeline/config_values.hpp"
+#include "io/config_values.hpp"
+#include "io/did_you_mean.hpp"
 #include "pipeline/descriptor_lookup.hpp"
-#include "pipeline/did_you_mean.hpp"
 #include "pipeline/pass_order.hpp"
 
 #include <algorithm>

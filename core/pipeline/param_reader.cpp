@@ -1,9 +1,9 @@
 #include "pipeline/param_reader.hpp"
 
-#include "pipeline/config_error.hpp"
-#include "pipeline/config_values.hpp"
+#include "io/config_error.hpp"
+#include "io/config_values.hpp"
+#include "io/did_you_mean.hpp"
 #include "pipeline/descriptor_lookup.hpp"
-#include "pipeline/did_you_mean.hpp"
 
 #include <algorithm>
 #include <vector>

@@ -1,7 +1,7 @@
 // A pass's parameter values from its `params` map, checked against the plugin's declarations.
 #pragma once
 
-#include "pipeline/config_node.hpp"
+#include "io/config_node.hpp"
 
 #include <aolab/host.hpp>
 

@@ -1,8 +1,8 @@
 #include "pipeline/pass_reader.hpp"
 
-#include "pipeline/config_values.hpp"
+#include "io/config_values.hpp"
+#include "io/did_you_mean.hpp"
 #include "pipeline/descriptor_lookup.hpp"
-#include "pipeline/did_you_mean.hpp"
 #include "pipeline/param_reader.hpp"
 
 #include <algorithm>

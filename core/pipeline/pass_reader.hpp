@@ -2,7 +2,7 @@
 // name exist, and fit, is checked once all passes are read (see input_wiring.hpp).
 #pragma once
 
-#include "pipeline/config_node.hpp"
+#include "io/config_node.hpp"
 #include "pipeline/pipeline_config.hpp"
 #include "plugin/plugin_registry.hpp"
 

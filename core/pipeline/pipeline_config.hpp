@@ -1,8 +1,8 @@
 // A pipeline as its config file describes it, validated against the plugins that will run it.
 #pragma once
 
-#include "pipeline/config_error.hpp"
-#include "pipeline/source_location.hpp"
+#include "io/config_error.hpp"
+#include "io/source_location.hpp"
 #include "plugin/plugin_registry.hpp"
 #include "scene/camera.hpp"
 

@@ -1,7 +1,6 @@
 #include "pipeline/run_report.hpp"
 
 #include "io/json.hpp"
-#include "reference/run_accuracy.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -47,7 +46,7 @@ Image for_display(Image image, Format format, float far) {
 }  // namespace
 
 void write_timings_json(const std::filesystem::path& file, PipelineRun& run, const RunSummary& summary,
-                        const RunAccuracy* accuracy) {
+                        const Json& accuracy) {
   FrameTimings& timings = run.renderer().timings();
   const PipelineConfig& config = run.config();
   Json json = {{"renderer", summary.renderer},
@@ -75,7 +74,7 @@ void write_timings_json(const std::filesystem::path& file, PipelineRun& run, con
                               {"gl_ms_median", median_or_nan(pass.gl_ms)},
                               {"sections", sections}});
   }
-  if (accuracy) json["accuracy"] = accuracy_json(*accuracy);
+  if (!accuracy.is_null()) json["accuracy"] = accuracy;
   write_json_file(file, json);
 }
 

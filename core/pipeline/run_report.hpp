@@ -1,6 +1,7 @@
 // What a run leaves behind: timings.json, camera.json, the timing table, and dumped outputs.
 #pragma once
 
+#include "io/json.hpp"
 #include "pipeline/pipeline_run.hpp"
 
 #include <filesystem>
@@ -9,16 +10,15 @@
 
 namespace aolab {
 
-struct RunAccuracy;
-
 struct RunSummary {
   std::string renderer;  // GL_RENDERER / GL_VERSION
   int warmup_frames = 0;
 };
 
-// With `accuracy`, timings.json also holds the error of every AO image against the reference.
+// `accuracy`, unless null, is written as timings.json's "accuracy": the error of every AO image
+// against the reference (accuracy_json).
 void write_timings_json(const std::filesystem::path& file, PipelineRun& run, const RunSummary& summary,
-                        const RunAccuracy* accuracy = nullptr);
+                        const Json& accuracy = nullptr);
 void write_camera_json(const std::filesystem::path& file, const PipelineRun& run);
 void print_timing_table(std::ostream& out, PipelineRun& run, const RunSummary& summary);
 // DIR/<pass>.<slot>.pfm (exact floats) and .png (for eyes) for every computed output.

@@ -8,8 +8,6 @@ namespace aolab {
 
 namespace {
 
-thread_local std::set<std::pair<const PluginDescriptor*, std::string>>* active_reads = nullptr;
-
 // Every `uniform <type> u_<name>` the files declare, with the file declaring it.
 std::map<std::string, std::filesystem::path> declared_uniforms(const std::vector<std::filesystem::path>& files) {
   static const std::regex declaration(R"(uniform\s+\w+\s+(u_\w+))");
@@ -60,15 +58,6 @@ std::vector<std::string> UniformAudit::problems(ProgramCache& programs) const {
     }
   }
   return lines;
-}
-
-ParamReadScope::ParamReadScope(std::set<std::pair<const PluginDescriptor*, std::string>>& reads)
-    : previous_(std::exchange(active_reads, &reads)) {}
-
-ParamReadScope::~ParamReadScope() { active_reads = previous_; }
-
-void note_param_read(const PluginDescriptor& plugin, std::string_view id) {
-  if (active_reads) active_reads->emplace(&plugin, std::string(id));
 }
 
 }  // namespace aolab

@@ -5,6 +5,7 @@
 // active-uniform queries cannot tell.
 #pragma once
 
+#include "plugin/param_reads.hpp"
 #include "shader/program_cache.hpp"
 
 #include <aolab/plugin.hpp>
@@ -24,7 +25,7 @@ class UniformAudit {
   void record_draw(const std::string& pass, const PluginDescriptor& plugin, ProgramId program,
                    const std::vector<std::string>& names);
   // The parameters of `plugin` its code read (ParamValues::index_of) while a ParamReadScope was open.
-  std::set<std::pair<const PluginDescriptor*, std::string>>& param_reads() { return param_reads_; }
+  ParamReads& param_reads() { return param_reads_; }
 
   // One line per problem found in the draws recorded so far.
   std::vector<std::string> problems(ProgramCache& programs) const;
@@ -37,21 +38,7 @@ class UniformAudit {
     std::set<std::string> set_names;
   };
   std::map<std::pair<std::string, const PluginDescriptor*>, PassUse> passes_;
-  std::set<std::pair<const PluginDescriptor*, std::string>> param_reads_;
+  ParamReads param_reads_;
 };
-
-// While one is alive, ParamValues::index_of notes each parameter it finds in `reads`.
-class ParamReadScope {
- public:
-  explicit ParamReadScope(std::set<std::pair<const PluginDescriptor*, std::string>>& reads);
-  ~ParamReadScope();
-  ParamReadScope(const ParamReadScope&) = delete;
-  ParamReadScope& operator=(const ParamReadScope&) = delete;
-
- private:
-  std::set<std::pair<const PluginDescriptor*, std::string>>* previous_;
-};
-
-void note_param_read(const PluginDescriptor& plugin, std::string_view id);
 
 }  // namespace aolab

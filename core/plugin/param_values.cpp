@@ -1,6 +1,6 @@
 #include <aolab/host.hpp>
 
-#include "pipeline/uniform_audit.hpp"
+#include "plugin/param_reads.hpp"
 
 #include <algorithm>
 #include <cctype>

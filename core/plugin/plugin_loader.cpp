@@ -1,30 +1,16 @@
 #include "plugin/plugin_loader.hpp"
 
-#include "io/install_layout.hpp"
 #include "io/private_folder.hpp"
 #include "plugin/declaration_check.hpp"
 
 #include <dlfcn.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <sstream>
 #include <stdexcept>
 
 namespace aolab {
 
 namespace fs = std::filesystem;
-
-std::vector<fs::path> plugin_search_path() {
-  std::vector<fs::path> folders;
-  if (const char* env = std::getenv("AOLAB_PLUGIN_PATH")) {
-    std::stringstream list(env);
-    for (std::string folder; std::getline(list, folder, ':');)
-      if (!folder.empty()) folders.push_back(fs::absolute(folder));
-  }
-  folders.push_back(install_layout().plugin_folder);
-  return folders;
-}
 
 namespace {
 

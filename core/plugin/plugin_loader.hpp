@@ -10,11 +10,6 @@
 
 namespace aolab {
 
-// Where plugins are looked for, in order: AOLAB_PLUGIN_PATH (colon-separated), then the built-in
-// plugins' folder: the build's for a build-tree aolab, <prefix>/lib/aolab/plugins for an installed
-// one (see install_layout). Never the working directory.
-std::vector<std::filesystem::path> plugin_search_path();
-
 struct LoadReport {
   std::vector<std::string> problems;  // one line each: file and what was wrong; the plugin is skipped
 };

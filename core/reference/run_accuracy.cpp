@@ -1,8 +1,8 @@
 #include "reference/run_accuracy.hpp"
 
+#include "io/config_values.hpp"
 #include "metrics/metric_table.hpp"
 #include "metrics/metrics_json.hpp"
-#include "pipeline/config_values.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,7 +1,6 @@
 #include "shader/shader_search_path.hpp"
 
 #include "io/install_layout.hpp"
-#include "plugin/plugin_loader.hpp"
 
 #include <cstdlib>
 #include <stdexcept>

@@ -1,9 +1,9 @@
 #include "stability/stability_cases.hpp"
 
 #include "gl/readback.hpp"
+#include "io/config_values.hpp"
 #include "metrics/error_stats.hpp"
 #include "metrics/regions.hpp"
-#include "pipeline/config_values.hpp"
 #include "pipeline/descriptor_lookup.hpp"
 #include "reference/pixel_geometry.hpp"
 #include "reference/run_reference.hpp"

@@ -1,6 +1,6 @@
 #include "stability/stability_report.hpp"
 
-#include "bench/durable_file.hpp"
+#include "io/durable_file.hpp"
 #include "io/json.hpp"
 
 #include <algorithm>

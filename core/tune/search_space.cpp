@@ -1,9 +1,9 @@
 #include "tune/search_space.hpp"
 
-#include "bench/row_cells.hpp"
-#include "pipeline/config_values.hpp"
+#include "io/config_values.hpp"
+#include "io/did_you_mean.hpp"
 #include "pipeline/descriptor_lookup.hpp"
-#include "pipeline/did_you_mean.hpp"
+#include "pipeline/technique_pass.hpp"
 
 #include <algorithm>
 #include <cmath>

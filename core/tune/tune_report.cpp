@@ -1,9 +1,9 @@
 #include "tune/tune_report.hpp"
 
-#include "bench/durable_file.hpp"
+#include "io/config_values.hpp"
+#include "io/durable_file.hpp"
 #include "io/json.hpp"
 #include "metrics/metrics_json.hpp"
-#include "pipeline/config_values.hpp"
 #include "pipeline/config_writer.hpp"
 
 #include <cstdio>

@@ -7,7 +7,8 @@
 #include "bench/sweep_identity.hpp"
 #include "gl/context.hpp"
 #include "pipeline/content_hash.hpp"
-#include "pipeline/config_values.hpp"
+#include "pipeline/technique_pass.hpp"
+#include "io/config_values.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,7 +1,7 @@
 #include "tune/tune_search.hpp"
 
-#include "pipeline/config_error.hpp"
-#include "pipeline/config_values.hpp"
+#include "io/config_error.hpp"
+#include "io/config_values.hpp"
 
 #include <nlopt.h>
 

@@ -4,9 +4,9 @@
 #include "image/image.hpp"
 #include "pipeline/config_writer.hpp"
 #include "pipeline/run_report.hpp"
+#include "pipeline/technique_switch.hpp"
 #include "reference/run_accuracy.hpp"
 #include "viewer/comparison_table.hpp"
-#include "viewer/technique_switch.hpp"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>

@@ -3,10 +3,11 @@
 
 #include <algorithm>
 
+#include "pipeline/technique_pass.hpp"
+#include "pipeline/technique_switch.hpp"
 #include "scene/scene_loader.hpp"
 #include "viewer/comparison_table.hpp"
 #include "viewer/parameter_widgets.hpp"
-#include "viewer/technique_switch.hpp"
 #include "viewer/viewer.hpp"
 
 namespace aolab {

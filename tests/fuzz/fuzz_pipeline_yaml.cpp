@@ -1,7 +1,7 @@
 // Pipeline configs through load_pipeline, against the build's plugins: any input either loads or
 // throws a ConfigError; anything else (a crash, another exception) is a finding.
 #include "fuzz_support.hpp"
-#include "pipeline/config_error.hpp"
+#include "io/config_error.hpp"
 #include "pipeline/pipeline_config.hpp"
 #include "scene/builtin_scenes.hpp"
 

@@ -1,6 +1,6 @@
 // Scene files, read and built: any input either builds or throws a ConfigError or SceneError.
 #include "fuzz_support.hpp"
-#include "pipeline/config_error.hpp"
+#include "io/config_error.hpp"
 #include "scene/scene_error.hpp"
 #include "scene/scene_file.hpp"
 

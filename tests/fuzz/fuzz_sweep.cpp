@@ -5,7 +5,7 @@
 #include "bench/sweep_check.hpp"
 #include "bench/sweep_file.hpp"
 #include "fuzz_support.hpp"
-#include "pipeline/config_error.hpp"
+#include "io/config_error.hpp"
 #include "scene/builtin_scenes.hpp"
 
 namespace {

@@ -2,7 +2,7 @@
 // the file.
 #pragma once
 
-#include "pipeline/source_map.hpp"
+#include "io/source_map.hpp"
 
 #include <yaml-cpp/yaml.h>
 

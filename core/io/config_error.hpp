@@ -1,7 +1,7 @@
 // The one exception config loading throws: a message tied to the place in the config it is about.
 #pragma once
 
-#include "pipeline/source_location.hpp"
+#include "io/source_location.hpp"
 
 #include <stdexcept>
 #include <string>

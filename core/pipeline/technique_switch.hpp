@@ -10,9 +10,6 @@
 
 namespace aolab {
 
-// A pass that computes AO: a base technique or a wrapper of one.
-bool is_technique_pass(const PassConfig& pass);
-
 // The techniques that can run as pass `pass` (the current one included), sorted by id.
 std::vector<const PluginDescriptor*> compatible_techniques(const PipelineConfig& config, int pass,
                                                            const PluginRegistry& plugins);

@@ -1,4 +1,4 @@
-#include "pipeline/did_you_mean.hpp"
+#include "io/did_you_mean.hpp"
 
 #include <algorithm>
 #include <numeric>

@@ -1,4 +1,4 @@
-#include "pipeline/config_error.hpp"
+#include "io/config_error.hpp"
 
 namespace aolab {
 

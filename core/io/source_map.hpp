@@ -2,7 +2,7 @@
 // that wrote it.
 #pragma once
 
-#include "pipeline/source_location.hpp"
+#include "io/source_location.hpp"
 
 #include <yaml-cpp/yaml.h>
 

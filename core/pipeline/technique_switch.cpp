@@ -1,4 +1,4 @@
-#include "viewer/technique_switch.hpp"
+#include "pipeline/technique_switch.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -56,10 +56,6 @@ std::vector<const PluginDescriptor*> matching(const PluginRegistry& plugins, aut
 }
 
 }  // namespace
-
-bool is_technique_pass(const PassConfig& pass) {
-  return pass.descriptor->base_technique || pass.descriptor->wraps_base;
-}
 
 std::vector<const PluginDescriptor*> compatible_techniques(const PipelineConfig& config, int pass,
                                                            const PluginRegistry& plugins) {

@@ -1,4 +1,4 @@
-#include "pipeline/source_map.hpp"
+#include "io/source_map.hpp"
 
 namespace aolab {
 

@@ -1,7 +1,7 @@
 // Readers for the leaf values of a config. Each fails naming the node's key and what it expected.
 #pragma once
 
-#include "pipeline/config_node.hpp"
+#include "io/config_node.hpp"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>

@@ -1,4 +1,4 @@
-#include "pipeline/config_values.hpp"
+#include "io/config_values.hpp"
 
 #include <array>
 #include <charconv>

@@ -1,6 +1,6 @@
-#include "pipeline/yaml_file.hpp"
+#include "io/yaml_file.hpp"
 
-#include "pipeline/config_error.hpp"
+#include "io/config_error.hpp"
 
 #include <yaml-cpp/depthguard.h>
 

@@ -2,8 +2,8 @@
 // dotted key that names it in messages ("camera.eye", "ao.radius", "passes[2]").
 #pragma once
 
-#include "pipeline/source_location.hpp"
-#include "pipeline/source_map.hpp"
+#include "io/source_location.hpp"
+#include "io/source_map.hpp"
 
 #include <yaml-cpp/yaml.h>
 
