@@ -66,6 +66,7 @@ int scaled(int size, float scale) { return std::max(1, static_cast<int>(std::lro
 }  // namespace
 
 struct Renderer::LivePass {
+  PassId id;
   const PluginDescriptor* plugin = nullptr;
   PluginLibrary library;  // open while the pass is alive, even once a reload has replaced it
   PassSetup setup;
@@ -137,6 +138,7 @@ void Renderer::create_live_passes(const PassGraph& graph) {
   for (const PassGraph::Node& node : graph.nodes) {
     const PassConfig& pass_config = config_.passes[node.pass];
     auto live = std::make_unique<LivePass>();
+    live->id = {passes_.size(), pass_config.name};
     live->plugin = pass_config.descriptor;
     live->library = plugins_.library_of(*live->plugin);
     live->setup = {pass_config.name, &pass_config.params, node.used_outputs, {}, nullptr};
@@ -154,7 +156,8 @@ void Renderer::create_live_passes(const PassGraph& graph) {
       const LivePass& producer = *passes_[graph.position_of(input.producer)];
       live->frame.inputs.push_back({input.slot, producer.frame.output(input.output)});
     }
-    timing_pass_ = &timings_.passes.emplace_back(PassTimings{pass_config.name, pass_config.plugin, {}, {}, {}});
+    timings_.passes.push_back(PassTimings{pass_config.name, pass_config.plugin, {}, {}, {}});
+    running_ = live.get();
     {
       const ParamReadScope reads(audit_.param_reads());
       live->pass = live->plugin->create(*this, live->setup);
@@ -162,8 +165,15 @@ void Renderer::create_live_passes(const PassGraph& graph) {
     live->pass->resize(enlarged_.width, enlarged_.height);
     passes_.push_back(std::move(live));
   }
-  timing_pass_ = nullptr;
+  running_ = nullptr;
 }
+
+const Renderer::PassId& Renderer::running() const {
+  static const PassId between_passes{static_cast<std::size_t>(-1), "?"};
+  return running_ ? running_->id : between_passes;
+}
+
+PassTimings& Renderer::timings_of(const LivePass& live) { return timings_.passes[live.id.index]; }
 
 void Renderer::set_camera(const CameraConfig& pose) {
   visible_camera_ = make_camera(pose, config_.width, config_.height);
@@ -171,57 +181,58 @@ void Renderer::set_camera(const CameraConfig& pose) {
 }
 
 void Renderer::recreate_pass(std::string_view name) {
-  const auto live = std::find_if(passes_.begin(), passes_.end(), [&](const auto& p) { return p->setup.name == name; });
+  const auto live = std::find_if(passes_.begin(), passes_.end(), [&](const auto& p) { return p->id.name == name; });
   if (live == passes_.end()) throw std::out_of_range("no live pass '" + std::string(name) + "'");
   LivePass& pass = **live;
-  timing_pass_ = &timings_.passes[static_cast<std::size_t>(live - passes_.begin())];
+  running_ = &pass;
   // The new instance is made first, so a program that fails to build leaves the old one running.
   Pass* created = pass.plugin->create(*this, pass.setup);
   created->resize(enlarged_.width, enlarged_.height);
   pass.plugin->destroy(pass.pass);
   pass.pass = created;
-  timing_pass_ = nullptr;
+  running_ = nullptr;
 }
 
 void Renderer::render_frame() {
   glFinish();
   const Clock::time_point frame_start = Clock::now();
-  for (std::size_t i = 0; i < passes_.size(); ++i) {
-    LivePass& live = *passes_[i];
-    timing_pass_ = &timings_.passes[i];
+  for (const auto& pass : passes_) {
+    LivePass& live = *pass;
+    PassTimings& timings = timings_of(live);
+    running_ = &live;
     const Clock::time_point pass_start = Clock::now();
-    live.timer.begin(timing_pass_->gl_ms);
+    live.timer.begin(timings.gl_ms);
     std::optional<ParamReadScope> reads;  // the uniform audit watches the first frame's reads
     if (frame_index_ == 0) reads.emplace(audit_.param_reads());
     live.pass->execute(live.frame);
     live.timer.end();
     report_gl_error(live);
     glFinish();
-    timing_pass_->wall_ms.push_back(milliseconds_since(pass_start));
-    live.timer.set_wall_ms(timing_pass_->wall_ms.back());
+    timings.wall_ms.push_back(milliseconds_since(pass_start));
+    live.timer.set_wall_ms(timings.wall_ms.back());
   }
   timings_.frame_ms.push_back(milliseconds_since(frame_start));
   previous_camera_ = camera_;
   ++frame_index_;
   inspectable_ = std::exchange(offered_, {});
-  timing_pass_ = nullptr;
+  running_ = nullptr;
   if (frame_index_ == 1)
     for (const std::string& problem : audit_.problems(programs_)) {
       log(LogLevel::Warning, problem);
       warnings_.push_back(problem);
     }
-  for (std::size_t i = 0; i < passes_.size(); ++i) passes_[i]->timer.collect(timings_.passes[i].gl_ms, false);
+  for (const auto& live : passes_) live->timer.collect(timings_of(*live).gl_ms, false);
 }
 
 void Renderer::wait_for_timers() {
-  for (std::size_t i = 0; i < passes_.size(); ++i) passes_[i]->timer.collect(timings_.passes[i].gl_ms, true);
+  for (const auto& live : passes_) live->timer.collect(timings_of(*live).gl_ms, true);
 }
 
 void Renderer::report_gl_error(LivePass& live) {
   const GLenum error = glGetError();
   if (error == GL_NO_ERROR || live.gl_error_reported) return;
   live.gl_error_reported = true;
-  log(LogLevel::Error, "GL error " + gl_error_name(error) + " in pass '" + live.setup.name + "' (plugin " +
+  log(LogLevel::Error, "GL error " + gl_error_name(error) + " in pass '" + live.id.name + "' (plugin " +
                            live.plugin->id + "); reported once");
   while (glGetError() != GL_NO_ERROR) {}
 }
@@ -229,7 +240,7 @@ void Renderer::report_gl_error(LivePass& live) {
 std::vector<Renderer::Output> Renderer::outputs() const {
   std::vector<Output> result;
   for (const auto& live : passes_)
-    for (const NamedTexture& output : live->frame.outputs) result.push_back({live->setup.name, output.name, output.texture});
+    for (const NamedTexture& output : live->frame.outputs) result.push_back({live->id.name, output.name, output.texture});
   return result;
 }
 
@@ -310,7 +321,7 @@ std::vector<std::string> Renderer::set_standard_uniforms(ProgramId program, cons
 void Renderer::record_draw(const Frame& frame, ProgramId program, std::vector<std::string> names) {
   if (frame_index_ > 0) return;
   for (const NamedTexture& input : frame.inputs) names.push_back("u_" + input.name);
-  audit_.record_draw(timing_pass_ ? timing_pass_->name : "?", *frame.params->plugin, program, names);
+  audit_.record_draw(running().name, *frame.params->plugin, program, names);
 }
 
 void Renderer::bind_inputs(const Frame& frame, ProgramId program, const std::vector<NamedTexture>& textures,
@@ -372,8 +383,7 @@ void Renderer::draw_scene(const Frame& frame, ProgramId program, const SceneDraw
 }
 
 Texture Renderer::history(std::string_view name, Format format, int width, int height) {
-  const std::string label = (timing_pass_ ? timing_pass_->name : std::string("?")) + "/" + std::string(name);
-  Texture& texture = histories_[label];
+  Texture& texture = histories_[{running().index, std::string(name)}];
   if (texture && texture.format == format && texture.width == width && texture.height == height) return texture;
   if (texture) pool_.release(texture);
   texture = pool_.acquire(format, width, height);
@@ -399,19 +409,19 @@ void Renderer::end_section() {
   if (open_sections_.empty()) throw std::logic_error("end_section without begin_section");
   auto [name, start] = open_sections_.back();
   open_sections_.pop_back();
-  if (timing_pass_) timing_pass_->sections_ms[name].push_back(milliseconds_since(start));
+  if (running_) timings_of(*running_).sections_ms[name].push_back(milliseconds_since(start));
 }
 
 void Renderer::log(LogLevel level, std::string_view message) {
   static const char* const kLevels[] = {"debug", "info", "warning", "error"};
   if (level == LogLevel::Debug && !std::getenv("AOLAB_DEBUG")) return;
   std::cerr << "aolab: " << kLevels[static_cast<int>(level)] << ": ";
-  if (timing_pass_) std::cerr << "[" << timing_pass_->name << "] ";
+  if (running_) std::cerr << "[" << running_->id.name << "] ";
   std::cerr << message << "\n";
 }
 
 void Renderer::inspect(std::string_view name, const Texture& texture) {
-  const std::string label = (timing_pass_ ? timing_pass_->name : std::string("?")) + "/" + std::string(name);
+  const std::string label = running().name + "/" + std::string(name);
   offered_.push_back(label);
   const auto watched = inspected_.find(label);
   if (watched == inspected_.end()) return;

@@ -21,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace aolab {
@@ -81,8 +82,17 @@ class Renderer final : public Host {
   std::unique_ptr<ChildPass> create_child(std::string_view plugin_id, const ParamValues& params) override;
 
  private:
+  // A pass's identity, apart from what is measured of it: its place in execution order and its name.
+  struct PassId {
+    std::size_t index;
+    std::string name;
+  };
   struct LivePass;
   class Child;
+
+  // The pass whose code runs now (being created, executed or recreated); "?" between passes.
+  const PassId& running() const;
+  PassTimings& timings_of(const LivePass& live);
 
   void create_live_passes(const PassGraph& graph);
   void report_gl_error(LivePass& live);
@@ -111,11 +121,11 @@ class Renderer final : public Host {
   GLuint empty_vertex_array_ = 0;
   std::vector<std::unique_ptr<LivePass>> passes_;
   FrameTimings timings_;
-  PassTimings* timing_pass_ = nullptr;  // the pass running now, for sections
+  const LivePass* running_ = nullptr;  // see running()
   std::vector<std::pair<std::string, std::chrono::steady_clock::time_point>> open_sections_;
   std::vector<std::string> inspectable_, offered_;  // the last frame's, and this frame's so far
   std::map<std::string, Texture> inspected_;         // copies of the images someone looks at
-  std::map<std::string, Texture> histories_;         // "<pass>/<name>", kept from frame to frame
+  std::map<std::pair<std::size_t, std::string>, Texture> histories_;  // by pass index and name
   UniformAudit audit_;                               // of the first frame's draws
   std::vector<std::string> warnings_;
 };
