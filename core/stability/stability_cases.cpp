@@ -88,17 +88,21 @@ StabilityCase screen_edge_case() {
           }};
 }
 
+// The error over the thin parts in one frame, and their flicker along the orbit.
+Numbers measure_thin_parts(PipelineRun& run, const StabilitySettings& settings, FrameImages& images,
+                           const StepDone& step) {
+  images = frame_with_reference(run, settings);
+  Numbers numbers = error_numbers(images, thin_parts(gbuffer_depth(run), run.renderer().camera()));
+  const RegionOf thin = [](const Image& depth, const Camera& camera) { return thin_parts(depth, camera); };
+  const Numbers orbit = flicker_numbers(measure_orbit(run, settings, step, thin).flicker, "orbit.");
+  numbers.insert(numbers.end(), orbit.begin(), orbit.end());
+  return numbers;
+}
+
 StabilityCase thin_case() {
-  return {"thin",
-          {{"front", at_view("thin", "front")}},
-          [](PipelineRun& run, const StabilitySettings& settings, FrameImages& images, const StepDone& step) {
-            images = frame_with_reference(run, settings);
-            Numbers numbers = error_numbers(images, thin_parts(gbuffer_depth(run), run.renderer().camera()));
-            const RegionOf thin = [](const Image& depth, const Camera& camera) { return thin_parts(depth, camera); };
-            const Numbers orbit = flicker_numbers(measure_orbit(run, settings, step, thin).flicker, "orbit.");
-            numbers.insert(numbers.end(), orbit.begin(), orbit.end());
-            return numbers;
-          }};
+  StabilityCase thin{"thin", {{"front", at_view("thin", "front")}}, measure_thin_parts};
+  thin.orbits = true;
+  return thin;
 }
 
 // Thin occluders a little in front of a surface: the error over what lies behind them, where a
@@ -227,7 +231,7 @@ std::vector<StabilityCase> stability_cases(const PipelineConfig& technique, cons
 }
 
 int case_steps(const StabilityCase& stability_case, const StabilitySettings& settings) {
-  const int per_run = stability_case.name == "thin" ? 1 + settings.frames : 1;
+  const int per_run = stability_case.orbits ? 1 + settings.frames : 1;
   return per_run * static_cast<int>(stability_case.runs.size());
 }
 

@@ -29,6 +29,7 @@ struct StabilityCase {
   std::vector<CaseRun> runs;
   std::function<Numbers(PipelineRun& run, const StabilitySettings& settings, FrameImages& images, const StepDone& step)>
       measure;
+  bool orbits = false;  // the measure also follows the camera orbit: one more step per frame of it
 };
 
 // A flicker measure's numbers: "flicker", "reference_flicker", "ratio", ..., each after `prefix`.
