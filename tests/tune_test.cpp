@@ -288,8 +288,8 @@ TEST_F(TuneRun, BadOptionsStopBeforeAnyWork) {
       << params.output;
 }
 
-void add_row(std::ofstream& out, const std::string& technique, const std::string& params, double rmse, double ao_ms,
-             double blur_ms, const std::string& view) {
+void add_row(std::ofstream& out, const std::string& technique, const std::string& params, double error, double ao_ms,
+             double blur_ms, const std::string& view, const std::string& metric = "rmse") {
   ResultRow row;
   row.set("key", technique + params + view);
   row.set("technique", technique);
@@ -301,7 +301,7 @@ void add_row(std::ofstream& out, const std::string& technique, const std::string
   row.set("final_ao", "blur");
   row.set("ao.wall_ms.median", ao_ms);
   row.set("blur.wall_ms.median", blur_ms);
-  row.set("err.blur.rmse", rmse);
+  row.set("err.blur." + metric, error);
   out << row.json_line() << "\n";
 }
 
@@ -325,6 +325,28 @@ TEST(Recommend, PrintsTheMostAccurateSettingWithinTheBudget) {
             std::string::npos)
       << tight.output;
   EXPECT_EQ(run_cli("recommend --budget-ms 5 " + temp_dir().string()).exit_code, 2);
+}
+
+TEST(Recommend, RanksTheWayTheMetricIsBetter) {
+  const fs::path folder = temp_dir();
+  {
+    std::ofstream out(folder / "results.jsonl");
+    add_row(out, "alchemy", "", 0.90, 20, 5, "a", "ssim");
+    add_row(out, "ue4", "", 0.80, 8, 5, "a", "ssim");
+    add_row(out, "hbao", "", 0.95, 80, 5, "a", "ssim");  // over the budget
+    add_row(out, "alchemy", "", 0.02, 20, 5, "a", "bias");
+    add_row(out, "ue4", "", -0.05, 8, 5, "a", "bias");
+  }
+  const CommandResult ssim = run_cli("recommend --budget-ms 50 --metric ssim " + folder.string());
+  EXPECT_EQ(ssim.exit_code, 0) << ssim.output;
+  EXPECT_TRUE(ssim.output.starts_with("within 50 ms: alchemy, ssim 0.9000 in 25.00 ms")) << ssim.output;
+  const CommandResult bias = run_cli("recommend --budget-ms 50 --metric bias " + folder.string());
+  EXPECT_EQ(bias.exit_code, 0) << bias.output;
+  EXPECT_TRUE(bias.output.starts_with("within 50 ms: alchemy, bias 0.0200 in 25.00 ms")) << bias.output;
+  const CommandResult describes = run_cli("recommend --budget-ms 50 --metric fit_gain " + folder.string());
+  EXPECT_EQ(describes.exit_code, 2);
+  EXPECT_TRUE(contains(describes.output, "aolab: --metric: unknown metric 'fit_gain': expected one of rmse, mae"))
+      << describes.output;
 }
 
 }  // namespace

@@ -3,9 +3,11 @@
 #include "cli/usage_error.hpp"
 #include "io/config_values.hpp"
 #include "tune/recommendation.hpp"
+#include "tune/tune_objective.hpp"
 
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 namespace aolab {
@@ -19,8 +21,13 @@ int recommend_command(std::span<const std::string> args) {
     const std::string& arg = reader.next();
     if (arg == "--budget-ms") budget = parse_budget(arg, reader.value_of(arg));
     else if (arg == "--radius") query.radius = parse_positive(arg, reader.value_of(arg));
-    else if (arg == "--metric") query.metric = reader.value_of(arg);
-    else if (arg.starts_with("-")) throw UsageError("unknown option '" + arg + "' for 'recommend'");
+    else if (arg == "--metric") {
+      try {
+        query.metric = parse_tune_metric(reader.value_of(arg));
+      } catch (const std::invalid_argument& error) {
+        throw UsageError(std::string("--metric: ") + error.what());
+      }
+    } else if (arg.starts_with("-")) throw UsageError("unknown option '" + arg + "' for 'recommend'");
     else folders.emplace_back(arg);
   }
   if (!budget || folders.empty())
@@ -39,7 +46,7 @@ int recommend_command(std::span<const std::string> args) {
   }
   const std::vector<MeasuredSetting> settings = measured_settings(rows, query);
   if (settings.empty())
-    throw UsageError(where + ": no rows with err.*." + query.metric + " and a time" +
+    throw UsageError(where + ": no rows with err.*." + std::string(metric_name(query.metric)) + " and a time" +
                      (query.radius ? " at radius " + format_number(*query.radius) + " m" : std::string()));
   const std::optional<MeasuredSetting> best = recommend(settings, *budget);
   if (!best) {

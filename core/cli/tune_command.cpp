@@ -233,7 +233,7 @@ int tune_all_techniques(const TuneArgs& parsed, const PluginRegistry& plugins, c
   std::cout << "the most accurate of " << settings.size() << " settings (rmse over the tuned views):\n";
   for (const double budget : budget_steps(settings))
     if (const std::optional<MeasuredSetting> best = recommend(settings, budget))
-      std::cout << "  within " << format_number(budget) << " ms: " << describe_setting(*best, "rmse") << "\n";
+      std::cout << "  within " << format_number(budget) << " ms: " << describe_setting(*best, kRmse) << "\n";
   return status;
 }
 

@@ -55,9 +55,9 @@ std::vector<MeasuredSetting> measured_settings(const std::vector<ResultRow>& row
   using Key = std::tuple<std::string, std::string, double>;
   std::map<Key, MeasuredSetting> settings;
   for (const ResultRow& row : rows) {
-    const double error = number(row, "err." + row.text("final_ao") + "." + query.metric);
+    const double value = number(row, "err." + row.text("final_ao") + "." + metrics()[query.metric].id);
     const double ms = ao_ms(row), radius = number(row, "radius");
-    if (!std::isfinite(error) || !std::isfinite(ms) || number(row, "width") * number(row, "height") != largest) continue;
+    if (!std::isfinite(value) || !std::isfinite(ms) || number(row, "width") * number(row, "height") != largest) continue;
     if (query.radius && std::abs(radius - *query.radius) > 1e-6 * *query.radius) continue;
     MeasuredSetting& setting = settings[{row.text("technique"), row.text("params"), radius}];
     setting.technique = row.text("technique");
@@ -65,14 +65,15 @@ std::vector<MeasuredSetting> measured_settings(const std::vector<ResultRow>& row
     setting.width = static_cast<int>(number(row, "width"));
     setting.height = static_cast<int>(number(row, "height"));
     setting.radius = radius;
-    setting.error += error;
+    setting.value += value;
     setting.ms += ms;
     ++setting.views;
   }
   std::vector<MeasuredSetting> averaged;
   for (auto& [key, setting] : settings) {
-    setting.error /= setting.views;
+    setting.value /= setting.views;
     setting.ms /= setting.views;
+    setting.error = metric_error(metrics()[query.metric], setting.value).value();
     averaged.push_back(setting);
   }
   return averaged;
@@ -94,10 +95,10 @@ const MeasuredSetting& cheapest(const std::vector<MeasuredSetting>& settings) {
                            [](const MeasuredSetting& a, const MeasuredSetting& b) { return a.ms < b.ms; });
 }
 
-std::string describe_setting(const MeasuredSetting& setting, const std::string& metric) {
+std::string describe_setting(const MeasuredSetting& setting, std::size_t metric) {
   char text[160];
-  std::snprintf(text, sizeof text, "%s %.4f in %.2f ms at %dx%d, r %g m", metric.c_str(), setting.error, setting.ms,
-                setting.width, setting.height, setting.radius);
+  std::snprintf(text, sizeof text, "%s %.4f in %.2f ms at %dx%d, r %g m", metrics()[metric].id.c_str(), setting.value,
+                setting.ms, setting.width, setting.height, setting.radius);
   return setting.technique + (setting.params.empty() ? "" : " (" + setting.params + ")") + ", " + text;
 }
 
