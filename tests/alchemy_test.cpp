@@ -1,4 +1,5 @@
 // Alchemy-specific behaviour; what every technique must do is in techniques_test.cpp.
+#include "test_pipelines.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -9,14 +10,9 @@
 namespace aolab::test {
 namespace {
 
-std::string ao_pipeline(const std::string& scene, const std::string& camera,
-                        const std::string& inputs = "{depth: gbuffer.depth, normal: gbuffer.normal}") {
-  return "output: {width: 96, height: 64}\n"
-         "scene: " + scene + "\n"
-         "camera: " + camera + "\n"
-         "passes:\n"
-         "  - {name: gbuffer, plugin: gbuffer}\n"
-         "  - {name: ao, plugin: alchemy, inputs: " + inputs + "}\n";
+std::string alchemy_pipeline(const std::string& scene, const std::string& camera,
+                             const std::string& inputs = kGBufferInputs) {
+  return ao_pipeline("alchemy", scene, camera, "{}", 96, 64, inputs);
 }
 
 const std::string kDepthOnly = "{depth: gbuffer.depth}";
@@ -40,11 +36,9 @@ double mean_absolute_difference(const Image& a, const Image& b) {
   return sum / static_cast<double>(a.pixels.size());
 }
 
-const std::string kBoxView = "{eye: [0, 2.5, 4], target: [0, 0.3, 0], fov_y_deg: 50}";
-
 TEST(Alchemy, SetOverridesReachTheShader) {
-  auto dark = make_run(ao_pipeline("box", kBoxView));
-  auto none = make_run(ao_pipeline("box", kBoxView), {"ao.sigma=0"});
+  auto dark = make_run(alchemy_pipeline("box", kBoxView));
+  auto none = make_run(alchemy_pipeline("box", kBoxView), {"ao.sigma=0"});
   dark->render(1);
   none->render(1);
   EXPECT_LT(channel_stats(dark->read("ao", "ao")).min, 0.5f);
@@ -53,14 +47,14 @@ TEST(Alchemy, SetOverridesReachTheShader) {
 }
 
 TEST(Alchemy, TheSampleCountCompiledIntoTheProgramFollowsOverrides) {
-  const Image a = render_ao(ao_pipeline("box", kBoxView));
-  const Image b = render_ao(ao_pipeline("box", kBoxView), {"ao.samples=4"});
+  const Image a = render_ao(alchemy_pipeline("box", kBoxView));
+  const Image b = render_ao(alchemy_pipeline("box", kBoxView), {"ao.samples=4"});
   EXPECT_GT(differing_pixels(a, b), static_cast<int>(a.pixels.size() / 10));
 }
 
 TEST(Alchemy, MoreRadiusDarkensTheCreaseNeighbourhood) {
-  auto small = make_run(ao_pipeline("box", kBoxView), {"ao.radius=0.25"});
-  auto large = make_run(ao_pipeline("box", kBoxView), {"ao.radius=1.5"});
+  auto small = make_run(alchemy_pipeline("box", kBoxView), {"ao.radius=0.25"});
+  auto large = make_run(alchemy_pipeline("box", kBoxView), {"ao.radius=1.5"});
   small->render(1);
   large->render(1);
   const glm::ivec2 near_box = project(*small, {0.0f, 0.0f, 0.9f});  // 0.4 m in front of the face
@@ -69,26 +63,24 @@ TEST(Alchemy, MoreRadiusDarkensTheCreaseNeighbourhood) {
 }
 
 TEST(Alchemy, ThePyramidChangesFarTapsOnlySlightly) {
-  const Image a = render_ao(ao_pipeline("box", kBoxView), {"ao.radius=1.5"});
-  const Image b = render_ao(ao_pipeline("box", kBoxView), {"ao.radius=1.5", "ao.levels=4"});
+  const Image a = render_ao(alchemy_pipeline("box", kBoxView), {"ao.radius=1.5"});
+  const Image b = render_ao(alchemy_pipeline("box", kBoxView), {"ao.radius=1.5", "ao.levels=4"});
   EXPECT_GT(differing_pixels(a, b), static_cast<int>(a.pixels.size() / 20));  // far taps did read coarse levels
   EXPECT_LT(mean_absolute_difference(a, b), 0.01);
   EXPECT_NEAR(channel_stats(b).mean, channel_stats(a).mean, 0.01);
 }
 
 TEST(Alchemy, NormalsFromDepthLeaveAPlaneUnoccluded) {
-  for (const std::string camera : {"{eye: [0, 6, 0], target: [0, 0, 0], up: [0, 0, -1], fov_y_deg: 60}",
-                                   "{eye: [0, 3, 8], target: [0, 0, 2], fov_y_deg: 60}"}) {
+  for (const std::string& camera : {kTopDown, kOblique}) {
     // Unoccluded, as with the G-buffer's normal, to within a step of the r16f output below 1.
-    EXPECT_GE(channel_stats(render_ao(ao_pipeline("plane", camera, kDepthOnly), {"ao.normal=depth"})).min, 0.999f)
+    EXPECT_GE(channel_stats(render_ao(alchemy_pipeline("plane", camera, kDepthOnly), {"ao.normal=depth"})).min, 0.999f)
         << camera;
   }
 }
 
 TEST(Alchemy, NormalsFromDepthGiveTheGBuffersAoInACorner) {
-  const std::string front = "{eye: [0, 1.5, 4], target: [0, 0.5, 0], fov_y_deg: 50}";
-  auto gbuffer = make_run(ao_pipeline("corner", front));
-  auto depth = make_run(ao_pipeline("corner", front, kDepthOnly), {"ao.normal=depth"});
+  auto gbuffer = make_run(alchemy_pipeline("corner", kCornerFront));
+  auto depth = make_run(alchemy_pipeline("corner", kCornerFront, kDepthOnly), {"ao.normal=depth"});
   gbuffer->render(1);
   depth->render(1);
   const Image a = gbuffer->read("ao", "ao");
@@ -105,7 +97,7 @@ TEST(Alchemy, NormalsFromDepthGiveTheGBuffersAoInACorner) {
 // The declaration says so (the normal slot is required while normal is gbuffer), and the config
 // validator refuses the pipeline before anything renders.
 TEST(Alchemy, GBufferNormalsNeedTheNormalInput) {
-  EXPECT_EQ(load_error(ao_pipeline("box", kBoxView, kDepthOnly)),
+  EXPECT_EQ(load_error(alchemy_pipeline("box", kBoxView, kDepthOnly)),
             "missing required input 'ao.inputs.normal' (rgba16f) of plugin 'alchemy', required by ao.normal = gbuffer");
 }
 

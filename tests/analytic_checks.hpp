@@ -2,6 +2,7 @@
 // against a closed form (tests/closed_forms.hpp) over the floor, and the bent normal at a point.
 #pragma once
 
+#include "test_pipelines.hpp"
 #include "test_support.hpp"
 
 #include <cmath>
@@ -9,20 +10,6 @@
 #include <string>
 
 namespace aolab::test {
-
-// A G-buffer and one AO pass named `ao` of `plugin` with `params` (YAML), at 96x72 by default.
-inline std::string ao_pipeline(const std::string& plugin, const std::string& scene, const std::string& camera,
-                               const std::string& params, int width = 96, int height = 72) {
-  return "output: {width: " + std::to_string(width) + ", height: " + std::to_string(height) + "}\nscene: " + scene +
-         "\ncamera: " + camera + "\npasses:\n  - {name: gbuffer, plugin: gbuffer}\n  - {name: ao, plugin: " + plugin +
-         ", params: " + params + ", inputs: {depth: gbuffer.depth, normal: gbuffer.normal}}\n";
-}
-
-// The reference's views of the analytic scenes (tests/reference_test.cpp).
-inline const std::string kCornerView = "{eye: [0, 2.2, 2.6], target: [0, 0, 0.9], fov_y_deg: 60}";
-inline const std::string kSphereView = "{eye: [0, 4, 3], target: [0, 0.5, 0], fov_y_deg: 60}";
-inline const std::string kTopDown = "{eye: [0, 6, 0], target: [0, 0, 0], up: [0, 0, -1], fov_y_deg: 60}";
-inline const std::string kOblique = "{eye: [0, 3, 8], target: [0, 0, 2], fov_y_deg: 60}";
 
 struct FloorError {
   double mean_abs = 0;

@@ -45,8 +45,7 @@ TEST(Gtao, TakesTheHorizonWhereTheWallCrossesTheRadius) {
   // and the next beyond. Taking only the taps, the floor came out brighter than the closed form
   // (mean error +0.0065, mean abs 0.0158); with the crossing it is -0.0020 and 0.0097.
   const double radius = 1.5;
-  auto run = make_run(gtao_pipeline("corner", "{eye: [0, 1.5, 4], target: [0, 0.5, 0], fov_y_deg: 50}",
-                                    "{radius: 1.5, slices: 4, steps: 4}"));
+  auto run = make_run(gtao_pipeline("corner", kCornerFront, "{radius: 1.5, slices: 4, steps: 4}"));
   run->render(1);
   const FloorError error = floor_error(*run, distance_to_the_wall, [&](double d) { return corner_visibility(d, radius); }, 1e9);
   ASSERT_GT(error.pixels, 2000);

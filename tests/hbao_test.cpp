@@ -1,4 +1,5 @@
 // HBAO on the smallest scenes that show its attenuation, its angle bias and its flat-surface exactness.
+#include "test_pipelines.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -10,14 +11,8 @@ namespace aolab::test {
 namespace {
 
 std::string hbao_pipeline(const std::string& scene, const std::string& camera) {
-  return "output: {width: 96, height: 72}\nscene: " + scene + "\ncamera: " + camera +
-         "\npasses:\n  - {name: gbuffer, plugin: gbuffer}\n"
-         "  - {name: ao, plugin: hbao, params: {radius: 1, directions: 8, steps: 8}, "
-         "inputs: {depth: gbuffer.depth, normal: gbuffer.normal}}\n";
+  return ao_pipeline("hbao", scene, camera, "{radius: 1, directions: 8, steps: 8}");
 }
-
-const std::string kCornerView = "{eye: [0, 2.2, 2.6], target: [0, 0, 0.9], fov_y_deg: 60}";
-const std::string kOblique = "{eye: [0, 3, 8], target: [0, 0, 2], fov_y_deg: 60}";
 
 // Mean over a 5x5 window about the pixel showing `world` (single pixels carry the rotation's noise).
 float window_mean(const PipelineRun& run, const Image& ao, glm::vec3 world) {

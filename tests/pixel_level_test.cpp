@@ -1,5 +1,6 @@
 // One depth pyramid level per pixel (`level_reach`) in the techniques whose taps span a world-space
 // radius: it moves where a far-reaching pixel reads its taps, not what the taps measure.
+#include "test_pipelines.hpp"
 #include "test_support.hpp"
 
 #include "check/conformance.hpp"
@@ -26,21 +27,13 @@ const Technique kTechniques[] = {
     {"ssao", "{radius: 1}"},
 };
 
-// The reference's views of the analytic scenes (tests/reference_test.cpp).
-const std::string kCornerView = "{eye: [0, 2.2, 2.6], target: [0, 0, 0.9], fov_y_deg: 60}";
-const std::string kOblique = "{eye: [0, 3, 8], target: [0, 0, 2], fov_y_deg: 60}";
-
 // At 96x72 these views put the 1 m radius 15 to 31 pixels from the pixel: a reach of 16 pixels
 // sends nearly every pixel to level 1, as a reach of 300 does at 3840x2160 on the default view.
 const std::string kCoarse = "ao.level_reach=16";
 
 std::unique_ptr<PipelineRun> render(const Technique& technique, const std::string& scene, const std::string& camera,
                                     const std::vector<std::string>& overrides = {}) {
-  auto run = make_run("output: {width: 96, height: 72}\nscene: " + scene + "\ncamera: " + camera +
-                          "\npasses:\n  - {name: gbuffer, plugin: gbuffer}\n"
-                          "  - {name: ao, plugin: " + technique.plugin + ", params: " + technique.params +
-                          ", inputs: {depth: gbuffer.depth, normal: gbuffer.normal}}\n",
-                      overrides);
+  auto run = make_run(ao_pipeline(technique.plugin, scene, camera, technique.params), overrides);
   run->render(1);
   return run;
 }

@@ -1,6 +1,7 @@
 // The ray-traced reference proven against closed forms, and its bookkeeping: sky, determinism, cache.
 #include "closed_forms.hpp"
 #include "reference_profile.hpp"
+#include "test_pipelines.hpp"
 
 #include <numbers>
 
@@ -12,7 +13,7 @@ constexpr double kPi = std::numbers::pi;
 TEST(Reference, MatchesTheCornerClosedFormAcrossTheFloor) {
   const float radius = 1.5f;
   const int rays = 256;
-  auto run = rendered("corner", "{eye: [0, 2.2, 2.6], target: [0, 0, 0.9], fov_y_deg: 60}", 128, 96);
+  auto run = rendered("corner", kCornerView, 128, 96);
   expect_profile(trace(*run, {rays, radius, Falloff::None}), rays, 0.05, 2e-3,
                  [](glm::vec3 p) { return static_cast<double>(p.z); },
                  [&](double d) { return corner_visibility(d, radius); });
@@ -35,7 +36,7 @@ double corner_obscurance(double d, double radius, const std::function<double(dou
 TEST(Reference, MatchesTheCornerClosedFormForEachFalloff) {
   const float radius = 1.5f;
   const int rays = 128;
-  auto run = rendered("corner", "{eye: [0, 2.2, 2.6], target: [0, 0, 0.9], fov_y_deg: 60}");
+  auto run = rendered("corner", kCornerView);
   const std::pair<Falloff, std::function<double(double)>> falloffs[] = {
       {Falloff::Linear, [](double x) { return 1 - x; }},
       {Falloff::Quadratic, [](double x) { return 1 - x * x; }},
@@ -54,7 +55,7 @@ TEST(Reference, MatchesTheCornerClosedFormForEachFalloff) {
 // point: form factor r^3 / (x^2 + r^2)^(3/2) when R reaches past the whole sphere.
 TEST(Reference, MatchesTheSphereOnPlaneClosedForm) {
   const int rays = 256;
-  auto run = rendered("sphere_on_plane", "{eye: [0, 4, 3], target: [0, 0.5, 0], fov_y_deg: 60}", 128, 96);
+  auto run = rendered("sphere_on_plane", kSphereView, 128, 96);
   // The 48 x 96 tessellation is inscribed in the sphere: it subtends up to ~0.3 % less.
   expect_profile(trace(*run, {rays, 50.0f, Falloff::None}), rays, 0.1, 3e-3,
                  [](glm::vec3 p) { return std::hypot(static_cast<double>(p.x), static_cast<double>(p.z)); },
@@ -69,7 +70,7 @@ TEST(Reference, SeesAnOpenPlaneExactlyUnoccluded) {
 }
 
 TEST(Reference, MarksSkyAndKeepsGeometryInTheUnitInterval) {
-  auto run = rendered("default", "{eye: [5.5, 1.5, 6.5], target: [0, 1.5, 0], fov_y_deg: 60}");
+  auto run = rendered("default", kWithSky);
   const RunReference reference = reference_for_run(*run, {32, 1.0f, Falloff::None}, {});
   const float far = run->renderer().camera().far;
   int sky = 0;
@@ -84,7 +85,7 @@ TEST(Reference, MarksSkyAndKeepsGeometryInTheUnitInterval) {
 }
 
 TEST(Reference, GivesTheSameBytesEveryRun) {
-  auto run = rendered("box", "{eye: [2.5, 1.8, 3], target: [0, 0.4, 0], fov_y_deg: 50}");
+  auto run = rendered("box", kBoxCorner);
   const ReferenceSettings settings{48, 1.0f, Falloff::None};
   EXPECT_EQ(reference_for_run(*run, settings, {}).visibility.pixels,
             reference_for_run(*run, settings, {}).visibility.pixels);
@@ -92,7 +93,7 @@ TEST(Reference, GivesTheSameBytesEveryRun) {
 
 TEST(Reference, CachesByWhatDeterminesIt) {
   const auto cache = temp_dir();
-  auto run = rendered("box", "{eye: [2.5, 1.8, 3], target: [0, 0.4, 0], fov_y_deg: 50}");
+  auto run = rendered("box", kBoxCorner);
   const ReferenceSettings settings{16, 1.0f, Falloff::None};
   const RunReference first = reference_for_run(*run, settings, cache);
   const RunReference second = reference_for_run(*run, settings, cache);

@@ -3,6 +3,7 @@
 // screen it is brighter; an open plane is exactly unoccluded; a finite thickness only opens rays.
 #include "closed_forms.hpp"
 #include "reference_profile.hpp"
+#include "test_pipelines.hpp"
 
 namespace aolab::test {
 namespace {
@@ -13,7 +14,6 @@ ReferenceSettings screen_space(int rays, float radius, float thickness = std::nu
 
 // The corner's front view sees the wall up to ~2.3 m and across +-2.5 m, so every ray of length
 // 0.5 m from a floor point within 0.5 m of the centre line ends on screen.
-constexpr const char* kCornerFront = "{eye: [0, 1.5, 4], target: [0, 0.5, 0], fov_y_deg: 50}";
 
 std::vector<TracedPixel> near_centre_line(std::vector<TracedPixel> pixels) {
   std::erase_if(pixels, [](const TracedPixel& pixel) { return std::abs(pixel.world.x) > 0.5f; });
@@ -89,7 +89,7 @@ TEST(ScreenSpaceLimit, SeesAConvexSurfaceUnoccluded) {
 // A finite thickness blocks a subset of what an infinite one blocks, and opens the rays that
 // pass far behind the box's silhouette.
 TEST(ScreenSpaceLimit, AFiniteThicknessOnlyOpensRays) {
-  auto run = rendered("box", "{eye: [2.5, 1.8, 3], target: [0, 0.4, 0], fov_y_deg: 50}");
+  auto run = rendered("box", kBoxCorner);
   const auto infinite = trace(*run, screen_space(32, 1.0f));
   const auto thin = trace(*run, screen_space(32, 1.0f, 0.05f));
   ASSERT_EQ(infinite.size(), thin.size());
@@ -103,7 +103,7 @@ TEST(ScreenSpaceLimit, AFiniteThicknessOnlyOpensRays) {
 
 TEST(ScreenSpaceLimit, IsCachedApartFromTheReferenceAndByThickness) {
   const auto cache = temp_dir();
-  auto run = rendered("box", "{eye: [2.5, 1.8, 3], target: [0, 0.4, 0], fov_y_deg: 50}");
+  auto run = rendered("box", kBoxCorner);
   const RunReference full = reference_for_run(*run, {16, 1.0f, Falloff::None}, cache);
   const RunReference limit = reference_for_run(*run, screen_space(16, 1.0f), cache);
   EXPECT_FALSE(limit.from_cache);

@@ -1,5 +1,6 @@
 // What every AO technique must do: the conformance suite over every base technique built, and
 // how each estimator's radius acts, checked on the smallest scenes that show it.
+#include "test_pipelines.hpp"
 #include "test_support.hpp"
 
 #include "check/conformance.hpp"
@@ -65,8 +66,6 @@ std::string pipeline(const Technique& technique, const std::string& scene, const
          "\npasses:\n  - {name: gbuffer, plugin: gbuffer}\n  - " + ao + "\n";
 }
 
-const std::string kBoxView = "{eye: [0, 2.5, 4], target: [0, 0.3, 0], fov_y_deg: 50}";
-const std::string kWithSky = "{eye: [5.5, 1.5, 6.5], target: [0, 1.5, 0], fov_y_deg: 60}";
 
 class EveryTechnique : public ::testing::TestWithParam<Technique> {};
 

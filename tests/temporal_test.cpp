@@ -1,5 +1,6 @@
 // Temporal accumulation: on a still camera it averages the frames' rotated noise away; on a moving
 // one it keeps the history only where the reprojected depth agrees, so edges do not smear.
+#include "test_pipelines.hpp"
 #include "test_support.hpp"
 
 #include "metrics/error_metrics.hpp"
@@ -11,8 +12,6 @@
 
 namespace aolab::test {
 namespace {
-
-const std::string kBoxView = "{eye: [0, 2.5, 4], target: [0, 0.3, 0], fov_y_deg: 50}";
 
 // GTAO at 1 slice per frame as `raw`, then (with `temporal`) its accumulation as `ao`.
 std::string gtao_pipeline(const std::string& camera, bool temporal = true) {

@@ -1,4 +1,5 @@
 // UE4-style paired-horizon AO on the smallest scenes that show each property.
+#include "test_pipelines.hpp"
 #include "test_support.hpp"
 
 #include "gl/readback.hpp"
@@ -12,18 +13,9 @@
 namespace aolab::test {
 namespace {
 
-std::string ao_pipeline(const std::string& scene, const std::string& camera, const std::string& params = "{}") {
-  return "output: {width: 96, height: 64}\n"
-         "scene: " + scene + "\n"
-         "camera: " + camera + "\n"
-         "passes:\n"
-         "  - {name: gbuffer, plugin: gbuffer}\n"
-         "  - {name: ao, plugin: ue4, params: " + params + ", inputs: {depth: gbuffer.depth, normal: gbuffer.normal}}\n";
+std::string ue4_pipeline(const std::string& scene, const std::string& camera, const std::string& params = "{}") {
+  return ao_pipeline("ue4", scene, camera, params, 96, 64);
 }
-
-const std::string kTopDown = "{eye: [0, 6, 0], target: [0, 0, 0], up: [0, 0, -1], fov_y_deg: 60}";
-const std::string kOblique = "{eye: [0, 3, 8], target: [0, 0, 2], fov_y_deg: 60}";
-const std::string kBoxView = "{eye: [0, 2.5, 4], target: [0, 0.3, 0], fov_y_deg: 50}";
 // The contact tests use 0.5 m: at 96x64 the study's 0.05 m spans under one pixel on this view.
 const std::string kCreaseRadius = "{radius: 0.5}";
 
@@ -42,7 +34,7 @@ float neighbourhood_mean(const Image& ao, glm::ivec2 center, int half) {
 
 TEST(UE4, FlatPlaneFacingTheCameraIsUnoccluded) {
   for (const char* radius : {"0.05", "0.5", "2"}) {
-    auto run = make_run(ao_pipeline("plane", kTopDown), {std::string("ao.radius=") + radius});
+    auto run = make_run(ue4_pipeline("plane", kTopDown), {std::string("ao.radius=") + radius});
     run->render(1);
     const Stats ao = channel_stats(run->read("ao", "ao"));
     EXPECT_GE(ao.min, 0.98f) << "radius " << radius;
@@ -52,14 +44,14 @@ TEST(UE4, FlatPlaneFacingTheCameraIsUnoccluded) {
 
 TEST(UE4, ObliqueFloorHasNoSelfOcclusion) {
   for (const char* radius : {"0.05", "0.5", "2"}) {
-    auto run = make_run(ao_pipeline("plane", kOblique), {std::string("ao.radius=") + radius, "ao.samples=16"});
+    auto run = make_run(ue4_pipeline("plane", kOblique), {std::string("ao.radius=") + radius, "ao.samples=16"});
     run->render(1);
     EXPECT_GE(channel_stats(run->read("ao", "ao")).min, 0.98f) << "radius " << radius;
   }
 }
 
 TEST(UE4, BoxOnTheFloorDarkensTheContactCrease) {
-  auto run = make_run(ao_pipeline("box", kBoxView, kCreaseRadius));
+  auto run = make_run(ue4_pipeline("box", kBoxView, kCreaseRadius));
   run->render(1);
   const Image ao = run->read("ao", "ao");
   // The unit box sits on [-0.5, 0.5]^2; its front face is at z = 0.5.
@@ -73,7 +65,7 @@ TEST(UE4, BoxOnTheFloorDarkensTheContactCrease) {
 
 TEST(UE4, StaysInUnitRangeWithSky) {
   for (const char* radius : {"0.05", "1", "20"}) {
-    auto run = make_run(ao_pipeline("default", "{eye: [5.5, 1.5, 6.5], target: [0, 1.5, 0], fov_y_deg: 60}"),
+    auto run = make_run(ue4_pipeline("default", kWithSky),
                         {std::string("ao.radius=") + radius, "ao.intensity=4", "ao.power=8"});
     run->render(1);
     const Image ao = run->read("ao", "ao");
@@ -86,8 +78,8 @@ TEST(UE4, StaysInUnitRangeWithSky) {
 }
 
 TEST(UE4, SetOverridesReachTheShader) {
-  auto dark = make_run(ao_pipeline("box", kBoxView, kCreaseRadius));
-  auto none = make_run(ao_pipeline("box", kBoxView, kCreaseRadius), {"ao.intensity=0"});
+  auto dark = make_run(ue4_pipeline("box", kBoxView, kCreaseRadius));
+  auto none = make_run(ue4_pipeline("box", kBoxView, kCreaseRadius), {"ao.intensity=0"});
   dark->render(1);
   none->render(1);
   EXPECT_LT(channel_stats(dark->read("ao", "ao")).min, 0.8f);
@@ -98,7 +90,7 @@ TEST(UE4, SamplesAreRoundedToWholePairsOfSteps) {
   // samples = 2 * pairs * steps taps, rounded down: 9 runs as 8 (2 pairs of 2 steps); 16 runs
   // 4 pairs, a different image; steps = 4 at 16 samples is 2 pairs of 4 steps, different again.
   auto render = [](const std::vector<std::string>& overrides) {
-    auto run = make_run(ao_pipeline("box", kBoxView, kCreaseRadius), overrides);
+    auto run = make_run(ue4_pipeline("box", kBoxView, kCreaseRadius), overrides);
     run->render(1);
     return run->read("ao", "ao");
   };
@@ -118,7 +110,7 @@ TEST(UE4, MoreRadiusDarkensTheCreaseNeighbourhood) {
   const glm::vec3 points[] = {{0.0f, 0.0f, 0.65f}, {0.0f, 0.0f, 0.9f}};
   float previous[] = {2.0f, 2.0f};
   for (const char* radius : {"0.05", "0.25", "0.5", "1"}) {
-    auto run = make_run(ao_pipeline("box", kBoxView), {std::string("ao.radius=") + radius});
+    auto run = make_run(ue4_pipeline("box", kBoxView), {std::string("ao.radius=") + radius});
     run->render(1);
     const Image ao = run->read("ao", "ao");
     for (int i = 0; i < 2; ++i) {
@@ -140,7 +132,7 @@ TEST(UE4, MoreIntensityAndPowerDarkenTheCrease) {
   for (const char* parameter : {"intensity", "power"}) {
     float previous = 2.0f;
     for (const char* value : {"0.5", "1", "2", "4"}) {
-      auto run = make_run(ao_pipeline("box", kBoxView, kCreaseRadius), {std::string("ao.") + parameter + "=" + value});
+      auto run = make_run(ue4_pipeline("box", kBoxView, kCreaseRadius), {std::string("ao.") + parameter + "=" + value});
       run->render(1);
       const Image ao = run->read("ao", "ao");
       const float crease = ao.at(project(*run, {0.0f, 0.02f, 0.53f}).x, project(*run, {0.0f, 0.02f, 0.53f}).y);
@@ -161,7 +153,7 @@ TEST(UE4, RunsAsAChildAtOtherSizesThanItsInputs) {
   // A wrapper (MSSAO) runs the base through Host::create_child with inputs and output of any size.
   // Half-size output from full-size inputs: the shader maps the fragment into the inputs and
   // scales the radius to their pixels, so the crease and the open floor read as at full size.
-  auto full = make_run(ao_pipeline("box", kBoxView, kCreaseRadius));
+  auto full = make_run(ue4_pipeline("box", kBoxView, kCreaseRadius));
   full->render(1);
   Host& host = full->renderer();
   ParamValues params = ParamValues::defaults(*plugins().find("ue4"));
