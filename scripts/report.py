@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Charts and an HTML report from the results folder of `aolab bench`.
 
-Usage: report.py DIR
+Usage: report.py DIR, run by aolab (`aolab report DIR`), which passes the declared metrics (their
+ids, meanings and which way each is better) as JSON in AOLAB_METRICS.
 Reads DIR/results.csv (and DIR/sweep.json), writes DIR/charts/*.png and DIR/report.html, which
 opens from disk with no server. A folder of `aolab stability` (DIR/stability.json, no results.csv)
 gets its charts, DIR/charts/stability-*.png, from stability_charts.py. Needs python3-matplotlib (Debian's; `aolab` runs /usr/bin/python3).
@@ -11,6 +12,7 @@ import csv
 import html
 import json
 import math
+import os
 import pathlib
 import re
 import sys
@@ -21,7 +23,24 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
 
 SHORT_NAMES = {"samples": "s", "radius": "r", "levels": "L"}
+SPEED_ACCURACY_METRICS = ("rmse", "ssim")  # a chart each
+TABLE_ERRORS = (("rmse", "ao"), ("rmse", "final"), ("ssim", "ao"), ("ssim", "final"), ("bias", "final"))
+BUDGET_METRIC = "rmse"  # as `aolab recommend` ranks by default
 LEVEL_COLUMN = re.compile(r"^(?P<pass>[^.]+)\.level_(?P<level>\d+)\.wall_ms\.median$")
+
+
+def declared_metrics():
+    """The metrics by id as aolab declares them (core/metrics/metric.hpp): id, meaning, better
+    ("lower", "higher", "near_zero" or "neither"), min and max."""
+    text = os.environ.get("AOLAB_METRICS")
+    if not text:
+        sys.exit(f"{sys.argv[0]}: AOLAB_METRICS is not set: aolab sets it when it runs this script")
+    return {metric["id"]: metric for metric in json.loads(text)}
+
+
+def as_error(metric, value):
+    """The value as an error to minimise, the way the metric is better (metric_error in aolab)."""
+    return {"lower": value, "higher": -value, "near_zero": abs(value)}[metric["better"]]
 
 
 def number(row, column):
@@ -89,34 +108,39 @@ def technique_colours(rows):
     return {t: cycle[i % len(cycle)] for i, t in enumerate(techniques)}
 
 
-def pareto_front(points, better_high):
-    """Points (ms, accuracy, row) that no other point beats in both time and accuracy."""
+def pareto_front(points, error_of=lambda value: value):
+    """Points (ms, value, row) that no other point beats in both time and error_of(value)."""
     front, best = [], None
-    for ms, value, row in sorted(points, key=lambda p: (p[0], -p[1] if better_high else p[1])):
-        if best is None or (value > best if better_high else value < best):
+    for ms, value, row in sorted(points, key=lambda p: (p[0], error_of(p[1]))):
+        if best is None or error_of(value) < best:
             front.append((ms, value, row))
-            best = value
+            best = error_of(value)
     return front
 
 
-def speed_accuracy_chart(rows, colours, out, title):
-    fig, axes = plt.subplots(1, 2, figsize=(13, 5.5))
+def better_text(metric):
+    return {"lower": "lower is better", "higher": "higher is better", "near_zero": "nearer 0 is better"}[metric["better"]]
+
+
+def speed_accuracy_chart(rows, colours, metrics, out, title):
+    fig, axes = plt.subplots(1, len(SPEED_ACCURACY_METRICS), figsize=(13, 5.5))
     fronts = {}
-    for ax, stat, better_high, name in ((axes[0], "rmse", False, "RMSE"), (axes[1], "ssim", True, "SSIM")):
+    for ax, stat in zip(axes, SPEED_ACCURACY_METRICS):
+        metric = metrics[stat]
         points = [(ao_ms(r), error(r, stat), r) for r in rows if ao_ms(r) is not None and error(r, stat) is not None]
         for technique, colour in colours.items():
             mine = [p for p in points if p[2]["technique"] == technique]
             if mine:
                 ax.scatter([p[0] for p in mine], [p[1] for p in mine], color=colour, label=technique, s=28, zorder=3)
-        front = pareto_front(points, better_high)
-        fronts[name] = front
+        front = pareto_front(points, lambda value: as_error(metric, value))
+        fronts[stat] = front
         if front:
             ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="black", lw=1, zorder=2,
                     label="Pareto front")
             for ms, value, row in front:
                 ax.annotate(label(row), (ms, value), textcoords="offset points", xytext=(4, 4), fontsize=7)
         ax.set_xlabel("AO pass, median ms")
-        ax.set_ylabel(f"{name} of the final AO against the reference ({'higher' if better_high else 'lower'} is better)")
+        ax.set_ylabel(f"{stat} of the final AO against the reference ({better_text(metric)})")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     finish(fig, out, f"Speed against accuracy: {title}")
@@ -235,9 +259,9 @@ def cell(value, digits=3):
     return f'<td data-v="{value}">{value:.{digits}f}</td>'
 
 
-TABLE_COLUMNS = ("technique", "params", "scene", "view", "size", "AO ms", "p10", "p90", "blur ms", "frame ms",
-                 "RMSE (AO)", "RMSE (final)", "SSIM (AO)", "SSIM (final)", "bias (final)",
-                 "% pixels AO changes", "% pixels off the reference's")
+TABLE_COLUMNS = (("technique", "params", "scene", "view", "size", "AO ms", "p10", "p90", "blur ms", "frame ms")
+                 + tuple(f"{stat} ({image})" for stat, image in TABLE_ERRORS)
+                 + ("% pixels AO changes", "% pixels off the reference's"))
 
 
 BUDGETS_MS = (25, 50, 100, 200)
@@ -251,14 +275,15 @@ def ao_blur_ms(row):
     return None if ao is None or blur is None else ao + blur
 
 
-def budget_tables(rows):
-    """Per size and reference radius: the most accurate setting (mean final RMSE over its views)
-    whose AO and blur fit each budget, as `aolab recommend` answers it."""
+def budget_tables(rows, metric):
+    """Per size and reference radius: the most accurate setting (by the mean final `metric` over its
+    views) whose AO and blur fit each budget, as `aolab recommend` answers it."""
+    stat = metric["id"]
     groups = collections.defaultdict(lambda: collections.defaultdict(list))
     for row in rows:
-        ms, rmse = ao_blur_ms(row), error(row, "rmse")
-        if ms is not None and rmse is not None:
-            groups[(size(row), row["radius"])][(row["technique"], row["params"])].append((ms, rmse))
+        ms, value = ao_blur_ms(row), error(row, stat)
+        if ms is not None and value is not None:
+            groups[(size(row), row["radius"])][(row["technique"], row["params"])].append((ms, value))
     sections = []
     for (size_text, radius), settings in sorted(groups.items()):
         means = [(sum(v[0] for v in views) / len(views), sum(v[1] for v in views) / len(views), technique, params)
@@ -269,11 +294,11 @@ def budget_tables(rows):
             if not fitting:
                 lines.append(f"<tr><td>{budget}</td><td colspan='4'>nothing fits</td></tr>")
                 continue
-            ms, rmse, technique, params = min(fitting, key=lambda m: m[1])
+            ms, value, technique, params = min(fitting, key=lambda m: as_error(metric, m[1]))
             lines.append(f"<tr><td>{budget}</td><td>{html.escape(technique)}</td>"
-                         f"<td>{html.escape(params or 'defaults')}</td><td>{rmse:.4f}</td><td>{ms:.2f}</td></tr>")
+                         f"<td>{html.escape(params or 'defaults')}</td><td>{value:.4f}</td><td>{ms:.2f}</td></tr>")
         sections.append(f"<h3>{size_text}, reference R {html.escape(radius)} m</h3><table><tr><th>budget ms</th>"
-                        f"<th>technique</th><th>params</th><th>final RMSE</th><th>AO + blur ms</th></tr>"
+                        f"<th>technique</th><th>params</th><th>final {stat}</th><th>AO + blur ms</th></tr>"
                         f"{''.join(lines)}</table>")
     return "<h2>Most accurate technique per budget</h2>" + "".join(sections)
 
@@ -289,8 +314,7 @@ def rows_table(rows):
         cells += cell(ao_ms(row), 2) + cell(pass_ms(row, ao, "p10"), 2) + cell(pass_ms(row, ao, "p90"), 2)
         cells += cell(pass_ms(row, final) if final != ao else None, 2)
         cells += cell(number(row, "frame.wall_ms.median"), 2)
-        cells += cell(error(row, "rmse", "ao"), 4) + cell(error(row, "rmse"), 4)
-        cells += cell(error(row, "ssim", "ao"), 4) + cell(error(row, "ssim"), 4) + cell(error(row, "bias"), 4)
+        cells += "".join(cell(error(row, stat, image), 4) for stat, image in TABLE_ERRORS)
         cells += cell(number(row, "diff.final_vs_no_ao.ignore_less_percent"), 2)
         cells += cell(number(row, "diff.final_vs_reference.ignore_less_percent"), 2)
         body.append(f"<tr>{cells}</tr>")
@@ -333,9 +357,10 @@ def front_list(fronts):
 
 def main():
     folder = pathlib.Path(sys.argv[1])
+    metrics = declared_metrics()
     if (folder / "stability.json").exists() and not (folder / "results.csv").exists():
         import stability_charts
-        stability_charts.stability_report(folder)
+        stability_charts.stability_report(folder, metrics)
         return
     with open(folder / "results.csv", newline="") as f:
         rows = list(csv.DictReader(f))
@@ -357,7 +382,7 @@ def main():
         if len(by_reference[name]) < 2:
             continue
         chart = f"charts/speed-accuracy-{slug(name)}.png"
-        fronts = speed_accuracy_chart(by_reference[name], colours, folder / chart, name)
+        fronts = speed_accuracy_chart(by_reference[name], colours, metrics, folder / chart, name)
         sections.append(f"<h3>{html.escape(name)}</h3><img src='{chart}'>{front_list(fronts)}")
     speed = "<h2>Speed against accuracy</h2>" + "".join(sections)
 
@@ -399,7 +424,7 @@ def main():
             "Click a column to sort.</p>")
     title = html.escape(sweep.get("name", folder.name))
     page = (f"<!doctype html><html><head><meta charset='utf-8'><title>aolab bench: {title}</title>"
-            f"<style>{STYLE}</style></head><body><h1>aolab bench: {title}</h1>{meta}{budget_tables(rows)}{speed}"
+            f"<style>{STYLE}</style></head><body><h1>aolab bench: {title}</h1>{meta}{budget_tables(rows, metrics[BUDGET_METRIC])}{speed}"
             f"{timing}{images}"
             f"<h2>Every row</h2>{rows_table(rows)}<script>{SORT_SCRIPT}</script></body></html>")
     (folder / "report.html").write_text(page)

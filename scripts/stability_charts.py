@@ -35,17 +35,20 @@ def flicker_chart(techniques, out):
     finish(fig, out, "Flicker under sub-pixel jitter and a small orbit")
 
 
-def radius_chart(techniques, out):
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+def radius_chart(techniques, metrics, out):
+    """The radius case's errors, each labelled by its metric's declared meaning."""
+    shown = [metrics["bias"], metrics["rmse"]]
+    fig, axes = plt.subplots(1, len(shown), figsize=(12, 4.5))
     for technique in techniques:
         runs = technique["cases"].get("radius", {})
         radii = sorted(runs, key=float)
-        for ax, key in ((axes[0], "bias"), (axes[1], "rmse")):
-            ax.plot([float(r) for r in radii], [value(runs[r], key) for r in radii], marker="o", label=technique["plugin"])
-    for ax, key in ((axes[0], "bias (> 0: too bright, washed out)"), (axes[1], "RMSE")):
+        for ax, metric in zip(axes, shown):
+            ax.plot([float(r) for r in radii], [value(runs[r], metric["id"]) for r in radii], marker="o",
+                    label=technique["plugin"])
+    for ax, metric in zip(axes, shown):
         ax.set_xscale("log")
         ax.set_xlabel("AO radius and reference radius, m")
-        ax.set_ylabel(key)
+        ax.set_ylabel(f"{metric['id']}: {metric['meaning']}", fontsize=8)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     axes[0].axhline(0, color="black", lw=0.8)
@@ -75,12 +78,12 @@ def image_names(technique):
     return names
 
 
-def stability_report(folder):
+def stability_report(folder, metrics):
     techniques = json.loads((folder / "stability.json").read_text())["techniques"]
     charts = folder / "charts"
     charts.mkdir(exist_ok=True)
     flicker_chart(techniques, charts / "stability-flicker.png")
-    radius_chart(techniques, charts / "stability-radius.png")
+    radius_chart(techniques, metrics, charts / "stability-radius.png")
     for name in image_names(techniques[0]) if techniques else []:
         worst_frames_chart(folder, techniques, name, charts / f"stability-{slug(name)}.png")
 

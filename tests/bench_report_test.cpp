@@ -59,7 +59,8 @@ TEST(BenchReport, TheQuickSweepWritesEveryRowChartAndTheReport) {
   const std::regex row_start("<tr>");
   EXPECT_EQ(std::distance(std::sregex_iterator(body.begin(), body.end(), row_start), std::sregex_iterator()), 6);
   for (const char* text : {"ao.samples=4", "ao.samples=8", "ao.levels=3", "160x90", "320x180", "Pareto front",
-                           "Most accurate technique per budget", "<h3>320x180, reference R 1.61 m</h3>"})
+                           "Most accurate technique per budget", "<h3>320x180, reference R 1.61 m</h3>",
+                           "<th>ssim (final)</th>", "<th>final rmse</th>"})  // named as declared
     EXPECT_NE(html.find(text), std::string::npos) << text;
 
   const CommandResult again = run_cli("report " + out.string());

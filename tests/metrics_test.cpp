@@ -250,8 +250,8 @@ TEST(Metrics, JsonNamesEveryRegionAndStatistic) {
 }
 
 // A metric declared here reaches every output that lists statistics with no other edit: the run's
-// accuracy table, compare's table and its JSON (timings.json's too), a bench row's cells and
-// tune's --metric choices.
+// accuracy table, compare's table and its JSON (timings.json's too), a bench row's cells, the
+// declarations the chart scripts read and tune's --metric choices.
 TEST(Metrics, ADeclaredMetricReachesEveryOutput) {
   const std::size_t largest = declare_metric({"test_largest_abs", "largest |estimate - reference|", Better::Lower, 0, 1, 0,
                                               true, false, [](const ErrorSamples& samples) {
@@ -281,6 +281,13 @@ TEST(Metrics, ADeclaredMetricReachesEveryOutput) {
   add_comparison(row, "err.blur", comparison);
   EXPECT_EQ(row.text("err.blur.test_largest_abs"), "0.75");
   EXPECT_EQ(row.text("err.blur.border.test_largest_abs"), "0.25");
+
+  const Json declared = metric_declarations_json().at(largest);  // what the chart scripts read
+  EXPECT_EQ(declared.at("id"), "test_largest_abs");
+  EXPECT_EQ(declared.at("better"), "lower");
+  EXPECT_EQ(declared.at("max").get<double>(), 1.0);
+  EXPECT_TRUE(metric_declarations_json().at(kFitGain).at("max").is_null());  // unbounded
+  EXPECT_EQ(metric_declarations_json().at(kSsim).at("better"), "higher");
 
   EXPECT_EQ(parse_tune_metric("test_largest_abs"), largest);
   EXPECT_DOUBLE_EQ(metric_error(comparison.all, largest), comparison.all[largest]);

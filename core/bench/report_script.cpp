@@ -1,6 +1,7 @@
 #include "bench/report_script.hpp"
 
 #include "io/install_layout.hpp"
+#include "metrics/metrics_json.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,6 +12,8 @@
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace aolab {
 namespace {
@@ -26,14 +29,34 @@ std::string python() {
   return access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
 }
 
+// This process's environment and AOLAB_METRICS, the declared metrics as JSON: the scripts take the
+// metrics' ids, meanings and which way each is better from there.
+std::vector<std::string> script_environment() {
+  std::vector<std::string> variables;
+  for (char** variable = environ; *variable; ++variable)
+    if (!std::string_view(*variable).starts_with("AOLAB_METRICS=")) variables.emplace_back(*variable);
+  variables.push_back("AOLAB_METRICS=" + metric_declarations_json().dump());
+  return variables;
+}
+
+// The null-terminated array of C strings exec takes; `texts` must outlive it.
+std::vector<char*> exec_array(std::vector<std::string>& texts) {
+  std::vector<char*> pointers;
+  for (std::string& text : texts) pointers.push_back(text.data());
+  pointers.push_back(nullptr);
+  return pointers;
+}
+
 int run_script(const std::string& name, const std::filesystem::path& folder) {
   const std::string interpreter = python();
   const std::string script = script_file(name).string();
-  const std::string target = folder.string();
+  std::vector<std::string> arguments{interpreter, script, folder.string()};
+  std::vector<std::string> environment = script_environment();
+  const std::vector<char*> argv = exec_array(arguments), envp = exec_array(environment);
   const pid_t child = fork();
   if (child < 0) throw std::runtime_error(std::string("cannot start the report script: ") + std::strerror(errno));
   if (child == 0) {
-    execlp(interpreter.c_str(), interpreter.c_str(), script.c_str(), target.c_str(), static_cast<char*>(nullptr));
+    execvpe(interpreter.c_str(), argv.data(), envp.data());
     _exit(127);
   }
   int status = 0;

@@ -8,7 +8,8 @@
 namespace aolab {
 
 // Runs the script with AOLAB_PYTHON, else Debian's /usr/bin/python3 (where python3-matplotlib
-// installs), else the first python3 on PATH. Returns the script's exit code; throws
+// installs), else the first python3 on PATH, with the declared metrics as JSON in AOLAB_METRICS
+// (metric_declarations_json), so the scripts spell no metric's direction or meaning themselves. Returns the script's exit code; throws
 // std::runtime_error when the script cannot be found or started.
 int run_report_script(const std::filesystem::path& folder);
 int run_tune_chart_script(const std::filesystem::path& folder);
