@@ -3,6 +3,7 @@
 #include "io/json.hpp"
 #include "reference/pixel_geometry.hpp"
 #include "reference/run_reference.hpp"
+#include "stability/stability_cases.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -99,6 +100,19 @@ TEST_P(StabilityOfEveryTechnique, RunsThroughEveryCaseWithFiniteNumbers) {
 }
 
 const std::string kStability = "stability " AOLAB_SOURCE_DIR "/configs/alchemy.yaml --size 32x18 --no-report";
+
+// Progress counts a step per run, and per frame of an orbit where the case's data says it orbits.
+TEST(StabilityCases, TheThinCaseCountsTheFramesOfItsOrbit) {
+  auto run = make_run(kFloor);
+  StabilitySettings settings;
+  settings.frames = 5;
+  for (const StabilityCase& stability_case : stability_cases(run->config(), {1.0f})) {
+    const bool thin = stability_case.name == "thin";
+    EXPECT_EQ(stability_case.orbits, thin) << stability_case.name;
+    EXPECT_EQ(case_steps(stability_case, settings), (thin ? 6 : 1) * static_cast<int>(stability_case.runs.size()))
+        << stability_case.name;
+  }
+}
 
 TEST(StabilityCommand, BadInputFailsAtOnceWithOneLine) {
   const fs::path out = temp_dir();
