@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 
 namespace {
 
@@ -16,7 +18,8 @@ constexpr double kStudyWeights[] = {1.0, 0.5, 0.3, 0.3, 0.3};
 
 constexpr ParamInfo kParams[] = {
     {"levels", "Levels", ParamType::Int, 5, 1, 8, "", ParamRole::Cost,
-     "Resolution levels, each half the size of the one above; 1 runs the base alone at full resolution."},
+     "Resolution levels the base runs at, each half the size of the one above (not a base's depth pyramid "
+     "`levels`); 1 runs the base alone at full resolution."},
     {"combine", "Combine", ParamType::Enum, 0, 0, 1, "", ParamRole::Quality,
      "weighted sums per-level occlusion times its weight (the study); hoang_low combines the maximum and the "
      "mean of the levels (the paper).",
@@ -87,9 +90,21 @@ class Mssao final : public Pass {
     const PluginDescriptor* blur = host.find_plugin("blur");
     if (!blur) throw std::runtime_error("mssao: the 'blur' plugin is needed to blur levels (or set blur: false)");
     ParamValues params = ParamValues::defaults(*blur);
-    params.values[params.index_of("mode")] = {1};  // bilateral
+    set_choice(params, "mode", "bilateral");
     params.values[params.index_of("radius")] = {2};
     return params;
+  }
+
+  // Sets the Enum parameter `id` to the choice named `choice`, found among those its plugin declares.
+  static void set_choice(ParamValues& params, std::string_view id, std::string_view choice) {
+    const int index = params.index_of(id);
+    const ParamInfo& info = params.plugin->params[index];
+    const char* const* const end = info.choices + info.choice_count;
+    const char* const* const found = std::find_if(info.choices, end, [&](const char* name) { return name == choice; });
+    if (found == end)
+      throw std::runtime_error("mssao: plugin '" + std::string(params.plugin->id) + "' has no " + std::string(id) +
+                               " '" + std::string(choice) + "'");
+    params.values[index] = {static_cast<double>(found - info.choices)};
   }
 
   std::vector<Level> build_pyramid(Frame& frame) {
