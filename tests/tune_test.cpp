@@ -113,9 +113,9 @@ TEST(TuneSearchSpace, ByDefaultLeavesCostParametersAndUntunableChoicesAlone) {
 }
 
 TEST(TuneSearchSpace, NamedCostParametersAreSearchedButUntunableChoicesNever) {
-  const std::vector<std::string> cost = {"samples", "levels"};
+  const std::vector<std::string> cost = {"samples", "sigma"};
   EXPECT_EQ(names(SearchSpace(load("alchemy.yaml"), cost, "--params")), cost);
-  for (const std::string untunable : {"normal", "blend.mode"}) {
+  for (const std::string untunable : {"normal", "levels", "blend.mode"}) {
     const std::vector<std::string> requested = {untunable};
     try {
       const SearchSpace space(load("alchemy.yaml"), requested, "--params");

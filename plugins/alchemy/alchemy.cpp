@@ -21,9 +21,7 @@ constexpr ParamInfo kParams[] = {
      "Exponent on the result: higher deepens dark regions."},
     {"epsilon", "Epsilon", ParamType::Float, 1e-4, 1e-6, 1.0, "m^2", ParamRole::Quality,
      "Guards the division by |v|^2 for taps very close to the shaded point."},
-    {"levels", "Pyramid levels", ParamType::Int, 1, 1, 8, "", ParamRole::Cost,
-     "Depth pyramid levels including full resolution: taps 16 px or more from the pixel read coarser levels "
-     "(fewer cache lines at large radii and sizes); 1 reads full resolution only and builds no pyramid."},
+    DepthPyramid::param(),
     {.id = "normal", .label = "Normal", .type = ParamType::Enum, .default_value = 0, .min = 0, .max = 1, .unit = "",
      .role = ParamRole::Quality,
      .doc = "gbuffer reads the normal input; depth takes the face normal from the depth's screen-space derivatives "
@@ -39,32 +37,23 @@ constexpr SlotInfo kOutputs[] = {
     {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1], 1 = unoccluded."},
 };
 
-// The sample count is compiled in, so the tap loop unrolls; so are the pyramid's use (LEVELS), the
-// normal's source and the contrast k (pow folds away at k = 1).
+// The sample count is compiled in, so the tap loop unrolls; so are the pyramid's use, the normal's
+// source and the contrast k (pow folds away at k = 1).
 class Alchemy final : public Pass {
  public:
-  Alchemy(Host& host, const PassSetup& setup)
-      : host_(host), pyramid_(host), levels_(setup.params->integer("levels")),
-        program_(host.program("alchemy/alchemy.frag",
-                              {param_define(*setup.params, "samples"), param_define(*setup.params, "levels"),
-                               param_define(*setup.params, "normal"),
-                               param_define(*setup.params, "k")})) {}
+  Alchemy(Host& host, const PassSetup& setup) : host_(host), pyramid_(host) { program_for(*setup.params); }
 
-  void execute(Frame& frame) override {
-    if (levels_ == 1) {
-      host_.fullscreen(frame, program_);
-      return;
-    }
-    const Texture pyramid = pyramid_.build(frame, frame.input("depth"), levels_);
-    host_.fullscreen(frame, program_, {.textures = {{"depth_pyramid", pyramid}}, .uniforms = {{"u_levels", pyramid.levels}}});
-    host_.release(pyramid);
-  }
+  void execute(Frame& frame) override { pyramid_.draw(frame, program_for(*frame.params)); }
 
  private:
+  ProgramId program_for(const ParamValues& params) {
+    return host_.program("alchemy/alchemy.frag", DepthPyramid::with_define(params, {param_define(params, "samples"),
+                                                                                   param_define(params, "normal"),
+                                                                                   param_define(params, "k")}));
+  }
+
   Host& host_;
   DepthPyramid pyramid_;
-  int levels_;
-  ProgramId program_;
 };
 
 constexpr PluginDescriptor kDescriptor{

@@ -6,16 +6,13 @@
 // "+ z_C beta" with z_C the (negative) camera-space z; with positive depth that is "- beta z".
 // NORMAL 0 reads n from the G-buffer; NORMAL 1 takes the face normal from C's screen-space
 // derivatives, as SAO does, so the pass needs no normal image.
-// With LEVELS > 1 a tap h pixels from the centre reads its depth from the pyramid level for h
-// (common/depth_pyramid.glsl), as SAO does; the tap's position stays its full-resolution texel.
+// With DEPTH_PYRAMID a tap h pixels from the centre reads its depth from the pyramid level for h
+// (common/depth_pyramid.glsl), as SAO does, at the full-resolution texel that depth came from.
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
 #include "common/texel.glsl"
-#if LEVELS > 1
 #include "common/depth_pyramid.glsl"
-#endif
 
-uniform sampler2D u_depth;
 #if NORMAL == 0
 uniform sampler2D u_normal;
 #endif
@@ -30,13 +27,9 @@ layout(location = 0) out float o_ao;
 
 // The view-space point seen at `tap`: with the pyramid, at the full-resolution texel its depth came from.
 vec3 tap_position(ivec2 tap, float offset_pixels, vec2 size) {
-#if LEVELS > 1
   ivec2 source;
   float depth = pyramid_depth(tap, offset_pixels, source);
   return view_position(vec2(source) + 0.5, depth, size);
-#else
-  return view_position(vec2(tap) + 0.5, texel_at(u_depth, tap).r, size);
-#endif
 }
 
 void main() {

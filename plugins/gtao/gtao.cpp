@@ -4,6 +4,7 @@
 #include <aolab/host.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -17,10 +18,7 @@ constexpr ParamInfo kParams[] = {
      "Planes through the view vector per pixel, rotated per pixel: more lowers noise at a linear cost."},
     {"steps", "Steps", ParamType::Int, 4, 1, 16, "", ParamRole::Cost,
      "Depth taps on each side of a slice: more finds thinner and nearer occluders; taps = 2 slices steps."},
-    {"levels", "Pyramid levels", ParamType::Int, 1, 1, 8, "", ParamRole::Cost,
-     "Depth pyramid levels including full resolution: taps 16 px or farther read coarser levels, "
-     "touching fewer cache lines; 1 reads full resolution only, builds no pyramid and is faster on "
-     "llvmpipe, whose fetch from a per-pixel level costs more than the cache misses it saves."},
+    DepthPyramid::param(),
     {"falloff", "Falloff", ParamType::Float, 0.0, 0.0, 1.0, "", ParamRole::Quality,
      "Fraction of the radius over which occluders fade out linearly; 0 cuts them off at the radius."},
     {"thickness", "Thickness heuristic", ParamType::Float, 0.0, 0.0, 1.0, "", ParamRole::Quality,
@@ -59,12 +57,7 @@ class Gtao final : public Pass {
   void execute(Frame& frame) override {
     const ProgramId program = program_for(*frame.params, static_cast<bool>(frame.output("bent_normal")),
                                           static_cast<bool>(frame.input("depth2")));
-    const int levels = frame.params->integer("levels");
-    if (levels == 1) {
-      host_.fullscreen(frame, program);
-      return;
-    }
-    pyramid_.draw(frame, program, levels);
+    pyramid_.draw(frame, program);
   }
 
  private:
@@ -72,8 +65,7 @@ class Gtao final : public Pass {
     std::vector<std::string> defines{param_define(params, "slices"), param_define(params, "steps")};
     if (bent_normal) defines.emplace_back("WRITE_BENT_NORMAL");
     if (second_layer) defines.emplace_back("SECOND_LAYER");
-    if (params.integer("levels") == 1) defines.emplace_back("FULL_RESOLUTION");
-    return host_.program("gtao/gtao.frag", defines);
+    return host_.program("gtao/gtao.frag", DepthPyramid::with_define(params, std::move(defines)));
   }
 
   Host& host_;

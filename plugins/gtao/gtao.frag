@@ -92,7 +92,7 @@ float four_band_arc(vec2 band, float sigma, Slice slice) {
 // the horizon so far pulls it down by `thickness` (what was seen so far may be thin). Without a
 // falloff, where a tap beyond the radius follows one inside it, the sine interpolated between them
 // to the radius (linearly in distance) counts too: a wall or floor that reaches past the radius has
-// its highest point within it there, between two taps. Unless FULL_RESOLUTION, far taps read
+// its highest point within it there, between two taps. With DEPTH_PYRAMID, far taps read
 // coarse pyramid levels (common/depth_pyramid.glsl). The loop has no branch. With SECOND_LAYER,
 // `band` is the side's floating band above the horizon (kNoBand for none).
 float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 center_pixel, vec2 direction,

@@ -1,7 +1,7 @@
 // Horizon-based AO (Bavoil & Sainz 2008): per screen direction, the attenuated rise of the horizon
 // above the surface's tangent, marched in steps through the depth buffer.
+#include <aolab/depth_pyramid.hpp>
 #include <aolab/host.hpp>
-#include <aolab/pixel_level.hpp>
 
 namespace {
 
@@ -18,7 +18,7 @@ constexpr ParamInfo kParams[] = {
      "Angle above the tangent a horizon must rise to occlude: removes self-occlusion of facets, weakens shallow creases."},
     {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "", ParamRole::Intensity,
      "Scales the occlusion: 0 turns AO off, higher darkens."},
-    PixelLevelPyramid::kParam,
+    DepthPyramid::param(),
 };
 
 constexpr SlotInfo kInputs[] = {
@@ -36,12 +36,12 @@ class Hbao final : public Pass {
 
  private:
   ProgramId program_for(const ParamValues& params) {
-    return host_.program("hbao/hbao.frag", PixelLevelPyramid::with_define(params, {param_define(params, "directions"),
-                                                                                  param_define(params, "steps")}));
+    return host_.program("hbao/hbao.frag", DepthPyramid::with_define(params, {param_define(params, "directions"),
+                                                                             param_define(params, "steps")}));
   }
 
   Host& host_;
-  PixelLevelPyramid pyramid_;
+  DepthPyramid pyramid_;
 };
 
 constexpr PluginDescriptor kDescriptor{

@@ -19,12 +19,8 @@
 #include "common/sampling.glsl"
 #include "common/texel.glsl"
 #include "common/input_texel.glsl"
-#ifdef PIXEL_LEVELS
-#include "common/pixel_level.glsl"
-PixelLevel g_pixel_level;  // this pixel's pyramid level, chosen once from its radius
-#endif
+#include "common/depth_pyramid.glsl"
 
-uniform sampler2D u_depth;
 uniform sampler2D u_normal;
 uniform float u_radius;
 uniform float u_angle_bias;
@@ -61,14 +57,9 @@ float occlusion_along(vec3 center, vec3 normal, vec2 center_pixel, vec2 directio
   for (int j = 0; j < STEPS; ++j) {
     float reach = max(1.0, radius_pixels * (float(j) + offset) / float(STEPS));
     ivec2 tap = ivec2(clamp(floor(center_pixel + reach * direction), vec2(0.0), last));
-#ifdef PIXEL_LEVELS
     ivec2 source;
-    float tap_depth = level_depth(g_pixel_level, tap, source);
+    float tap_depth = pyramid_depth(tap, reach, source);
     vec2 tap_pixel = vec2(source) + 0.5;
-#else
-    float tap_depth = texel_at(u_depth, tap).r;
-    vec2 tap_pixel = vec2(tap) + 0.5;
-#endif
     vec3 delta = view_position(tap_pixel, tap_depth, depth_size) - center;
     float distance2 = dot(delta, delta);
     if (!(tap_depth < u_far && distance2 < radius2 && distance2 > 1e-12 * radius2)) continue;
@@ -95,9 +86,6 @@ void main() {
   vec2 center_pixel = vec2(pixel) + 0.5;
   vec3 center = view_position(center_pixel, depth, depth_size);
   float radius_pixels = pixels_in_input(u_radius, depth, depth_size);
-#ifdef PIXEL_LEVELS
-  g_pixel_level = pixel_level(radius_pixels);
-#endif
   vec2 noise = interleaved_4x4_pair(interleaved_4x4(ivec2(gl_FragCoord.xy)));  // rotation, first step
   float occlusion = 0.0;
   for (int k = 0; k < DIRECTIONS; ++k) {

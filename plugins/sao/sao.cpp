@@ -12,8 +12,7 @@ constexpr ParamInfo kParams[] = {
     {"samples", "Samples", ParamType::Int, 8, 1, 64, "", ParamRole::Cost, "Taps per pixel: more lowers noise at a linear cost."},
     {"turns", "Spiral turns", ParamType::Int, 3, 1, 32, "", ParamRole::Quality,
      "Turns of the tap spiral; best coprime with the sample count (3 for 8, 7 for 16)."},
-    {"levels", "Pyramid levels", ParamType::Int, 5, 1, 8, "", ParamRole::Cost,
-     "Depth pyramid levels including full resolution; 1 reads full resolution only (slow at large radii)."},
+    DepthPyramid::param(5),
     {"sigma", "Intensity (sigma)", ParamType::Float, 1.0, 0.0, 10.0, "", ParamRole::Intensity, "Scales the occlusion sum."},
     {"beta", "Bias (beta)", ParamType::Float, 0.01, 0.0, 1.0, "m", ParamRole::Quality,
      "Height a tap must rise above the tangent plane to occlude: removes self-occlusion on flat surfaces."},
@@ -25,19 +24,19 @@ constexpr SlotInfo kOutputs[] = {{"ao", Format::R16F, 1.0f, false, "Visibility i
 
 class Sao final : public Pass {
  public:
-  // Samples and turns are compiled in: the tap loop unrolls and the spiral's rotation folds.
-  Sao(Host& host, const PassSetup& setup)
-      : host_(host), pyramid_(host),
-        ao_(host.program("sao/sao.frag", {param_define(*setup.params, "samples"), param_define(*setup.params, "turns")})) {}
+  Sao(Host& host, const PassSetup& setup) : host_(host), pyramid_(host) { program_for(*setup.params); }
 
-  void execute(Frame& frame) override {
-    pyramid_.draw(frame, ao_, frame.params->integer("levels"));
-  }
+  void execute(Frame& frame) override { pyramid_.draw(frame, program_for(*frame.params)); }
 
  private:
+  // Samples and turns are compiled in: the tap loop unrolls and the spiral's rotation folds.
+  ProgramId program_for(const ParamValues& params) {
+    return host_.program("sao/sao.frag", DepthPyramid::with_define(params, {param_define(params, "samples"),
+                                                                           param_define(params, "turns")}));
+  }
+
   Host& host_;
   DepthPyramid pyramid_;
-  ProgramId ao_;
 };
 
 constexpr PluginDescriptor kDescriptor{

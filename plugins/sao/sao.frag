@@ -25,9 +25,9 @@ const float kEpsilon = 0.001;
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  ivec2 last = textureSize(u_depth_pyramid, 0) - 1;
+  ivec2 last = textureSize(u_depth, 0) - 1;
   vec2 size = vec2(last + 1);
-  float depth = texelFetch(u_depth_pyramid, pixel, 0).r;
+  float depth = texelFetch(u_depth, pixel, 0).r;
   vec3 center = view_position(gl_FragCoord.xy, depth, size);
   // Derivatives before any branch: they need the whole 2x2 quad.
   vec3 normal = normalize(cross(dFdx(center), dFdy(center)));

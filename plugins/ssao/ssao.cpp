@@ -1,7 +1,7 @@
 // Classic SSAO (Crytek 2007, as the tutorials teach it): a normal-oriented hemisphere kernel of
 // points whose depth is compared with the depth buffer; the baseline a learner has.
+#include <aolab/depth_pyramid.hpp>
 #include <aolab/host.hpp>
-#include <aolab/pixel_level.hpp>
 
 namespace {
 
@@ -16,7 +16,7 @@ constexpr ParamInfo kParams[] = {
      "weakens shallow creases."},
     {"intensity", "Intensity", ParamType::Float, 1.0, 0.0, 4.0, "", ParamRole::Intensity,
      "Scales the occluded fraction: 0 turns AO off, higher darkens."},
-    PixelLevelPyramid::kParam,
+    DepthPyramid::param(),
 };
 
 constexpr SlotInfo kInputs[] = {
@@ -34,11 +34,11 @@ class Ssao final : public Pass {
 
  private:
   ProgramId program_for(const ParamValues& params) {
-    return host_.program("ssao/ssao.frag", PixelLevelPyramid::with_define(params, {param_define(params, "samples")}));
+    return host_.program("ssao/ssao.frag", DepthPyramid::with_define(params, {param_define(params, "samples")}));
   }
 
   Host& host_;
-  PixelLevelPyramid pyramid_;
+  DepthPyramid pyramid_;
 };
 
 constexpr PluginDescriptor kDescriptor{

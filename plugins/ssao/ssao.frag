@@ -19,12 +19,10 @@
 #include "common/sampling.glsl"
 #include "common/texel.glsl"
 #include "common/input_texel.glsl"
-#ifdef PIXEL_LEVELS
-#include "common/pixel_level.glsl"
-PixelLevel g_pixel_level;  // this pixel's pyramid level, chosen once from its radius
-#endif
+#include "common/depth_pyramid.glsl"
 
-uniform sampler2D u_depth;
+vec2 g_center_pixel;  // the shaded pixel's centre in the depth input: each tap's offset is measured from it
+
 uniform sampler2D u_normal;
 uniform float u_radius;
 uniform float u_bias;
@@ -46,11 +44,8 @@ vec3 kernel_point(int i) {
 // ray falls in (the texel's own depth where the ray runs along that plane). Far for sky.
 float scene_depth(vec3 point, vec2 depth_size) {
   ivec2 texel = ivec2(clamp(floor(screen_position(point, depth_size)), vec2(0.0), depth_size - 1.0));
-#ifdef PIXEL_LEVELS
-  float depth = level_depth(g_pixel_level, texel, texel);  // the texel becomes the one the depth came from
-#else
-  float depth = texel_at(u_depth, texel).r;
-#endif
+  // The texel becomes the one the depth came from.
+  float depth = pyramid_depth(texel, distance(vec2(texel) + 0.5, g_center_pixel), texel);
   vec3 normal = texelFetch(u_normal, texel, 0).xyz;
   vec3 surface = view_position(vec2(texel) + 0.5, depth, depth_size);
   float facing = dot(normal, point);
@@ -69,9 +64,7 @@ void main() {
   normal = normalize(normal);
   vec2 depth_size = vec2(textureSize(u_depth, 0));
   vec3 center = view_position(vec2(pixel) + 0.5, depth, depth_size);
-#ifdef PIXEL_LEVELS
-  g_pixel_level = pixel_level(pixels_in_input(u_radius, depth, depth_size));
-#endif
+  g_center_pixel = vec2(pixel) + 0.5;
   // The kernel's frame, rotated about the normal by the noise tile.
   float rotation = kTwoPi * (float(interleaved_4x4(ivec2(gl_FragCoord.xy))) + 0.5) / 16.0;
   vec3 helper = abs(normal.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);

@@ -1,8 +1,8 @@
 // UE4-style AO: horizon-based with mirrored direction pairs over depth and normals; the angle left
 // open between the two horizons of each pair gives its visibility. No paper describes Unreal's
 // shader; docs/techniques/ue4.md states exactly the estimator implemented here.
+#include <aolab/depth_pyramid.hpp>
 #include <aolab/host.hpp>
-#include <aolab/pixel_level.hpp>
 
 #include <algorithm>
 #include <string>
@@ -27,7 +27,7 @@ constexpr ParamInfo kParams[] = {
      "Sine of the angle above the tangent a tap must rise to occlude: removes self-occlusion of facets, weakens shallow creases."},
     {"jitter", "Step jitter", ParamType::Bool, 1, 0, 1, "", ParamRole::Quality,
      "Offsets the step distances per pixel: on trades the contour bands of fixed steps for noise a blur removes."},
-    PixelLevelPyramid::kParam,
+    DepthPyramid::param(),
 };
 
 constexpr SlotInfo kInputs[] = {
@@ -55,12 +55,12 @@ class Ue4 final : public Pass {
     const int samples = params.integer("samples");
     const int steps = std::clamp(std::min(params.integer("steps"), samples / 2), 1, 4);
     const int pairs = std::max(1, samples / (2 * steps));
-    return host_.program("ue4/ue4.frag", PixelLevelPyramid::with_define(params, {"PAIRS " + std::to_string(pairs),
-                                                                                  "STEPS " + std::to_string(steps)}));
+    return host_.program("ue4/ue4.frag", DepthPyramid::with_define(params, {"PAIRS " + std::to_string(pairs),
+                                                                             "STEPS " + std::to_string(steps)}));
   }
 
   Host& host_;
-  PixelLevelPyramid pyramid_;
+  DepthPyramid pyramid_;
 };
 
 constexpr PluginDescriptor kDescriptor{

@@ -25,12 +25,10 @@
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
 #include "common/texel.glsl"
-#ifdef PIXEL_LEVELS
-#include "common/pixel_level.glsl"
-PixelLevel g_pixel_level;  // this pixel's pyramid level, chosen once from its radius
-#endif
+#include "common/depth_pyramid.glsl"
 
-uniform sampler2D u_depth;
+vec2 g_center_pixel;  // the shaded pixel's centre in the depth input: each tap's offset is measured from it
+
 uniform sampler2D u_normal;
 uniform float u_radius;
 uniform float u_intensity;
@@ -48,14 +46,9 @@ const float kPi = 3.14159265359;
 // s(P) for the tap at texel `tap`: 0 for sky, for taps at or beyond the radius and for a tap that
 // landed on the centre texel itself.
 float elevation(vec3 center, vec3 normal, vec2 lift, ivec2 tap, vec2 depth_size) {
-#ifdef PIXEL_LEVELS
   ivec2 source;
-  float tap_depth = level_depth(g_pixel_level, tap, source);
+  float tap_depth = pyramid_depth(tap, distance(vec2(tap) + 0.5, g_center_pixel), source);
   vec3 delta = view_position(vec2(source) + 0.5, tap_depth, depth_size) - center;
-#else
-  float tap_depth = texel_at(u_depth, tap).r;
-  vec3 delta = view_position(vec2(tap) + 0.5, tap_depth, depth_size) - center;
-#endif
   float distance2 = dot(delta, delta);
   float radius2 = u_radius * u_radius;
   float sine = dot(delta, normal) * inversesqrt(max(distance2, 1e-30));
@@ -87,9 +80,7 @@ void main() {
 
   // The radius in the depth input's pixels (u_proj_scale is per target pixel).
   float radius_pixels = u_proj_scale * u_radius / depth * (depth_size.y / u_target_size.y);
-#ifdef PIXEL_LEVELS
-  g_pixel_level = pixel_level(radius_pixels);
-#endif
+  g_center_pixel = center_pixel;
   const int pairs = PAIRS;
   const int steps = STEPS;
   ivec2 fragment = ivec2(gl_FragCoord.xy);

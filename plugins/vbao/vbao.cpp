@@ -4,6 +4,7 @@
 #include <aolab/host.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -21,9 +22,7 @@ constexpr ParamInfo kParams[] = {
      "Planes through the view vector per pixel, rotated per pixel: more lowers noise at a linear cost."},
     {"steps", "Steps", ParamType::Int, 4, 1, 16, "", ParamRole::Cost,
      "Depth taps on each side of a slice: more finds thinner and nearer occluders; taps = 2 slices steps."},
-    {"levels", "Pyramid levels", ParamType::Int, 1, 1, 8, "", ParamRole::Cost,
-     "Depth pyramid levels including full resolution: taps 16 px or farther read coarser levels; 1 reads "
-     "full resolution only and builds no pyramid (faster on llvmpipe, as for gtao)."},
+    DepthPyramid::param(),
     {"thickness", "Thickness", ParamType::Float, 0.2, 0.01, 10.0, "m", ParamRole::Quality,
      "Depth along the view behind each tap that counts as solid: light passes behind thinner occluders; "
      "large takes the depth buffer as a height field."},
@@ -73,12 +72,7 @@ class Vbao final : public Pass {
     const ProgramId program =
         program_for(*frame.params, static_cast<bool>(frame.output("bent_normal")),
                     static_cast<bool>(frame.input("depth2")), static_cast<bool>(frame.input("normal2")));
-    const int levels = frame.params->integer("levels");
-    if (levels == 1) {
-      host_.fullscreen(frame, program);
-      return;
-    }
-    pyramid_.draw(frame, program, levels);
+    pyramid_.draw(frame, program);
   }
 
  private:
@@ -90,8 +84,7 @@ class Vbao final : public Pass {
     if (bent_normal) defines.emplace_back("WRITE_BENT_NORMAL");
     if (second_layer) defines.emplace_back("SECOND_LAYER");
     if (second_layer && second_normal) defines.emplace_back("SECOND_LAYER_NORMAL");
-    if (params.integer("levels") == 1) defines.emplace_back("FULL_RESOLUTION");
-    return host_.program("vbao/vbao.frag", defines);
+    return host_.program("vbao/vbao.frag", DepthPyramid::with_define(params, std::move(defines)));
   }
 
   Host& host_;

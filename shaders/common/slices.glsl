@@ -3,12 +3,10 @@
 // angle pi (k + xi) / SLICES; in it, angles are measured from the view vector v (C to the eye),
 // positive toward +d_k, and n_p, the normal projected into it, has angle gamma. Along each side
 // STEPS depth taps sit at max(1 px, radius_pixels (j + offset) / STEPS) from the pixel centre.
-// Unless FULL_RESOLUTION, far taps read the depth pyramid (common/depth_pyramid.glsl).
+// With DEPTH_PYRAMID, far taps read the depth pyramid (common/depth_pyramid.glsl).
 #include "common/view_space.glsl"
 #include "common/texel.glsl"
 #include "common/depth_pyramid.glsl"
-
-uniform sampler2D u_depth;
 
 const float kPi = 3.14159265359;
 const float kHalfPi = 1.57079632679;
@@ -83,11 +81,6 @@ vec3 tap_delta(vec3 center, vec2 center_pixel, vec2 direction, float reach, Unpr
                out float tap_depth, out ivec2 source) {
   // Clamped as floats: a huge radius near the camera must not overflow the integer conversion.
   ivec2 tap = ivec2(clamp(center_pixel + reach * direction, vec2(0.0), last));
-#ifdef FULL_RESOLUTION
-  source = tap;
-  tap_depth = texel_at(u_depth, tap).r;
-#else
   tap_depth = pyramid_depth(tap, reach, source);
-#endif
   return view_point(source, tap_depth, to_view) - center;
 }
