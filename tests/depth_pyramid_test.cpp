@@ -100,17 +100,16 @@ TEST_P(DepthPyramidTechnique, LeavesAPlaneUnoccluded) {
 }
 
 TEST_P(DepthPyramidTechnique, KeepsTheCornerProfile) {
-  // Floor points 0.1 to 0.9 m from the corner's wall, within 0.06 of their full-resolution AO
+  // Floor points 0.1 to 0.9 m from the corner's wall, within 0.04 of their full-resolution AO
   // (5x5 means: single pixels carry the per-pixel rotation's noise). A coarse tap sits up to a
-  // texel of its level from where it was aimed; and llvmpipe's textureSize takes one level for all
-  // the pixels it shades together, so some taps are clamped to another level's size: UE4's crease
-  // at 0.1 m darkens by 0.052.
+  // texel of its level from where it was aimed. With each level's size from llvmpipe's
+  // textureSize at the tap's level, UE4's crease at 0.1 m darkened by 0.052.
   auto corner = render(GetParam(), "corner", kCornerView, {kFullResolution});
   const Image full = corner->read("ao", "ao");
   const Image coarse = render_ao(GetParam(), "corner", kCornerView, {kCoarse});
   for (float distance : {0.1f, 0.3f, 0.6f, 0.9f}) {
     const glm::ivec2 pixel = project(*corner, {0.0f, 0.0f, distance});
-    EXPECT_NEAR(window_mean(coarse, pixel), window_mean(full, pixel), 0.06f) << distance << " m from the wall";
+    EXPECT_NEAR(window_mean(coarse, pixel), window_mean(full, pixel), 0.04f) << distance << " m from the wall";
   }
 }
 

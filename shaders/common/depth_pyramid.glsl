@@ -17,8 +17,12 @@ int pyramid_level(float offset_pixels) { return clamp(findMSB(int(offset_pixels)
 
 // The texel of `level` over the full-resolution texel `tap`. A level's size is rounded down, so
 // the last rows and columns of an image whose size is no multiple of 2^level have none: they
-// read the level's last texel rather than outside the texture.
-ivec2 pyramid_texel(ivec2 tap, int level) { return min(tap >> level, textureSize(u_depth_pyramid, level) - 1); }
+// read the level's last texel rather than outside the texture. The size is GL's, max(1, size >>
+// level), from level 0's: llvmpipe's textureSize takes one level for all the pixels it shades
+// together, and taps of one pixel and its neighbours read different levels.
+ivec2 pyramid_texel(ivec2 tap, int level) {
+  return min(tap >> level, max(textureSize(u_depth_pyramid, 0) >> level, ivec2(1)) - 1);
+}
 #endif
 
 // The depth over the full-resolution texel `tap`, `offset_pixels` from the pixel's centre.
