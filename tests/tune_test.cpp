@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 namespace aolab::test {
@@ -188,6 +189,40 @@ TEST(TuneSearch, WithoutABudgetFollowsACurvedValley) {
   EXPECT_LT(best, 1e-4);
 }
 
+// Rosenbrock's valley in four dimensions keeps a local search busy past any share of the evaluations.
+TEST(TuneSearch, SeveralStartsShareTheEvaluationsLeft) {
+  SearchFunctions functions;
+  functions.key = [](std::span<const double> unit) {
+    std::string key;
+    for (const double x : unit) key += std::to_string(x) + ",";
+    return key;
+  };
+  functions.evaluate = [](std::span<const double> unit, const std::string& key) {
+    double error = 0;
+    for (std::size_t i = 0; i + 1 < unit.size(); ++i) {
+      const double along = 0.7 - unit[i], across = unit[i + 1] - unit[i] * unit[i];
+      error += along * along + 10 * across * across;
+    }
+    return SearchPoint{{}, key, error, 1};
+  };
+  SearchSettings settings{61, std::nullopt, 1};
+  settings.starts = 3;
+  const std::vector<SearchPoint> points = run_search(std::vector<double>(4, 0.1), settings, functions);
+  ASSERT_EQ(points.size(), 61u);
+  // The start and 12 space-filling points, then 48 evaluations in three shares of 16: the second
+  // local search begins at the second best of the first 13, within two initial steps (0.1) of it.
+  std::vector<const SearchPoint*> first(13);
+  for (std::size_t i = 0; i < first.size(); ++i) first[i] = &points[i];
+  std::stable_sort(first.begin(), first.end(), [](const SearchPoint* a, const SearchPoint* b) { return a->error < b->error; });
+  for (const std::size_t begin : {29u, 45u}) {
+    const SearchPoint& from = *first[begin == 29 ? 1 : 2];
+    double distance = 0;
+    for (std::size_t axis = 0; axis < 4; ++axis)
+      distance = std::max(distance, std::abs(points[begin].unit[axis] - from.unit[axis]));
+    EXPECT_LE(distance, 0.2 + 1e-9) << "evaluation " << begin;  // BOBYQA may first move a start off a bound
+  }
+}
+
 class TuneRun : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -263,6 +298,53 @@ TEST_F(TuneRun, DefaultOptionsNeverChangeTheSampleCountOrTheNormalSource) {
   const YAML::Node tuned = YAML::LoadFile((out / "tuned.yaml").string());
   EXPECT_EQ(tuned["passes"][1]["params"]["samples"].as<int>(), 4);
   EXPECT_EQ(tuned["passes"][1]["params"]["normal"].as<std::string>(), "depth");
+}
+
+TEST_F(TuneRun, WithoutViewsFitsTheTuningSetAndValidatesOnTheValidationSet) {
+  const fs::path out = temp_dir() / "sets";
+  // The default scene has no views: the config's camera frames it.
+  const CommandResult result = run_cli("tune " + config_.string() + " --reference-radius 1 --rays 16 --params radius,sigma" +
+                                       " --set 'camera={eye: [5.5, 3.2, 6.5], target: [0, 0.6, 0], fov_y_deg: 50}'" +
+                                       " --objective worst --evaluations 3 --no-chart --out " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const Json report = read_json_file(out / "tune.json");
+  std::vector<std::string> tuned, validated;
+  double worst = 0;
+  for (const Json& view : report.at("before").at("views")) {
+    tuned.push_back(view.at("view"));
+    worst = std::max(worst, view.at("error").at("rmse").get<double>());
+  }
+  for (const Json& view : report.at("before").at("validation")) validated.push_back(view.at("view"));
+  EXPECT_EQ(tuned, (std::vector<std::string>{"default/camera", "forge/front", "creature/three_quarter", "village/street"}));
+  EXPECT_EQ(validated, (std::vector<std::string>{"forge/anvil", "creature/back", "village/aerial", "bunny/profile"}));
+  EXPECT_DOUBLE_EQ(report.at("before").at("error").get<double>(), worst);
+  std::ifstream yaml(out / "tuned.yaml");
+  std::string comment;
+  std::getline(yaml, comment);
+  EXPECT_NE(comment.find(": worst-view rmse "), std::string::npos) << comment;
+}
+
+// Alchemy's radius (0.01-100 m, log scale) and sigma (0-10) in the unit cube.
+double squared_distance_from_defaults(const std::string& params) {
+  const double radius = std::stod(params.substr(params.find("radius=") + 7));
+  const double sigma = std::stod(params.substr(params.find("sigma=") + 6));
+  const double radius_unit = std::log(radius / 0.01) / std::log(100 / 0.01), sigma_unit = sigma / 10;
+  const double radius_default = std::log(1 / 0.01) / std::log(100 / 0.01), sigma_default = 0.1;
+  return std::pow(radius_unit - radius_default, 2) + std::pow(sigma_unit - sigma_default, 2);
+}
+
+TEST_F(TuneRun, AHeavyPriorChoosesTheSettingNearestTheDefaults) {
+  const fs::path out = temp_dir() / "prior";
+  const CommandResult result = tune(out, "--prior 1000 --evaluations 7 --no-chart");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::ifstream evaluations(out / "evaluations.jsonl");
+  std::string nearest;
+  for (std::string line; std::getline(evaluations, line);) {
+    const std::string params = ResultRow::from_json_line(line).text("params");
+    if (nearest.empty() || squared_distance_from_defaults(params) < squared_distance_from_defaults(nearest))
+      nearest = params;
+  }
+  EXPECT_EQ(read_json_file(out / "tune.json").at("after").at("params").get<std::string>(), nearest);
 }
 
 TEST_F(TuneRun, ABudgetNoPointMeetsNamesTheCheapest) {

@@ -93,14 +93,18 @@ commands:
       Writes DIR/charts/*.png and DIR/report.html from DIR/results.csv (python3-matplotlib).
   tune CONFIG --reference-radius R [--scene S] [--view V]... [--size WxH] [--set KEY=VALUE]...
              [--budget-ms B] [--metric M] [--params ID,...] [--evaluations N]
-             [--seed N] [--validate SCENE:VIEW,...] [--rays N] [--falloff F] [--out DIR] [--no-chart]
-             [--all-techniques]
+             [--seed N] [--validate SCENE:VIEW,...|none] [--objective mean|worst] [--prior W]
+             [--starts K] [--rays N] [--falloff F] [--out DIR] [--no-chart] [--all-techniques]
       Searches the AO pass's declared parameters (and its base's; others as PASS.ID in --params,
       e.g. blur.radius) for the lowest error of the final AO against the ray-traced reference of
-      radius R, averaged over the views (each --view of the latest --scene), with the AO passes
-      within B ms: a Latin hypercube, then NLopt's BOBYQA (COBYLA with a budget), N distinct
-      evaluations (default 100). M: the error to minimise, any declared metric that ranks (rmse,
-      the default; mae, bias as |bias|, p99_abs, ssim as 1 - ssim, fitted_rmse, nonfinite).
+      radius R, averaged over the views (each --view of the latest --scene; without any, the
+      tuning set default, forge/front, creature/three_quarter, village/street, validated on
+      forge/anvil, creature/back, village/aerial, bunny/profile) or the worst of them, plus W
+      times the mean squared distance from the declared defaults in the unit cube, with the AO
+      passes within B ms: a Latin hypercube, then NLopt's BOBYQA (COBYLA with a budget) from the
+      best K points (default 1), sharing the evaluations left, N distinct evaluations (default
+      100) in all. M: the error to minimise, any declared metric that ranks (rmse, the default;
+      mae, bias as |bias|, p99_abs, ssim as 1 - ssim, fitted_rmse, nonfinite).
       Each evaluation is appended to DIR/evaluations.jsonl (default DIR: out/tune/<config name>),
       so a rerun continues. Writes DIR/tuned.yaml (the config with the tuned values), DIR/tune.json
       (before and after, every metric and view), DIR/search.png (the search's chart, unless

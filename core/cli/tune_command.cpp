@@ -9,6 +9,7 @@
 #include "pipeline/config_values.hpp"
 #include "tune/recommendation.hpp"
 #include "tune/tune_report.hpp"
+#include "tune/view_sets.hpp"
 #include "viewer/technique_switch.hpp"
 
 #include <algorithm>
@@ -33,9 +34,11 @@ struct TuneArgs {
   std::vector<std::string> plain_args;   // the config file and --set: what tuned.yaml is written from
   std::filesystem::path config_file;
   std::vector<ViewChoice> views;
-  std::vector<ViewChoice> validation;
+  std::optional<std::vector<ViewChoice>> validation;  // unset: the validation set with the tuning set
   ReferenceOptions reference;
   std::size_t metric = kRmse;  // an index into metrics()
+  ViewAggregate aggregate = ViewAggregate::Mean;
+  double prior_weight = 0;
   std::vector<std::string> params;
   SearchSettings search;
   std::optional<std::filesystem::path> out;
@@ -55,10 +58,12 @@ std::vector<std::string> split(const std::string& text, char separator) {
 
 std::vector<ViewChoice> parse_validate(const std::string& text) {
   std::vector<ViewChoice> views;
+  if (text == "none") return views;
   for (const std::string& pair : split(text, ',')) {
     const std::size_t colon = pair.find(':');
     if (colon == std::string::npos || colon == 0 || colon + 1 == pair.size())
-      throw UsageError("--validate expects SCENE:VIEW,... (e.g. creature:three_quarter,village:street), got '" + text + "'");
+      throw UsageError("--validate expects SCENE:VIEW,... (e.g. creature:three_quarter,village:street) or none, got '" +
+                       text + "'");
     views.push_back({pair.substr(0, colon), pair.substr(colon + 1)});
   }
   return views;
@@ -101,7 +106,13 @@ TuneArgs parse_tune_args(std::span<const std::string> args) {
       } catch (const std::invalid_argument& error) {
         throw UsageError(std::string("--metric: ") + error.what());
       }
-    } else if (arg == "--params") parsed.params = split(reader.value_of(arg), ',');
+    } else if (arg == "--objective") {
+      const std::string& value = reader.value_of(arg);
+      if (value != "mean" && value != "worst") throw UsageError("--objective expects mean or worst, got '" + value + "'");
+      parsed.aggregate = value == "worst" ? ViewAggregate::Worst : ViewAggregate::Mean;
+    } else if (arg == "--prior") parsed.prior_weight = parse_positive(arg, reader.value_of(arg));
+    else if (arg == "--starts") parsed.search.starts = parse_count(arg, reader.value_of(arg), 1, 1000);
+    else if (arg == "--params") parsed.params = split(reader.value_of(arg), ',');
     else if (arg == "--evaluations") parsed.search.evaluations = parse_count(arg, reader.value_of(arg), 1, 100000);
     else if (arg == "--seed") parsed.search.seed = static_cast<std::uint64_t>(parse_count(arg, reader.value_of(arg), 0));
     else if (arg == "--validate") parsed.validation = parse_validate(reader.value_of(arg));
@@ -117,7 +128,13 @@ TuneArgs parse_tune_args(std::span<const std::string> args) {
   }
   if (!has_radius)
     throw UsageError("'tune' needs --reference-radius R: the radius in metres of the ray-traced AO to fit");
-  if (parsed.views.empty()) parsed.views.push_back({});
+  if (parsed.views.empty()) {  // the tuning set, checked against the validation set unless told otherwise
+    for (const SceneView& view : tuning_views()) parsed.views.push_back({view.scene, view.view});
+    if (!parsed.validation) {
+      parsed.validation.emplace();
+      for (const SceneView& view : validation_views()) parsed.validation->push_back({view.scene, view.view});
+    }
+  }
   return parsed;
 }
 
@@ -158,9 +175,10 @@ std::vector<std::string> option_texts(const TuneArgs& parsed) {
 TunePlan plan_tune(const TuneArgs& parsed, const PluginDescriptor* technique, const PluginRegistry& plugins) {
   PipelineConfig config = running(load_config(parsed.plain_args, plugins), technique, plugins);
   SearchSpace space(config, parsed.params, "--params");
-  TunePlan plan{std::move(config), {}, {}, std::move(space), {}, parsed.metric, parsed.search, {}, {}};
+  TunePlan plan{std::move(config), {}, {}, std::move(space), {},
+                parsed.metric, parsed.aggregate, parsed.prior_weight, parsed.search, {}, {}};
   for (const ViewChoice& view : parsed.views) plan.views.push_back(load_view(parsed, view, technique, plugins));
-  for (const ViewChoice& view : parsed.validation)
+  for (const ViewChoice& view : parsed.validation.value_or(std::vector<ViewChoice>{}))
     plan.validation.push_back(load_view(parsed, view, technique, plugins));
   plan.reference = parsed.reference.settings(plan.config);
   std::vector<std::string> texts = option_texts(parsed);

@@ -28,7 +28,7 @@ void add_parameter(std::vector<TuneParameter>& out, const std::string& name, con
                    int index) {
   const ParamValues& values = values_of(pass, base);
   const ParamInfo& info = params_of(*values.plugin)[static_cast<std::size_t>(index)];
-  TuneParameter parameter{name, pass.name, base, index, 0, info.type, info.min, info.max, false, {}};
+  TuneParameter parameter{name, pass.name, base, index, 0, info.type, info.min, info.max, false, {}, info.default_value};
   if (info.type == ParamType::Enum) parameter.choices.assign(info.choices, info.choices + info.choice_count);
   if (info.type == ParamType::Bool) parameter.choices = {"false", "true"};
   parameter.log_scale = parameter.choices.empty() && info.min > 0 && info.max / info.min > kDecade;
@@ -40,6 +40,8 @@ void add_parameter(std::vector<TuneParameter>& out, const std::string& name, con
   for (std::size_t element = 0; element < count; ++element) {
     parameter.name = name + "." + std::to_string(element);
     parameter.element = static_cast<int>(element);
+    if (info.default_list_count > 0)
+      parameter.default_value = info.default_list[std::min<std::size_t>(element, info.default_list_count - 1)];
     out.push_back(parameter);
   }
 }
@@ -137,6 +139,12 @@ std::vector<double> SearchSpace::unit_point(const PipelineConfig& config) const 
     const std::vector<double>& value = values_of(pass, parameter.base).values[static_cast<std::size_t>(parameter.index)];
     unit.push_back(parameter.unit_of(value[static_cast<std::size_t>(parameter.element)]));
   }
+  return unit;
+}
+
+std::vector<double> SearchSpace::default_point() const {
+  std::vector<double> unit;
+  for (const TuneParameter& parameter : parameters_) unit.push_back(parameter.unit_of(parameter.default_value));
   return unit;
 }
 

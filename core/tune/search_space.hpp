@@ -21,6 +21,7 @@ struct TuneParameter {
   double max = 1;
   bool log_scale = false;  // ranges from a positive minimum over more than a decade
   std::vector<std::string> choices;  // Enum: the declared names; Bool: false, true
+  double default_value = 0;          // the declared default (a list's element, or its last)
 
   // A unit coordinate's value: integers rounded, enums and flags as choice indices.
   double value_at(double unit) const;
@@ -39,6 +40,7 @@ class SearchSpace {
   std::size_t size() const { return parameters_.size(); }
 
   std::vector<double> unit_point(const PipelineConfig& config) const;  // the config's own values
+  std::vector<double> default_point() const;                           // the declared defaults
   void apply(std::span<const double> unit, PipelineConfig& config) const;
   // "radius=1.25 samples=9": the values a unit point gives, as a key and for people.
   std::string describe(std::span<const double> unit) const;

@@ -73,12 +73,15 @@ PipelineConfig tuned_config(const TunePlan& plan, const TuneOutcome& outcome) {
 
 void write_tuned_yaml(const std::filesystem::path& file, const TunePlan& plan, const TuneOutcome& outcome) {
   const PipelineConfig& sized = plan.views.front().config;
-  std::string comment = "# tuned by aolab tune on " + today_utc() + ": " + std::string(metric_name(plan.metric)) + " " +
+  const std::string objective = (plan.aggregate == ViewAggregate::Worst ? "worst-view " : "mean ") +
+                                std::string(metric_name(plan.metric));
+  std::string comment = "# tuned by aolab tune on " + today_utc() + ": " + objective + " " +
                         fixed(outcome.after.point.error, 4) + " (untuned " + fixed(outcome.before.point.error, 4) +
                         ") against the reference at r " + format_number(plan.reference.radius) + " m over " +
                         view_list(outcome.view_names) + " at " + std::to_string(sized.width) + "x" +
                         std::to_string(sized.height) + "; AO " + fixed(outcome.after.point.ms, 2) + " ms";
   if (plan.search.budget_ms) comment += " within a budget of " + format_number(*plan.search.budget_ms) + " ms";
+  if (plan.prior_weight != 0) comment += "; prior " + format_number(plan.prior_weight);
   replace_durably(file, comment + "\n" + pipeline_yaml(tuned_config(plan, outcome)));
 }
 

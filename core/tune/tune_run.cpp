@@ -40,10 +40,22 @@ double mean_of(const Measurement& measurement, std::size_t metric) {
   return sum / static_cast<double>(measurement.views.size());
 }
 
-double objective_error(const Measurement& measurement, std::size_t metric) {
-  double sum = 0;
-  for (const ErrorStats& view : measurement.views) sum += metric_error(view, metric);
-  return sum / static_cast<double>(measurement.views.size());
+double objective_error(const Measurement& measurement, const TunePlan& plan) {
+  double sum = 0, worst = 0;
+  for (const ErrorStats& view : measurement.views) {
+    const double error = metric_error(view, plan.metric);
+    sum += error;
+    worst = std::max(worst, error);
+  }
+  return plan.aggregate == ViewAggregate::Worst ? worst : sum / static_cast<double>(measurement.views.size());
+}
+
+double prior_penalty(const TunePlan& plan, std::span<const double> unit) {
+  if (plan.prior_weight == 0 || unit.empty()) return 0;
+  const std::vector<double> defaults = plan.space.default_point();
+  double squares = 0;
+  for (std::size_t i = 0; i < unit.size(); ++i) squares += (unit[i] - defaults[i]) * (unit[i] - defaults[i]);
+  return plan.prior_weight * squares / static_cast<double>(unit.size());
 }
 
 // One evaluation as DIR/evaluations.jsonl keeps it, in the columns of a bench row where they mean
@@ -105,7 +117,7 @@ const SearchPoint& remeasured_best(const TunePlan& plan, TuneObjective& objectiv
 TunedSide measure_side(const TunePlan& plan, TuneObjective& objective, TuneObjective* validation,
                        const SearchPoint& point) {
   TunedSide side{point, objective.measure(plan.space, point.unit, kRemeasureFrames), {}};
-  side.point.error = objective_error(side.views, plan.metric);
+  side.point.error = objective_error(side.views, plan);
   side.point.ms = side.views.ao_ms;
   if (validation) side.validation = validation->measure(plan.space, point.unit, kRemeasureFrames);
   return side;
@@ -122,6 +134,10 @@ std::string tune_identity_hash(const TunePlan& plan, const std::vector<std::stri
   for (const TuneParameter& parameter : plan.space.parameters()) hash.add(parameter.name);
   hash.add(plan.search.budget_ms ? format_number(*plan.search.budget_ms) : "no budget");
   hash.add(std::to_string(plan.search.seed));
+  // Added only when not the default, so that the folders of earlier tunes keep their identity.
+  if (plan.aggregate == ViewAggregate::Worst) hash.add("worst view");
+  if (plan.prior_weight != 0) hash.add("prior " + format_number(plan.prior_weight));
+  if (plan.search.starts != 1) hash.add("starts " + std::to_string(plan.search.starts));
   return hash.hex();
 }
 
@@ -155,7 +171,7 @@ TuneOutcome run_tune(const TunePlan& plan, const PluginRegistry& plugins, const 
       return as_recorded(*row, key);
     }
     const Measurement measurement = objective.measure(plan.space, unit, kSearchFrames);
-    SearchPoint point{{}, key, objective_error(measurement, plan.metric), measurement.ao_ms};
+    SearchPoint point{{}, key, objective_error(measurement, plan) + prior_penalty(plan, unit), measurement.ao_ms};
     ResultRow row = evaluation_row(plan, objective, point, measurement, static_cast<int>(store.rows().size()),
                                    context->renderer());
     store.append(row);

@@ -15,6 +15,9 @@
 
 namespace aolab {
 
+// How the views' errors make one objective.
+enum class ViewAggregate { Mean, Worst };
+
 struct TunePlan {
   PipelineConfig config;            // the input config as given, without views or size
   std::vector<ViewSpec> views;      // tuned on
@@ -22,14 +25,19 @@ struct TunePlan {
   SearchSpace space;
   ReferenceSettings reference;
   std::size_t metric = kRmse;  // an index into metrics()
+  ViewAggregate aggregate = ViewAggregate::Mean;
+  // The search minimises the objective plus this weight times the mean squared distance, in the
+  // unit cube, from the declared defaults: a many-parameter technique kept near its published values.
+  double prior_weight = 0;
   SearchSettings search;
   std::string identity_hash;  // of everything that decides the evaluations (see tune_identity_hash)
   ContextRequest context;     // the GL backend that renders the evaluations
 };
 
 // FNV-1a over the config file's text, the option texts that change it (--set, --size, views),
-// the reference, the metric, the space's parameter names, the budget and the seed: not the
-// number of evaluations, so a rerun with more continues the same search.
+// the reference, the metric and how it is aggregated, the prior, the space's parameter names, the
+// budget, the seed and the starts: not the number of evaluations, so a rerun with more continues
+// the same search.
 std::string tune_identity_hash(const TunePlan& plan, const std::vector<std::string>& option_texts);
 
 struct TuneProgress {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
@@ -31,14 +32,17 @@ class Search {
   Search(const SearchSettings& settings, const SearchFunctions& functions) : settings_(settings), functions_(functions) {}
 
   bool full() const { return static_cast<int>(points_.size()) >= settings_.evaluations; }
+  int size() const { return static_cast<int>(points_.size()); }
+  // The local search under way stops at `count` points in all.
+  void limit_to(int count) { limit_ = count; }
   std::vector<SearchPoint> take() { return std::move(points_); }
 
   // The point's evaluation, from an earlier visit when its key was seen; nothing when it is new and
-  // the evaluations are spent.
+  // the evaluations, or the local search's share of them, are spent.
   const SearchPoint* evaluate(std::span<const double> unit) {
     const std::string key = functions_.key(unit);
     if (const auto found = by_key_.find(key); found != by_key_.end()) return &points_[found->second];
-    if (full()) return nullptr;
+    if (spent()) return nullptr;
     SearchPoint point = functions_.evaluate(unit, key);
     point.unit.assign(unit.begin(), unit.end());
     point.key = key;
@@ -75,6 +79,7 @@ class Search {
   void local_search(std::vector<double> start);
 
  private:
+  bool spent() const { return full() || size() >= limit_; }
   struct Call {
     Search* search;
     nlopt_opt optimizer;
@@ -89,12 +94,13 @@ class Search {
   const SearchFunctions& functions_;
   std::vector<SearchPoint> points_;
   std::map<std::string, std::size_t> by_key_;
+  int limit_ = std::numeric_limits<int>::max();
 };
 
 const SearchPoint* Search::visit(unsigned n, const double* x, Call& call) {
   try {
     const SearchPoint* point = call.search->evaluate({x, n});
-    if (!point || call.search->full()) nlopt_force_stop(call.optimizer);
+    if (!point || call.search->spent()) nlopt_force_stop(call.optimizer);
     return point;
   } catch (...) {
     call.failure = std::current_exception();
@@ -165,9 +171,12 @@ std::vector<SearchPoint> run_search(std::span<const double> start, const SearchS
     throw ConfigError({{}, 0, 0, "--budget-ms " + format_number(*settings.budget_ms)},
                       "no evaluated point fits the budget: the cheapest, " + search.best()->key + ", takes " +
                           format_number(std::round(search.best()->ms * 100) / 100) + " ms");
-  for (const std::vector<double>& from : search.starts()) {
-    if (search.full()) break;
-    search.local_search(from);
+  const std::vector<std::vector<double>> starts = search.starts();
+  for (std::size_t i = 0; i < starts.size() && !search.full(); ++i) {
+    const int sharing = settings.starts - static_cast<int>(i);  // the starts still to come, this one included
+    search.limit_to(sharing > 1 ? search.size() + (settings.evaluations - search.size()) / sharing
+                                : std::numeric_limits<int>::max());
+    search.local_search(starts[i]);
   }
   return search.take();
 }

@@ -2,7 +2,7 @@
 // hypercube of 3 points per dimension spread over the whole space, then a derivative-free local
 // search of NLopt from the best points found: BOBYQA (a quadratic model of the error within the
 // bounds), or COBYLA with the time budget as an inequality constraint when there is one, until the
-// number of distinct evaluations is reached.
+// number of distinct evaluations is reached. Several starts share the evaluations left equally.
 // Deterministic for a seed, given the same evaluations.
 #pragma once
 
@@ -26,6 +26,9 @@ struct SearchSettings {
   int evaluations = 100;              // distinct points, the start point included
   std::optional<double> budget_ms;    // the AO passes' time limit
   std::uint64_t seed = 1;
+  // Local searches that share the evaluations left after the start, from its best points; one takes
+  // them all (and when it converges early the next best point takes the rest).
+  int starts = 1;
 };
 
 struct SearchFunctions {
