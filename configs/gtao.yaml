@@ -1,7 +1,9 @@
-# Ground-truth AO on the default contact scene; the rest as in ue4.yaml. The AO pass keeps the
-# plugin's defaults, chosen against the 1 m reference on forge/front (docs/techniques/gtao.md):
-# 1 slice of 4 steps, interleaved 4x4 and blurred; no falloff, so the horizon takes the radius
-# crossing; no thickness heuristic. The radius is the scene's reach (0.5 m here).
+# Ground-truth AO on the default contact scene; the rest as in ue4.yaml: 1 slice of 4 steps,
+# interleaved 4x4 and blurred (docs/techniques/gtao.md). layer_thickness, which only acts with depth2
+# wired (gtao-depth2.yaml), is left at its default.
+# Tuned by `aolab tune` at R 1 m over the tuning set, at its shipped cost (1 slice of 4 steps), at 320x180
+# (docs/tuning.md#which-views): mean final RMSE 0.079 there, 0.077 on the validation set (every view in
+# docs/results.md). configs/bench/study/ keeps the study's Table 3.
 output: {width: 1280, height: 720}
 scene: default
 camera: {eye: [5.5, 3.2, 6.5], target: [0, 0.6, 0], fov_y_deg: 50, near: 0.1, far: 100}
@@ -9,7 +11,7 @@ passes:
   - {name: gbuffer, plugin: gbuffer}
   - name: ao
     plugin: gtao
-    params: {radius: 0.5, slices: 1, steps: 4}
+    params: {radius: 0.9807, slices: 1, steps: 4, falloff: 0, thickness: 0.001122, intensity: 1.334}
     inputs: {depth: gbuffer.depth, normal: gbuffer.normal}
   - name: blur
     plugin: blur

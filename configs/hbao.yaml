@@ -1,4 +1,7 @@
 # Horizon-based AO on the default contact scene; the rest as in ue4.yaml.
+# Tuned by `aolab tune` at R 1 m over the tuning set, at its shipped cost (4 directions of 4 steps), at 320x180
+# (docs/tuning.md#which-views): mean final RMSE 0.079 there, 0.080 on the validation set (every view in
+# docs/results.md). configs/bench/study/ keeps the study's Table 3.
 output: {width: 1280, height: 720}
 scene: default
 camera: {eye: [5.5, 3.2, 6.5], target: [0, 0.6, 0], fov_y_deg: 50, near: 0.1, far: 100}
@@ -6,7 +9,7 @@ passes:
   - {name: gbuffer, plugin: gbuffer}
   - name: ao
     plugin: hbao
-    params: {radius: 0.5, directions: 4, steps: 4}
+    params: {radius: 1.268, directions: 4, steps: 4, angle_bias: 0, intensity: 1.534}
     inputs: {depth: gbuffer.depth, normal: gbuffer.normal}
   - name: blur
     plugin: blur
