@@ -46,7 +46,7 @@ TEST(BenchReport, TheQuickSweepWritesEveryRowChartAndTheReport) {
   }
   EXPECT_EQ(store.rows()[0].text("radius"), "1");
   EXPECT_EQ(store.rows()[2].text("radius"), "1");  // the series sets one radius for both
-  EXPECT_EQ(store.rows()[4].text("radius"), "1.61");  // configs/mssao.yaml's base
+  EXPECT_EQ(store.rows()[4].text("radius"), "0.811");  // configs/mssao.yaml's base
   EXPECT_GT(number(store.rows()[4], "ao.level_2.wall_ms.median"), 0);
 
   const std::string csv = read_text(out / "results.csv");
@@ -59,7 +59,7 @@ TEST(BenchReport, TheQuickSweepWritesEveryRowChartAndTheReport) {
   const std::regex row_start("<tr>");
   EXPECT_EQ(std::distance(std::sregex_iterator(body.begin(), body.end(), row_start), std::sregex_iterator()), 6);
   for (const char* text : {"ao.samples=4", "ao.samples=8", "ao.levels=3", "160x90", "320x180", "Pareto front",
-                           "Most accurate technique per budget", "<h3>320x180, reference R 1.61 m</h3>"})
+                           "Most accurate technique per budget", "<h3>320x180, reference R 0.811 m</h3>"})
     EXPECT_NE(html.find(text), std::string::npos) << text;
 
   const CommandResult again = run_cli("report " + out.string());

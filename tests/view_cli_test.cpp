@@ -102,12 +102,12 @@ Image final_of_run(const std::string& config, const std::string& options, const 
   return read_png(dir / "final.png");
 }
 
-// SAO at 2.6 times the configs/sao.yaml intensity: the final images differ enough that the
+// SAO at 2.7 times the configs/sao.yaml intensity: the final images differ enough that the
 // comparisons below can tell A's from B's.
 std::filesystem::path dark_sao(const std::filesystem::path& dir) {
   std::ifstream file(kSao);
   std::string yaml((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  yaml.replace(yaml.find("sigma: 3.792"), 12, "sigma: 10");
+  yaml.replace(yaml.find("sigma: 3.675"), 12, "sigma: 10");
   return write_file(dir / "dark_sao.yaml", yaml);
 }
 
