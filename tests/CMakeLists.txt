@@ -4,7 +4,7 @@ include(GoogleTest)
 # Test-only plugins (tests/plugins/<name>/), built into a folder of their own so the real plugin
 # folder stays clean; their shaders are found through AOLAB_SHADER_PATH=tests/plugins.
 set(AOLAB_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
-set(test_plugins wrong_abi depth_only tint)
+set(test_plugins wrong_abi depth_only tint tap_count)
 foreach(name IN LISTS test_plugins)
   add_library(aolab_test_${name} MODULE plugins/${name}/${name}.cpp)
   target_link_libraries(aolab_test_${name} PRIVATE aolab::core)

@@ -82,6 +82,9 @@ TEST(PluginLoader, ADeclarationTheToolsCannotUseIsNamed) {
   const SlotInfo required{"depth", Format::R32F, 1.0f, false, "", {"mode", "edges"}};
   EXPECT_EQ(declaration_problem(declaring(std::array{mode}, std::array{required})),
             "input 'depth' is required when mode = edges, but it is not optional");
+  PluginDescriptor foveating_a_mode = declaring(std::array{mode}, {});
+  foveating_a_mode.foveated_count = "mode";
+  EXPECT_EQ(declaration_problem(foveating_a_mode), "foveated_count names 'mode', which is no int parameter of role cost");
 }
 
 TEST(PluginLoader, ADuplicateIdKeepsTheFirst) {

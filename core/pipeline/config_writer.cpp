@@ -43,6 +43,14 @@ void write_params(YAML::Emitter& out, const ParamValues& params) {
   out << YAML::EndMap;
 }
 
+void write_foveation(YAML::Emitter& out, const Foveation& foveation) {
+  out << YAML::Key << "foveation" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center"
+      << YAML::Value << YAML::BeginSeq << format_number(foveation.center.x) << format_number(foveation.center.y)
+      << YAML::EndSeq << YAML::Key << "inner_deg" << YAML::Value << format_number(foveation.inner_deg) << YAML::Key
+      << "outer_deg" << YAML::Value << format_number(foveation.outer_deg) << YAML::Key << "min_fraction" << YAML::Value
+      << format_number(foveation.min_fraction) << YAML::EndMap;
+}
+
 void write_pass(YAML::Emitter& out, const PassConfig& pass) {
   out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << pass.name << YAML::Key << "plugin" << YAML::Value
       << pass.plugin;
@@ -53,6 +61,7 @@ void write_pass(YAML::Emitter& out, const PassConfig& pass) {
     if (pass.base->params.plugin->param_count > 0) write_params(out, pass.base->params);
     out << YAML::EndMap;
   }
+  if (pass.foveation) write_foveation(out, *pass.foveation);
   if (!pass.inputs.empty()) {
     out << YAML::Key << "inputs" << YAML::Value << YAML::Flow << YAML::BeginMap;
     for (const InputBinding& input : pass.inputs)

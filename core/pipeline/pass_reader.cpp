@@ -80,9 +80,10 @@ void check_base(const ConfigNode& node, const PassConfig& pass) {
 PassConfig read_pass(const ConfigNode& element, const PluginRegistry& plugins) {
   const std::string name = read_pass_name(element.at("name"));
   const ConfigNode node = element.renamed(name);
-  node.expect_keys({"name", "plugin", "params", "inputs", "base"});
+  node.expect_keys({"name", "plugin", "params", "inputs", "base", "foveation"});
   const PluginDescriptor& plugin = read_plugin(node.at("plugin"), plugins);
   const std::optional<ConfigNode> base = node.find("base");
+  const std::optional<ConfigNode> foveation = node.find("foveation");
   PassConfig pass{
       .name = name,
       .plugin = plugin.id,
@@ -90,6 +91,7 @@ PassConfig read_pass(const ConfigNode& element, const PluginRegistry& plugins) {
       .params = read_params(node.find("params"), plugin, name),
       .inputs = read_inputs(node.find("inputs"), plugin),
       .base = base ? std::optional(read_base(*base, plugins)) : std::nullopt,
+      .foveation = foveation ? std::optional(read_foveation(*foveation, plugin)) : std::nullopt,
       .location = node.location(),
   };
   check_base(node, pass);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "pipeline/config_error.hpp"
+#include "pipeline/foveation.hpp"
 #include "pipeline/source_location.hpp"
 #include "plugin/plugin_registry.hpp"
 #include "scene/camera.hpp"
@@ -41,6 +42,7 @@ struct PassConfig {
   ParamValues params;  // every parameter of the plugin: the config's values over the defaults
   std::vector<InputBinding> inputs;
   std::optional<BaseConfig> base;
+  std::optional<Foveation> foveation;
   SourceLocation location;
 };
 

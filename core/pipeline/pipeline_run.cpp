@@ -45,6 +45,11 @@ void PipelineRun::set_camera(const CameraConfig& camera) {
   renderer_->set_camera(camera);
 }
 
+void PipelineRun::set_foveation_center(glm::vec2 center) {
+  for (PassConfig& pass : config_->passes)
+    if (pass.foveation) pass.foveation->center = center;
+}
+
 void PipelineRun::set_params(std::string_view pass, ParamValues params, bool base) {
   const int index = config_->pass_index(pass);
   if (index < 0) throw std::out_of_range("no pass '" + std::string(pass) + "'");

@@ -46,6 +46,9 @@ class PipelineRun {
   // ShaderError the pass keeps its old parameters and program, and the error is rethrown.
   void set_camera(const CameraConfig& camera);
   void set_params(std::string_view pass, ParamValues params, bool base = false);
+  // Where the viewer looks, in [0, 1]^2 of the visible frame, for every pass with a `foveation:`
+  // option, from the next frame on (the viewer's mouse).
+  void set_foveation_center(glm::vec2 center);
   const Scene& scene() const { return scene_; }
   Renderer& renderer() { return *renderer_; }
   const Renderer& renderer() const { return *renderer_; }

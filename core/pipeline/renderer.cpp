@@ -2,6 +2,7 @@
 
 #include "gl/hardware.hpp"
 #include "gl/readback.hpp"
+#include "pipeline/foveation_uniforms.hpp"
 #include "pipeline/timer_ring.hpp"
 #include "scene/camera.hpp"
 
@@ -69,6 +70,7 @@ struct Renderer::LivePass {
   const PluginDescriptor* plugin = nullptr;
   PluginLibrary library;  // open while the pass is alive, even once a reload has replaced it
   PassSetup setup;
+  const std::optional<Foveation>* foveation = nullptr;  // the config's, which the viewer may move
   Frame frame;
   Pass* pass = nullptr;
   TimerRing timer;
@@ -78,6 +80,8 @@ struct Renderer::LivePass {
     if (pass) plugin->destroy(pass);
   }
 };
+
+const Foveation* Renderer::foveation_of(const LivePass& live) { return *live.foveation ? &**live.foveation : nullptr; }
 
 class Renderer::Child final : public ChildPass {
  public:
@@ -140,6 +144,7 @@ void Renderer::create_live_passes(const PassGraph& graph) {
     live->plugin = pass_config.descriptor;
     live->library = plugins_.library_of(*live->plugin);
     live->setup = {pass_config.name, &pass_config.params, node.used_outputs, {}, nullptr};
+    live->foveation = &pass_config.foveation;
     if (pass_config.base) {
       live->setup.base_plugin = pass_config.base->plugin;
       live->setup.base_params = &pass_config.base->params;
@@ -155,6 +160,7 @@ void Renderer::create_live_passes(const PassGraph& graph) {
       live->frame.inputs.push_back({input.slot, producer.frame.output(input.output)});
     }
     timing_pass_ = &timings_.passes.emplace_back(PassTimings{pass_config.name, pass_config.plugin, {}, {}, {}});
+    foveation_ = foveation_of(*live);
     {
       const ParamReadScope reads(audit_.param_reads());
       live->pass = live->plugin->create(*this, live->setup);
@@ -163,6 +169,7 @@ void Renderer::create_live_passes(const PassGraph& graph) {
     passes_.push_back(std::move(live));
   }
   timing_pass_ = nullptr;
+  foveation_ = nullptr;
 }
 
 void Renderer::set_camera(const CameraConfig& pose) {
@@ -175,12 +182,14 @@ void Renderer::recreate_pass(std::string_view name) {
   if (live == passes_.end()) throw std::out_of_range("no live pass '" + std::string(name) + "'");
   LivePass& pass = **live;
   timing_pass_ = &timings_.passes[static_cast<std::size_t>(live - passes_.begin())];
+  foveation_ = foveation_of(pass);
   // The new instance is made first, so a program that fails to build leaves the old one running.
   Pass* created = pass.plugin->create(*this, pass.setup);
   created->resize(enlarged_.width, enlarged_.height);
   pass.plugin->destroy(pass.pass);
   pass.pass = created;
   timing_pass_ = nullptr;
+  foveation_ = nullptr;
 }
 
 void Renderer::render_frame() {
@@ -193,7 +202,9 @@ void Renderer::render_frame() {
     live.timer.begin(timing_pass_->gl_ms);
     std::optional<ParamReadScope> reads;  // the uniform audit watches the first frame's reads
     if (frame_index_ == 0) reads.emplace(audit_.param_reads());
+    foveation_ = foveation_of(live);
     live.pass->execute(live.frame);
+    foveation_ = nullptr;
     live.timer.end();
     report_gl_error(live);
     glFinish();
@@ -240,9 +251,14 @@ Image Renderer::read_visible(const Texture& texture) const {
   return read_texture_region(texture, visible.x, visible.y, visible.width, visible.height);
 }
 
+// A foveated pass's programs are built with FOVEATED, which makes common/foveation.glsl's count
+// per pixel; the others keep the constant count their loops unroll over.
 ProgramId Renderer::program(std::string_view fragment_path, const std::vector<std::string>& defines,
                             std::string_view vertex_path) {
-  return programs_.get(vertex_path, fragment_path, defines);
+  if (!foveation_) return programs_.get(vertex_path, fragment_path, defines);
+  std::vector<std::string> foveated = defines;
+  foveated.emplace_back("FOVEATED");
+  return programs_.get(vertex_path, fragment_path, foveated);
 }
 
 GLuint Renderer::bind_targets(const Frame& frame, const std::vector<Texture>& explicit_targets, bool depth_test) {
@@ -268,7 +284,7 @@ std::vector<std::string> Renderer::set_standard_uniforms(ProgramId program, cons
   const Camera& camera = *frame.camera;
   const float proj_scale = static_cast<float>(target_height) / (2.0f * std::tan(camera.fov_y_rad * 0.5f));
   const PixelRectangle visible = visible_rectangle(enlarged_, target_width, target_height);
-  const Uniform standard[] = {
+  std::vector<Uniform> standard = {
       {"u_projection", camera.projection},
       {"u_inv_projection", glm::inverse(camera.projection)},
       {"u_view", camera.view},
@@ -282,6 +298,8 @@ std::vector<std::string> Renderer::set_standard_uniforms(ProgramId program, cons
       {"u_frame", accumulates_frames_ ? frame_index_ : 0},
       {"u_visible_origin", glm::ivec2(visible.x, visible.y)},
   };
+  const std::array foveation = foveation_uniforms(foveation_, camera, target_width, target_height, visible);
+  standard.insert(standard.end(), foveation.begin(), foveation.end());
   std::vector<std::string> names;
   for (const Uniform& uniform : standard) {
     set_uniform(programs_.uniform_location(program, uniform.name), uniform.value);

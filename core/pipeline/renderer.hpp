@@ -84,6 +84,7 @@ class Renderer final : public Host {
   struct LivePass;
   class Child;
 
+  static const Foveation* foveation_of(const LivePass& live);
   void create_live_passes(const PassGraph& graph);
   void report_gl_error(LivePass& live);
   GLuint bind_targets(const Frame& frame, const std::vector<Texture>& explicit_targets, bool depth_test);
@@ -112,6 +113,7 @@ class Renderer final : public Host {
   std::vector<std::unique_ptr<LivePass>> passes_;
   FrameTimings timings_;
   PassTimings* timing_pass_ = nullptr;  // the pass running now, for sections
+  const Foveation* foveation_ = nullptr;  // the running pass's, for its draws' uniforms
   std::vector<std::pair<std::string, std::chrono::steady_clock::time_point>> open_sections_;
   std::vector<std::string> inspectable_, offered_;  // the last frame's, and this frame's so far
   std::map<std::string, Texture> inspected_;         // copies of the images someone looks at

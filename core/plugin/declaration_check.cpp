@@ -38,11 +38,21 @@ std::optional<std::string> condition_problem(std::span<const ParamInfo> params, 
   return std::nullopt;
 }
 
+std::optional<std::string> foveated_count_problem(std::span<const ParamInfo> params, const char* foveated_count) {
+  if (!foveated_count) return std::nullopt;
+  const auto param = std::find_if(params.begin(), params.end(),
+                                  [&](const ParamInfo& p) { return p.id == std::string_view(foveated_count); });
+  if (param == params.end() || param->type != ParamType::Int || param->role != ParamRole::Cost)
+    return "foveated_count names '" + std::string(foveated_count) + "', which is no int parameter of role cost";
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<std::string> declaration_problem(const PluginDescriptor& plugin) {
   const std::span<const ParamInfo> params(plugin.params, plugin.param_count);
   if (std::optional<std::string> problem = radius_problem(params)) return problem;
+  if (std::optional<std::string> problem = foveated_count_problem(params, plugin.foveated_count)) return problem;
   for (const SlotInfo& slot : std::span(plugin.inputs, plugin.input_count))
     if (std::optional<std::string> problem = condition_problem(params, slot)) return problem;
   return std::nullopt;

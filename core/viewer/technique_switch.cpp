@@ -95,6 +95,7 @@ PipelineConfig with_technique(const PipelineConfig& config, int pass, const Plug
     target.params = carried_params(old.base ? old.base->params : old.params, plugin);
     target.base.reset();
   }
+  if (!plugin.foveated_count) target.foveation.reset();  // a technique with no tap count to lower
   target.plugin = plugin.id;
   target.descriptor = plugins.find(plugin.id);
   check_wiring(edited);

@@ -11,6 +11,7 @@
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
 #include "common/texel.glsl"
+#include "common/foveation.glsl"
 #if LEVELS > 1
 #include "common/depth_pyramid.glsl"
 #endif
@@ -58,13 +59,14 @@ void main() {
   vec2 direction = rotation_direction(pixel);
 
   float sum = 0.0;
-  for (int i = 0; i < SAMPLES; ++i) {
-    float offset_pixels = disk_pixels * vogel_radius(i, SAMPLES);
+  int samples = foveated_count(SAMPLES);
+  for (int i = 0; i < samples; ++i) {
+    float offset_pixels = disk_pixels * vogel_radius(i, samples);
     ivec2 tap = clamp(ivec2(gl_FragCoord.xy + offset_pixels * direction), ivec2(0), last);
     direction = kGoldenAngleStep * direction;
     vec3 v = tap_position(tap, offset_pixels, size) - center;
     sum += max(0.0, dot(v, normal) - u_beta * depth) / (dot(v, v) + u_epsilon);
   }
-  float visibility = max(0.0, 1.0 - 2.0 * u_sigma / float(SAMPLES) * sum);
+  float visibility = max(0.0, 1.0 - 2.0 * u_sigma / float(samples) * sum);
   o_ao = pow(visibility, K);  // K compiled in: with the default 1 no pixel pays for pow
 }

@@ -53,7 +53,8 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = kInputs, .input_count = std::size(kInputs),
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = true,
-    .create = create_pass<Hbao>, .destroy = destroy_pass};
+    .create = create_pass<Hbao>, .destroy = destroy_pass,
+    .foveated_count = "directions"};
 
 }  // namespace
 

@@ -17,6 +17,7 @@
 
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
+#include "common/foveation.glsl"
 #include "common/texel.glsl"
 #include "common/input_texel.glsl"
 #ifdef PIXEL_LEVELS
@@ -100,9 +101,10 @@ void main() {
 #endif
   vec2 noise = interleaved_4x4_pair(interleaved_4x4(ivec2(gl_FragCoord.xy)));  // rotation, first step
   float occlusion = 0.0;
-  for (int k = 0; k < DIRECTIONS; ++k) {
-    float angle = kTwoPi * (float(k) + noise.x) / float(DIRECTIONS);
+  int directions = foveated_count(DIRECTIONS);
+  for (int k = 0; k < directions; ++k) {
+    float angle = kTwoPi * (float(k) + noise.x) / float(directions);
     occlusion += occlusion_along(center, normal, center_pixel, vec2(cos(angle), sin(angle)), radius_pixels, noise.y);
   }
-  o_ao = clamp(1.0 - u_intensity * occlusion / float(DIRECTIONS), 0.0, 1.0);
+  o_ao = clamp(1.0 - u_intensity * occlusion / float(directions), 0.0, 1.0);
 }

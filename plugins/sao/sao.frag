@@ -10,6 +10,7 @@
 // counts (repeating the edge pixel there would invent an occluder at every border).
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
+#include "common/foveation.glsl"
 #include "common/depth_pyramid.glsl"
 
 uniform float u_radius;
@@ -39,13 +40,14 @@ void main() {
   float disk_pixels = u_proj_scale * u_radius / depth;
   float inverse_radius_squared = 1.0 / (u_radius * u_radius);
   // The spiral advances by a fixed angle per tap: rotate the direction instead of calling cos/sin.
-  float step_angle = kTwoPi * float(TURNS) / float(SAMPLES);
+  int samples = foveated_count(SAMPLES);
+  float step_angle = kTwoPi * float(TURNS) / float(samples);
   mat2 step_rotation = mat2(cos(step_angle), sin(step_angle), -sin(step_angle), cos(step_angle));
-  float first_angle = kTwoPi * 0.5 * float(TURNS) / float(SAMPLES) + rotation_angle(pixel);
+  float first_angle = kTwoPi * 0.5 * float(TURNS) / float(samples) + rotation_angle(pixel);
   vec2 direction = vec2(cos(first_angle), sin(first_angle));
   float sum = 0.0, inside = 0.0;
-  for (int i = 0; i < SAMPLES; ++i) {
-    float alpha = (float(i) + 0.5) / float(SAMPLES);
+  for (int i = 0; i < samples; ++i) {
+    float alpha = (float(i) + 0.5) / float(samples);
     float offset_pixels = max(alpha * disk_pixels, 0.75);
     ivec2 unclamped = ivec2(floor(gl_FragCoord.xy + offset_pixels * direction));
     ivec2 tap = clamp(unclamped, ivec2(0), last);

@@ -17,6 +17,7 @@
 
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
+#include "common/foveation.glsl"
 #include "common/texel.glsl"
 #include "common/input_texel.glsl"
 #ifdef PIXEL_LEVELS
@@ -33,9 +34,9 @@ uniform float u_far;
 
 layout(location = 0) out float o_ao;
 
-// Kernel point i in the frame (tangent, bitangent, normal) = (x, y, z).
-vec3 kernel_point(int i) {
-  float cosine = (float(i) + 0.5) / float(SAMPLES);
+// Kernel point i of n in the frame (tangent, bitangent, normal) = (x, y, z).
+vec3 kernel_point(int i, int n) {
+  float cosine = (float(i) + 0.5) / float(n);
   float sine = sqrt(1.0 - cosine * cosine);
   float azimuth = float(i) * kGoldenAngle;
   float scale = float(bitfieldReverse(uint(i))) * 2.3283064e-10;  // radical inverse of i in [0, 1)
@@ -80,12 +81,13 @@ void main() {
   mat3 frame = mat3(tangent, cross(normal, tangent), normal);
 
   float occlusion = 0.0;
-  for (int i = 0; i < SAMPLES; ++i) {
-    vec3 sample_point = center + u_radius * (frame * kernel_point(i));
+  int samples = foveated_count(SAMPLES);
+  for (int i = 0; i < samples; ++i) {
+    vec3 sample_point = center + u_radius * (frame * kernel_point(i, samples));
     float sample_depth = -sample_point.z;
     float surface_depth = scene_depth(sample_point, depth_size);
     float range = smoothstep(0.0, 1.0, u_radius / max(abs(depth - surface_depth), 1e-20));
     occlusion += surface_depth <= sample_depth - u_bias ? range : 0.0;
   }
-  o_ao = clamp(1.0 - u_intensity * occlusion / float(SAMPLES), 0.0, 1.0);
+  o_ao = clamp(1.0 - u_intensity * occlusion / float(samples), 0.0, 1.0);
 }

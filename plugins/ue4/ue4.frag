@@ -24,6 +24,7 @@
 
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
+#include "common/foveation.glsl"
 #include "common/texel.glsl"
 #ifdef PIXEL_LEVELS
 #include "common/pixel_level.glsl"
@@ -90,7 +91,7 @@ void main() {
 #ifdef PIXEL_LEVELS
   g_pixel_level = pixel_level(radius_pixels);
 #endif
-  const int pairs = PAIRS;
+  int pairs = foveated_count(PAIRS);
   const int steps = STEPS;
   ivec2 fragment = ivec2(gl_FragCoord.xy);
   float rotation = rotation_angle(fragment);

@@ -2,7 +2,8 @@
 // is the plane through the eye, the shaded point C and the screen line along the direction d_k at
 // angle pi (k + xi) / SLICES; in it, angles are measured from the view vector v (C to the eye),
 // positive toward +d_k, and n_p, the normal projected into it, has angle gamma. Along each side
-// STEPS depth taps sit at max(1 px, radius_pixels (j + offset) / STEPS) from the pixel centre.
+// `steps` depth taps (STEPS, or fewer where the pass is foveated) sit at
+// max(1 px, radius_pixels (j + offset) / steps) from the pixel centre.
 // Unless FULL_RESOLUTION, far taps read the depth pyramid (common/depth_pyramid.glsl).
 #include "common/view_space.glsl"
 #include "common/texel.glsl"
@@ -71,9 +72,9 @@ vec2 first_slice_direction(float rotation) {
 const float kSliceAngle = kPi / float(SLICES);
 const mat2 kNextSlice = mat2(cos(kSliceAngle), sin(kSliceAngle), -sin(kSliceAngle), cos(kSliceAngle));
 
-// How far tap j (0 .. STEPS - 1) lies from the pixel centre, in pixels.
-float step_reach(int j, float radius_pixels, float offset) {
-  return max(1.0, radius_pixels * (float(j) + offset) / float(STEPS));
+// How far tap j (0 .. steps - 1) lies from the pixel centre, in pixels.
+float step_reach(int j, int steps, float radius_pixels, float offset) {
+  return max(1.0, radius_pixels * (float(j) + offset) / float(steps));
 }
 
 // The depth of the texel `reach` pixels from the centre along `direction`, the full-resolution

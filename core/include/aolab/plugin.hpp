@@ -12,7 +12,7 @@
 namespace aolab {
 
 // Bump on any change to this header or to host.hpp that alters layout or behaviour.
-inline constexpr std::uint32_t kAbiVersion = 6;
+inline constexpr std::uint32_t kAbiVersion = 7;
 
 enum class ParamType : std::uint32_t { Float, Int, Bool, Enum, FloatList };
 
@@ -92,6 +92,10 @@ struct PluginDescriptor {
   // Reuses earlier frames (temporal accumulation): in a pipeline with such a pass the host sets
   // u_frame to the frame index, so the techniques before it vary their noise from frame to frame.
   bool accumulates_frames = false;
+  // The Int parameter of role cost whose count a pass's `foveation:` option lowers away from where
+  // the viewer looks (its shader's loop runs foveated_count(N) of N, common/foveation.glsl);
+  // null for a plugin with no such count, which the validator then refuses `foveation:` on.
+  const char* foveated_count = nullptr;
 };
 
 using PluginEntryFn = const PluginDescriptor* (*)();
