@@ -237,6 +237,7 @@ void Viewer::handle_input(float seconds) {
       moved = true;
     }
   }
+  if (fovea_at_mouse_ && !io.WantCaptureMouse) follow_mouse_with_fovea(io);
   if (!io.WantCaptureKeyboard) {
     const auto axis = [&](int positive, int negative) {
       return static_cast<float>(glfwGetKey(window, positive) == GLFW_PRESS) -
@@ -263,6 +264,16 @@ bool Viewer::drag_divider(const ImGuiIO& io) {
   if (!io.MouseDown[0]) dragging_divider_ = false;
   if (dragging_divider_) divider_ = std::clamp(io.MousePos.x / width, 0.0f, 1.0f);
   return dragging_divider_;
+}
+
+// The image fills the window, so the mouse's place in the window is its place in the frame (y up).
+void Viewer::follow_mouse_with_fovea(const ImGuiIO& io) {
+  if (io.MouseDelta.x == 0.0f && io.MouseDelta.y == 0.0f) return;
+  const glm::vec2 center = glm::clamp(
+      glm::vec2(io.MousePos.x / static_cast<float>(window_width()), 1.0f - io.MousePos.y / static_cast<float>(window_height())),
+      0.0f, 1.0f);
+  for (Side& side : sides_) side.live->run().set_foveation_center(center);
+  results_changed();
 }
 
 void Viewer::follow_camera_path() {

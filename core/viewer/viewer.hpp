@@ -82,6 +82,7 @@ class Viewer {
   void follow_window_size();
   void handle_input(float seconds);
   bool drag_divider(const ImGuiIO& io);
+  void follow_mouse_with_fovea(const ImGuiIO& io);
   void follow_camera_path();
   void set_camera(const CameraConfig& camera);
   void render_pipelines();
@@ -134,6 +135,7 @@ class Viewer {
   std::string shown_ = "final";
   bool ui_visible_ = true;
   bool f1_was_down_ = false;
+  bool fovea_at_mouse_ = false;  // foveated passes look where the mouse points
 
   ReferenceJob reference_job_;
   std::optional<RunReference> reference_;

@@ -137,6 +137,7 @@ void Viewer::parameter_panel(Side& side) {
     if (open) {
       ParamValues params = pass.params;
       if (parameter_widgets(params)) edit_params(side, pass.name, std::move(params), false);
+      if (pass.foveation) ImGui::Checkbox("fovea at the mouse", &fovea_at_mouse_);
       if (pass.base) {
         ImGui::Separator();
         ImGui::Text("base: %s", pass.base->plugin.c_str());
