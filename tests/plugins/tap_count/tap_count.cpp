@@ -11,16 +11,9 @@ constexpr ParamInfo kParams[] = {
 };
 constexpr SlotInfo kOutputs[] = {{"count", Format::R32F, 1.0f, false, "The pixel's tap count."}};
 
-class TapCount final : public Pass {
- public:
-  TapCount(Host& host, const PassSetup& setup)
-      : host_(host), program_(host.program("tap_count/tap_count.frag", {param_define(*setup.params, "taps")})) {}
-  void execute(Frame& frame) override { host_.fullscreen(frame, program_); }
-
- private:
-  Host& host_;
-  ProgramId program_;
-};
+Pass* create_tap_count(Host& host, const PassSetup& setup) {
+  return new FullscreenPass(host, "tap_count/tap_count.frag", {param_define(*setup.params, "taps")});
+}
 
 constexpr PluginDescriptor kDescriptor{
     .abi_version = kAbiVersion,
@@ -31,7 +24,7 @@ constexpr PluginDescriptor kDescriptor{
     .inputs = nullptr, .input_count = 0,
     .outputs = kOutputs, .output_count = std::size(kOutputs),
     .base_technique = false,
-    .create = create_pass<TapCount>, .destroy = destroy_pass,
+    .create = create_tap_count, .destroy = destroy_pass,
     .foveated_count = "taps"};
 
 }  // namespace
