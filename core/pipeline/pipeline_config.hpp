@@ -3,6 +3,7 @@
 
 #include "io/config_error.hpp"
 #include "io/source_location.hpp"
+#include "pipeline/foveation.hpp"
 #include "plugin/plugin_registry.hpp"
 #include "scene/camera.hpp"
 
@@ -41,6 +42,7 @@ struct PassConfig {
   ParamValues params;  // every parameter of the plugin: the config's values over the defaults
   std::vector<InputBinding> inputs;
   std::optional<BaseConfig> base;
+  std::optional<Foveation> foveation;
   SourceLocation location;
 };
 

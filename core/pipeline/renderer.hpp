@@ -94,6 +94,8 @@ class Renderer final : public Host {
   const PassId& running() const;
   PassTimings& timings_of(const LivePass& live);
 
+  static const Foveation* foveation_of(const LivePass& live);
+  const Foveation* running_foveation() const;  // the running pass's, for its draws' uniforms
   void create_live_passes(const PassGraph& graph);
   void report_gl_error(LivePass& live);
   GLuint bind_targets(const Frame& frame, const std::vector<Texture>& explicit_targets, bool depth_test);

@@ -24,6 +24,7 @@
 
 #include "common/view_space.glsl"
 #include "common/sampling.glsl"
+#include "common/foveation.glsl"
 #include "common/texel.glsl"
 #include "common/depth_pyramid.glsl"
 
@@ -81,7 +82,7 @@ void main() {
   // The radius in the depth input's pixels (u_proj_scale is per target pixel).
   float radius_pixels = u_proj_scale * u_radius / depth * (depth_size.y / u_target_size.y);
   g_center_pixel = center_pixel;
-  const int pairs = PAIRS;
+  int pairs = foveated_count(PAIRS);
   const int steps = STEPS;
   ivec2 fragment = ivec2(gl_FragCoord.xy);
   float rotation = rotation_angle(fragment);
