@@ -2,6 +2,7 @@
 // the AO against the reference, each in the colours that suit it.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 namespace aolab {
 
 enum class DisplayMode { Color, Visibility, Depth, Normal, TwoChannel, SignedError, Difference };
+inline constexpr int kDisplayModeCount = 7;
 
 // What the viewer can show: "final", every computed pass output, the images passes inspect, then
 // the reference and the error.
@@ -53,17 +55,24 @@ class OutputDisplay {
   OutputDisplay(const OutputDisplay&) = delete;
   OutputDisplay& operator=(const OutputDisplay&) = delete;
 
-  // Into the default framebuffer, filling a viewport of `width` x `height` pixels with the image
-  // less `image_band` (a fraction of its size) on each side: the guard band. SignedError shows the
-  // image less `second` (the reference), Difference the image less `second` (as grey values: the
-  // mean of the colour channels), both in the same diverging colours.
+  // Into the default framebuffer (within the scissor box, when the test is on), filling a viewport
+  // of `width` x `height` pixels with the image less `image_band` (a fraction of its size) on each
+  // side: the guard band. SignedError shows the image less `second` (the reference), Difference the
+  // image less `second` (as grey values: the mean of the colour channels), both in the same
+  // diverging colours. A colour image is blitted, the cheapest draw there is; the other modes each
+  // run a program of their own.
   void draw(const DisplayChoice& choice, const Camera& camera, int width, int height, glm::vec2 image_band,
             const SecondImage& second = {});
 
  private:
+  void blit(const Texture& image, int width, int height, glm::vec2 image_band);
+  void draw_mapped(const DisplayChoice& choice, const Camera& camera, int width, int height, glm::vec2 image_band,
+                   const SecondImage& second);
+
   ProgramCache& programs_;
-  ProgramId program_;
+  std::array<ProgramId, kDisplayModeCount> mapped_{};  // the program of each mode but Color
   GLuint vertex_array_ = 0;
+  GLuint read_framebuffer_ = 0;  // the blitted image attached
 };
 
 }  // namespace aolab
