@@ -2,6 +2,7 @@
 
 #include "gl/hardware.hpp"
 #include "gl/readback.hpp"
+#include "pipeline/content_hash.hpp"
 #include "pipeline/timer_ring.hpp"
 #include "scene/camera.hpp"
 
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <iostream>
 #include <optional>
+#include <span>
 #include <stdexcept>
 
 namespace aolab {
@@ -63,6 +65,29 @@ bool any_accumulates_frames(const PipelineConfig& config) {
 
 int scaled(int size, float scale) { return std::max(1, static_cast<int>(std::lround(size * scale))); }
 
+std::string scene_hash(const Scene& scene) {
+  ContentHash hash;
+  for (const Mesh& mesh : scene.meshes) {
+    hash.add_bytes(std::span(mesh.positions));
+    hash.add_bytes(std::span(mesh.normals));
+    hash.add_bytes(std::span(mesh.indices));
+    hash.add_value(mesh.albedo);
+  }
+  return hash.hex();
+}
+
+bool same_camera(const Camera& a, const Camera& b) {
+  return a.view == b.view && a.projection == b.projection && a.near == b.near && a.far == b.far;
+}
+
+bool same_params(const ParamValues* a, const ParamValues* b) {
+  return a == b || (a && b && a->plugin == b->plugin && a->values == b->values);
+}
+
+bool same_texture_shape(const Texture& a, const Texture& b) {
+  return a.format == b.format && a.width == b.width && a.height == b.height && a.levels == b.levels;
+}
+
 }  // namespace
 
 struct Renderer::LivePass {
@@ -73,6 +98,14 @@ struct Renderer::LivePass {
   Pass* pass = nullptr;
   TimerRing timer;
   bool gl_error_reported = false;  // once per pass, not once per frame
+  struct InputSource {
+    std::size_t producer;  // a pass before this one
+    std::string output;
+  };
+  std::vector<InputSource> input_sources;  // where each of frame.inputs comes from
+  const LivePass* shared = nullptr;        // another renderer's pass whose outputs stand for this one's
+
+  Texture output(std::string_view slot) const { return shared ? shared->output(slot) : frame.output(slot); }
 
   ~LivePass() {
     if (pass) plugin->destroy(pass);
@@ -118,7 +151,7 @@ class Renderer::Child final : public ChildPass {
 };
 
 Renderer::Renderer(const PipelineConfig& config, const PluginRegistry& plugins, const Scene& scene, ProgramCache& programs)
-    : config_(config), plugins_(plugins), programs_(programs), scene_(scene),
+    : config_(config), plugins_(plugins), programs_(programs), scene_(scene), scene_hash_(scene_hash(scene)),
       enlarged_(aolab::enlarged_frame(config.width, config.height, config.guard_band)),
       visible_camera_(make_camera(config.camera, config.width, config.height)),
       camera_(widen_for_guard_band(visible_camera_, enlarged_)), previous_camera_(camera_),
@@ -153,6 +186,7 @@ void Renderer::create_live_passes(const PassGraph& graph) {
     for (const PassGraph::Input& input : node.inputs) {
       const LivePass& producer = *passes_[graph.position_of(input.producer)];
       live->frame.inputs.push_back({input.slot, producer.frame.output(input.output)});
+      live->input_sources.push_back({graph.position_of(input.producer), input.output});
     }
     timing_pass_ = &timings_.passes.emplace_back(PassTimings{pass_config.name, pass_config.plugin, {}, {}, {}});
     {
@@ -183,12 +217,17 @@ void Renderer::recreate_pass(std::string_view name) {
   timing_pass_ = nullptr;
 }
 
-void Renderer::render_frame() {
+void Renderer::render_frame(const Renderer* shared) {
+  share_passes_of(shared);
   glFinish();
   const Clock::time_point frame_start = Clock::now();
   for (std::size_t i = 0; i < passes_.size(); ++i) {
     LivePass& live = *passes_[i];
     timing_pass_ = &timings_.passes[i];
+    if (live.shared) {
+      timing_pass_->wall_ms.push_back(0.0);
+      continue;
+    }
     const Clock::time_point pass_start = Clock::now();
     live.timer.begin(timing_pass_->gl_ms);
     std::optional<ParamReadScope> reads;  // the uniform audit watches the first frame's reads
@@ -213,6 +252,60 @@ void Renderer::render_frame() {
   for (std::size_t i = 0; i < passes_.size(); ++i) passes_[i]->timer.collect(timings_.passes[i].gl_ms, false);
 }
 
+// Every pass's inputs follow its producers: to the other renderer's textures where a producer is
+// shared this frame, to this one's where not.
+void Renderer::share_passes_of(const Renderer* shared) {
+  shared_passes_.clear();
+  const bool comparable = shared && renders_same_frame_as(*shared);
+  for (const std::unique_ptr<LivePass>& live : passes_) {
+    live->shared = nullptr;
+    if (comparable)
+      for (const std::unique_ptr<LivePass>& theirs : shared->passes_)
+        if (computes_same(*live, *theirs, *shared)) {
+          live->shared = theirs.get();
+          shared_passes_.push_back(live->setup.name);
+          break;
+        }
+    for (std::size_t i = 0; i < live->input_sources.size(); ++i) {
+      const LivePass::InputSource& source = live->input_sources[i];
+      live->frame.inputs[i].texture = passes_[source.producer]->output(source.output);
+    }
+  }
+}
+
+// The other renderer's last frame is this one's: scene, camera and size, and no pass whose output
+// depends on earlier frames (u_frame, histories).
+bool Renderer::renders_same_frame_as(const Renderer& other) const {
+  return other.frame_index_ > 0 && !accumulates_frames_ && !other.accumulates_frames_ &&
+         scene_hash_ == other.scene_hash_ && same_camera(camera_, other.previous_camera_) &&
+         enlarged_.width == other.enlarged_.width && enlarged_.height == other.enlarged_.height &&
+         enlarged_.band_x == other.enlarged_.band_x && enlarged_.band_y == other.enlarged_.band_y;
+}
+
+// Passes before `mine` are already matched: an input is the same when its producer is shared with
+// the producer of `theirs`'s input of that slot.
+bool Renderer::computes_same(const LivePass& mine, const LivePass& theirs, const Renderer& other) const {
+  if (mine.plugin != theirs.plugin || !same_params(mine.setup.params, theirs.setup.params) ||
+      mine.setup.base_plugin != theirs.setup.base_plugin || !same_params(mine.setup.base_params, theirs.setup.base_params) ||
+      mine.frame.inputs.size() != theirs.frame.inputs.size())
+    return false;
+  for (std::size_t i = 0; i < mine.frame.inputs.size(); ++i) {
+    const auto slot = std::find_if(theirs.frame.inputs.begin(), theirs.frame.inputs.end(),
+                                   [&](const NamedTexture& input) { return input.name == mine.frame.inputs[i].name; });
+    if (slot == theirs.frame.inputs.end()) return false;
+    const LivePass::InputSource& my_source = mine.input_sources[i];
+    const LivePass::InputSource& their_source =
+        theirs.input_sources[static_cast<std::size_t>(slot - theirs.frame.inputs.begin())];
+    if (passes_[my_source.producer]->shared != other.passes_[their_source.producer].get() ||
+        my_source.output != their_source.output)
+      return false;
+  }
+  return std::all_of(mine.frame.outputs.begin(), mine.frame.outputs.end(), [&](const NamedTexture& output) {
+    const Texture computed = theirs.frame.output(output.name);
+    return computed && same_texture_shape(computed, output.texture);
+  });
+}
+
 void Renderer::wait_for_timers() {
   for (std::size_t i = 0; i < passes_.size(); ++i) passes_[i]->timer.collect(timings_.passes[i].gl_ms, true);
 }
@@ -229,11 +322,12 @@ void Renderer::report_gl_error(LivePass& live) {
 std::vector<Renderer::Output> Renderer::outputs() const {
   std::vector<Output> result;
   for (const auto& live : passes_)
-    for (const NamedTexture& output : live->frame.outputs) result.push_back({live->setup.name, output.name, output.texture});
+    for (const NamedTexture& output : live->frame.outputs)
+      result.push_back({live->setup.name, output.name, live->output(output.name)});
   return result;
 }
 
-Texture Renderer::final_output() const { return passes_.back()->frame.outputs.front().texture; }
+Texture Renderer::final_output() const { return passes_.back()->output(passes_.back()->frame.outputs.front().name); }
 
 Image Renderer::read_visible(const Texture& texture) const {
   const PixelRectangle visible = visible_rectangle(enlarged_, texture.width, texture.height);

@@ -36,7 +36,15 @@ class Renderer final : public Host {
   Renderer(const PipelineConfig& config, const PluginRegistry& plugins, const Scene& scene, ProgramCache& programs);
   ~Renderer();
 
-  void render_frame();
+  // Renders a frame. With `shared`, a renderer that has just rendered its own frame of the same
+  // scene through the same camera at the same size, each pass that computes what one of its passes
+  // computed takes that pass's outputs instead of drawing: the same plugin, parameters and base, on
+  // inputs from passes shared the same way, with no output that pass lacked. Neither renderer may
+  // accumulate frames. A shared pass's time is 0 ms. The viewer's second pipeline takes the
+  // first's G-buffer so.
+  void render_frame(const Renderer* shared = nullptr);
+  // The passes whose outputs were another renderer's in the last frame.
+  const std::vector<std::string>& shared_passes() const { return shared_passes_; }
   // Reads back every pass's GL times still in flight, waiting for them: before the samples are used.
   void wait_for_timers();
   FrameTimings& timings() { return timings_; }
@@ -85,6 +93,9 @@ class Renderer final : public Host {
   class Child;
 
   void create_live_passes(const PassGraph& graph);
+  void share_passes_of(const Renderer* shared);
+  bool renders_same_frame_as(const Renderer& other) const;
+  bool computes_same(const LivePass& mine, const LivePass& theirs, const Renderer& other) const;
   void report_gl_error(LivePass& live);
   GLuint bind_targets(const Frame& frame, const std::vector<Texture>& explicit_targets, bool depth_test);
   // Returns the names of the uniforms it sets (whether the program uses them or not).
@@ -100,6 +111,7 @@ class Renderer final : public Host {
   const PluginRegistry& plugins_;
   ProgramCache& programs_;
   GpuScene scene_;
+  std::string scene_hash_;  // of what the scene's draws read, to tell another renderer's scene from this one's
   EnlargedFrame enlarged_;
   Camera visible_camera_;
   Camera camera_;            // the visible one widened to the enlarged frame: what passes see
@@ -110,6 +122,7 @@ class Renderer final : public Host {
   FramebufferCache framebuffers_;
   GLuint empty_vertex_array_ = 0;
   std::vector<std::unique_ptr<LivePass>> passes_;
+  std::vector<std::string> shared_passes_;
   FrameTimings timings_;
   PassTimings* timing_pass_ = nullptr;  // the pass running now, for sections
   std::vector<std::pair<std::string, std::chrono::steady_clock::time_point>> open_sections_;
