@@ -135,6 +135,13 @@ TEST(ViewCli, ComparesTwoPipelinesSplitAtTheDivider) {
   EXPECT_LT(right_from_b, 1.0 / 255.0) << "B right of it";
   EXPECT_GT(difference(a, b, left, left_end), 4 * left_from_a + 0.5 / 255.0) << "A's half is A's image, not B's";
   EXPECT_GT(difference(a, b, right, kWideWidth), 4 * right_from_b + 0.5 / 255.0) << "B's half is B's image, not A's";
+
+  EXPECT_NE(output.find("aolab view: gbuffer ms: A "), std::string::npos) << output;
+  EXPECT_NE(output.find(", B shared\n"), std::string::npos) << "B takes A's G-buffer: " << output;
+  const std::string unshared = compare(dark_sao(dir), "--frames 3 --no-share", dir / "unshared.png");
+  EXPECT_EQ(unshared.find(", B shared"), std::string::npos) << unshared;
+  EXPECT_EQ(difference(read_png(dir / "unshared.png"), window, left, kWideWidth), 0.0)
+      << "B drawing its own G-buffer shows the same split";
 }
 
 // What the display shader draws for a difference d (as the error view): white at 0, blue below,

@@ -237,6 +237,11 @@ TEST(ComparisonTable, ListsThePassesOfBoth) {
   EXPECT_EQ(rows[3].label, "blur");
   EXPECT_EQ(rows[3].a, "-") << "A has no blur";
   EXPECT_EQ(rows[3].b, "3.00");
+  EXPECT_EQ(rows[1].b, "1.25");
+  const std::vector<ComparisonRow> shared =
+      timing_rows(history({{"gbuffer", 1.5}}, 2.0), history({{"gbuffer", 0.0}}, 1.0), {"gbuffer"});
+  EXPECT_EQ(shared[1].b, "shared") << "B took A's G-buffer";
+  EXPECT_EQ(shared[1].a, "1.50");
 }
 
 TEST(OrbitCamera, OrbitKeepsTheDistanceAndPanMovesBoth) {

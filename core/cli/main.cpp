@@ -39,16 +39,17 @@ commands:
       platform; --device N takes device N of the EGL device list) or glfw (a window); the table's
       renderer line names it. On a hardware renderer each pass's GL_TIME_ELAPSED is the first
       figure (gl ms) and wall time the second; on a software one wall time comes first.
-  view CONFIG [--compare CONFIG_B [--compare-view VIEW]] [--size WxH] [--scene SCENE] [--view NAME]
-              [--set KEY=VALUE]... [--out DIR] [--show IMAGE] [--frames N --screenshot FILE]
+  view CONFIG [--compare CONFIG_B [--compare-view VIEW] [--no-share]] [--size WxH] [--scene SCENE]
+              [--view NAME] [--set KEY=VALUE]... [--out DIR] [--show IMAGE] [--frames N --screenshot FILE]
       Renders the pipeline live in a window (GLFW), with panels for every pass's timings, the
       parameters, the image shown (final, any pass output, the ray-traced reference, the signed
       error), the camera and saving; shaders, the config, plugins and the scene file reload when
       their files change, keeping the edits made in the window. The render follows the window's
       size (--size is the first). --compare shows CONFIG_B (read with the same options) beside it
       on the same camera, split by a draggable divider; VIEW is split, A, B or difference (A - B
-      in the error's colours). F1 hides the panels. --show starts on IMAGE (final, PASS.SLOT,
-      reference or error). --frames N renders N frames and exits; --screenshot writes the
+      in the error's colours); B takes A's outputs for the passes that compute the same (its
+      G-buffer, when both read the same one), unless --no-share. F1 hides the panels. --show starts
+      on IMAGE (final, PASS.SLOT, reference or error). --frames N renders N frames and exits; --screenshot writes the
       window's PNG after the last one. "save config" and "screenshot" write to DIR (default out).
   reference CONFIG [--out DIR] [--size WxH] [--scene SCENE] [--view NAME] [--set KEY=VALUE]...
                    [--rays N] [--radius R] [--falloff none|linear|quadratic|smooth] [--no-cache]

@@ -55,6 +55,8 @@ ViewArgs parse_view_args(std::span<const std::string> args) {
       parsed.compare = reader.value_of(arg);
     else if (arg == "--compare-view")
       parsed.viewer.compare_view = compare_view_named(reader.value_of(arg));
+    else if (arg == "--no-share")
+      parsed.viewer.share_passes = false;
     else if (!parsed.pipeline.parse("view", arg, reader))
       throw UsageError("unknown option '" + arg + "' for 'view'");
   }

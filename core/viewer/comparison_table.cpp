@@ -26,12 +26,17 @@ std::string pass_ms(const TimingHistory& timings, const std::string& name) {
 
 }  // namespace
 
-std::vector<ComparisonRow> timing_rows(const TimingHistory& a, const TimingHistory& b) {
+std::vector<ComparisonRow> timing_rows(const TimingHistory& a, const TimingHistory& b,
+                                       const std::vector<std::string>& shared_by_b) {
   std::vector<ComparisonRow> rows{{"frame", newest_ms(a.frame_ms()), newest_ms(b.frame_ms())}};
+  const auto b_ms = [&](const std::string& name) {
+    const bool shared = std::find(shared_by_b.begin(), shared_by_b.end(), name) != shared_by_b.end();
+    return shared ? std::string("shared") : pass_ms(b, name);
+  };
   for (const TimingHistory* side : {&a, &b})
     for (const TimingHistory::Series& pass : side->passes())
       if (std::none_of(rows.begin(), rows.end(), [&](const ComparisonRow& row) { return row.label == pass.name; }))
-        rows.push_back({pass.name, pass_ms(a, pass.name), pass_ms(b, pass.name)});
+        rows.push_back({pass.name, pass_ms(a, pass.name), b_ms(pass.name)});
   return rows;
 }
 

@@ -127,7 +127,7 @@ void Viewer::print_closing_report() const {
             << " ms (UI " << 100.0 * ui / (pipelines + display + ui) << " %, UI and display "
             << 100.0 * (display + ui) / (pipelines + display + ui) << " % of the frame)\n";
   if (comparing()) {
-    for (const ComparisonRow& row : timing_rows(sides_[0].timings, sides_[1].timings))
+    for (const ComparisonRow& row : timing_rows(sides_[0].timings, sides_[1].timings, shared_by_b()))
       std::cout << "aolab view: " << row.label << " ms: A " << row.a << ", B " << row.b << "\n";
     if (sides_[0].error || sides_[1].error)
       for (const ComparisonRow& row : error_rows(sides_[0].error, sides_[1].error))
@@ -285,14 +285,24 @@ void Viewer::set_camera(const CameraConfig& camera) {
   results_changed();
 }
 
+// B renders after A, so that it can take A's outputs.
 void Viewer::render_pipelines() {
   for (Side& side : sides_) {
     Renderer& renderer = side.live->run().renderer();
-    renderer.render_frame();
+    renderer.render_frame(shared_with(side));
     side.pipeline_ms.push_back(renderer.timings().frame_ms.back());
     side.timings.add(renderer.timings());
     side.choices = display_choices(renderer);
   }
+}
+
+const Renderer* Viewer::shared_with(const Side& side) {
+  if (side.live == &live_ || !options_.share_passes) return nullptr;
+  return &live_.run().renderer();
+}
+
+std::vector<std::string> Viewer::shared_by_b() const {
+  return comparing() ? sides_[1].live->run().renderer().shared_passes() : std::vector<std::string>{};
 }
 
 void Viewer::update_reference() {
@@ -447,7 +457,7 @@ void Viewer::save_screenshot(const std::filesystem::path& folder) {
       write_final_png(side_folder / "final.png", run);
       dump_outputs(side_folder, run);
       write_camera_json(side_folder / "camera.json", run);
-      run.renderer().render_frame();  // the history took the last frame's timings: one more, for timings.json
+      run.renderer().render_frame(shared_with(side));  // the history took the last frame's timings: one more, for timings.json
       run.renderer().wait_for_timers();
       write_timings_json(side_folder / "timings.json", run, RunSummary{window_.renderer(), 0});
     }

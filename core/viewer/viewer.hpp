@@ -41,6 +41,7 @@ struct ViewerOptions {
   std::filesystem::path out = "out";                // where "save config" and "screenshot" write
   std::string show = "final";                       // a DisplayChoice label
   CompareView compare_view = CompareView::Split;
+  bool share_passes = true;  // B takes A's outputs for the passes that compute the same (Renderer::render_frame)
   std::vector<std::string> scene_choices;           // for the scene combo
   // A config file read with the command line's options (--size, --scene, --set): what the panel's
   // "compare with" loads.
@@ -85,6 +86,8 @@ class Viewer {
   void follow_camera_path();
   void set_camera(const CameraConfig& camera);
   void render_pipelines();
+  const Renderer* shared_with(const Side& side);  // what `side` renders sharing passes with, or nullptr
+  std::vector<std::string> shared_by_b() const;   // the passes B took from A in the last frame
   static ReferenceSettings reference_settings(const PipelineConfig& config);
   void update_reference();
   void wait_for_reference();  // a scripted run shows the reference it asked for, not an older one

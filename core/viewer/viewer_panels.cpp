@@ -110,7 +110,7 @@ void Viewer::pipeline_panel() {
   ImGui::Text("frame %.1f ms, UI %.1f ms", last_or_zero(timings.frame_ms()), ui_ms_.empty() ? 0.0 : ui_ms_.back());
   plot("##frame", timings.frame_ms());
   if (comparing()) {
-    comparison_table("##timings", "wall ms", timing_rows(sides_[0].timings, sides_[1].timings));
+    comparison_table("##timings", "wall ms", timing_rows(sides_[0].timings, sides_[1].timings, shared_by_b()));
     return;
   }
   for (const TimingHistory::Series& pass : timings.passes()) {
@@ -205,6 +205,10 @@ void Viewer::compare_panel() {
     if (compare_view_ == CompareView::Split) ImGui::SliderFloat("divider", &divider_, 0.0f, 1.0f, "%.2f");
     if (compare_view_ == CompareView::Difference)
       ImGui::TextUnformatted("A - B: red where A is brighter, blue where darker (full at 0.5)");
+    ImGui::Checkbox("share identical passes", &options_.share_passes);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("B takes A's outputs for each pass that computes the same (a G-buffer of the same\n"
+                        "scene, camera and size) instead of drawing its own");
     if (ImGui::Button("stop comparing")) compare_with(nullptr);
     return;
   }
