@@ -227,6 +227,9 @@ TEST(ViewCli, ABadConfigFailsBeforeAWindowOpens) {
   const CommandResult view_without_b = run_cli("view " + kConfig + " --compare-view difference");
   EXPECT_EQ(view_without_b.exit_code, 2);
   EXPECT_EQ(view_without_b.output, "aolab: --compare-view needs --compare CONFIG_B\n");
+  const CommandResult share_without_b = run_cli("view " + kConfig + " --no-share");
+  EXPECT_EQ(share_without_b.exit_code, 2);
+  EXPECT_EQ(share_without_b.output, "aolab: --no-share needs --compare CONFIG_B\n");
 }
 
 }  // namespace

@@ -63,6 +63,7 @@ ViewArgs parse_view_args(std::span<const std::string> args) {
   if (parsed.viewer.screenshot && parsed.viewer.frames == 0) parsed.viewer.frames = kScreenshotFrames;
   if (parsed.viewer.compare_view != CompareView::Split && !parsed.compare)
     throw UsageError("--compare-view needs --compare CONFIG_B");
+  if (!parsed.viewer.share_passes && !parsed.compare) throw UsageError("--no-share needs --compare CONFIG_B");
   const ContextRequest& context = parsed.pipeline.context;
   if ((context.backend != Backend::Auto && context.backend != Backend::Glfw) || context.egl_device)
     throw UsageError("'view' renders in a window: it takes no --backend other than glfw, and no --device");
