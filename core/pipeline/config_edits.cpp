@@ -30,7 +30,7 @@ bool same_base(const std::optional<BaseConfig>& a, const std::optional<BaseConfi
 
 bool same_pass(const PassConfig& a, const PassConfig& b) {
   if (a.plugin != b.plugin || a.params.values != b.params.values || !same_base(a.base, b.base) ||
-      a.inputs.size() != b.inputs.size())
+      a.scale.factor != b.scale.factor || a.inputs.size() != b.inputs.size())
     return false;
   for (std::size_t i = 0; i < a.inputs.size(); ++i)
     if (a.inputs[i].slot != b.inputs[i].slot || a.inputs[i].pass != b.inputs[i].pass ||

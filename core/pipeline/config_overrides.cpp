@@ -15,7 +15,7 @@ namespace aolab {
 namespace {
 
 constexpr std::array<std::string_view, 3> kTopLevelKeys{"output", "scene", "camera"};
-constexpr std::array<std::string_view, 4> kPassFields{"plugin", "params", "inputs", "base"};
+constexpr std::array<std::string_view, 5> kPassFields{"plugin", "params", "inputs", "base", "scale"};
 constexpr std::array<std::string_view, 2> kBaseFields{"plugin", "params"};
 
 bool contains(std::span<const std::string_view> names, std::string_view name) {

@@ -53,6 +53,7 @@ void write_pass(YAML::Emitter& out, const PassConfig& pass) {
     if (pass.base->params.plugin->param_count > 0) write_params(out, pass.base->params);
     out << YAML::EndMap;
   }
+  if (pass.scale.factor != 1.0f) out << YAML::Key << "scale" << YAML::Value << pass.scale.factor;
   if (!pass.inputs.empty()) {
     out << YAML::Key << "inputs" << YAML::Value << YAML::Flow << YAML::BeginMap;
     for (const InputBinding& input : pass.inputs)

@@ -4,6 +4,7 @@
 #include "pipeline/descriptor_lookup.hpp"
 #include "pipeline/did_you_mean.hpp"
 #include "pipeline/pass_order.hpp"
+#include "pipeline/pass_scale.hpp"
 
 #include <algorithm>
 
@@ -143,6 +144,7 @@ void check_wiring(const PipelineConfig& config) {
     if (pass.base) check_base_inputs(pass);
   }
   check_acyclic(config);
+  check_scales(config);
 }
 
 bool input_required(const SlotInfo& slot, const ParamValues& params) {

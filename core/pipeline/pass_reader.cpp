@@ -4,6 +4,7 @@
 #include "pipeline/descriptor_lookup.hpp"
 #include "pipeline/did_you_mean.hpp"
 #include "pipeline/param_reader.hpp"
+#include "pipeline/pass_scale.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -80,7 +81,7 @@ void check_base(const ConfigNode& node, const PassConfig& pass) {
 PassConfig read_pass(const ConfigNode& element, const PluginRegistry& plugins) {
   const std::string name = read_pass_name(element.at("name"));
   const ConfigNode node = element.renamed(name);
-  node.expect_keys({"name", "plugin", "params", "inputs", "base"});
+  node.expect_keys({"name", "plugin", "params", "inputs", "base", "scale"});
   const PluginDescriptor& plugin = read_plugin(node.at("plugin"), plugins);
   const std::optional<ConfigNode> base = node.find("base");
   PassConfig pass{
@@ -90,6 +91,7 @@ PassConfig read_pass(const ConfigNode& element, const PluginRegistry& plugins) {
       .params = read_params(node.find("params"), plugin, name),
       .inputs = read_inputs(node.find("inputs"), plugin),
       .base = base ? std::optional(read_base(*base, plugins)) : std::nullopt,
+      .scale = read_scale(node.find("scale")),
       .location = node.location(),
   };
   check_base(node, pass);

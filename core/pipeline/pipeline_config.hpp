@@ -34,6 +34,12 @@ struct BaseConfig {
   SourceLocation location;
 };
 
+// The fraction of the frame's resolution a pass runs at (pass_scale.hpp).
+struct PassScale {
+  float factor = 1.0f;      // 1, 0.5 or 0.25
+  SourceLocation location;  // of `scale:`, where the config sets it
+};
+
 struct PassConfig {
   std::string name;
   std::string plugin;
@@ -41,6 +47,7 @@ struct PassConfig {
   ParamValues params;  // every parameter of the plugin: the config's values over the defaults
   std::vector<InputBinding> inputs;
   std::optional<BaseConfig> base;
+  PassScale scale;
   SourceLocation location;
 };
 

@@ -63,6 +63,24 @@ bool any_accumulates_frames(const PipelineConfig& config) {
 
 int scaled(int size, float scale) { return std::max(1, static_cast<int>(std::lround(size * scale))); }
 
+Texture texture_named(const std::vector<NamedTexture>& list, std::string_view name) {
+  for (const NamedTexture& entry : list)
+    if (entry.name == name) return entry.texture;
+  return {};
+}
+
+// Whether the output of the pass at `position` is read at the frame's resolution: it is the
+// pipeline's output, or a pass at scale 1 reads it.
+bool read_at_full_resolution(const PipelineConfig& config, const PassGraph& graph, std::size_t position) {
+  const int pass = graph.nodes[position].pass;
+  if (pass == graph.final_pass) return true;
+  for (const PassGraph::Node& node : graph.nodes)
+    if (config.passes[node.pass].scale.factor == 1.0f)
+      for (const PassGraph::Input& input : node.inputs)
+        if (input.producer == pass) return true;
+  return false;
+}
+
 }  // namespace
 
 struct Renderer::LivePass {
@@ -73,6 +91,13 @@ struct Renderer::LivePass {
   Pass* pass = nullptr;
   TimerRing timer;
   bool gl_error_reported = false;  // once per pass, not once per frame
+  float scale = 1.0f;
+  ReducedGeometry* geometry = nullptr;     // a scaled pass's
+  bool downsamples = false;                // the first pass at its scale downsamples the geometry each frame
+  std::vector<NamedTexture> full_outputs;  // a scaled pass's outputs upsampled, where read at full resolution
+
+  // What readers at the frame's resolution see.
+  const std::vector<NamedTexture>& visible_outputs() const { return scale == 1.0f ? frame.outputs : full_outputs; }
 
   ~LivePass() {
     if (pass) plugin->destroy(pass);
@@ -134,9 +159,18 @@ Renderer::~Renderer() {
 }
 
 void Renderer::create_live_passes(const PassGraph& graph) {
-  for (const PassGraph::Node& node : graph.nodes) {
+  for (std::size_t position = 0; position < graph.nodes.size(); ++position) {
+    const PassGraph::Node& node = graph.nodes[position];
     const PassConfig& pass_config = config_.passes[node.pass];
     auto live = std::make_unique<LivePass>();
+    live->scale = pass_config.scale.factor;
+    int width = enlarged_.width, height = enlarged_.height;
+    if (live->scale != 1.0f) {
+      live->geometry = &reduced_geometry(graph, live->scale, live->downsamples);
+      width = live->geometry->depth().width;
+      height = live->geometry->depth().height;
+    }
+    const bool upsampled = live->scale != 1.0f && read_at_full_resolution(config_, graph, position);
     live->plugin = pass_config.descriptor;
     live->library = plugins_.library_of(*live->plugin);
     live->setup = {pass_config.name, &pass_config.params, node.used_outputs, {}, nullptr};
@@ -144,25 +178,52 @@ void Renderer::create_live_passes(const PassGraph& graph) {
       live->setup.base_plugin = pass_config.base->plugin;
       live->setup.base_params = &pass_config.base->params;
     }
-    live->frame = {&camera_, &pass_config.params, enlarged_.width, enlarged_.height, {}, {}};
+    live->frame = {&camera_, &pass_config.params, width, height, {}, {}};
     for (const std::string& slot : node.used_outputs) {
       const SlotInfo& info = live->plugin->outputs[slot_index(*live->plugin, slot)];
       live->frame.outputs.push_back(
-          {slot, pool_.acquire(info.format, scaled(enlarged_.width, info.scale), scaled(enlarged_.height, info.scale))});
+          {slot, pool_.acquire(info.format, scaled(width, info.scale), scaled(height, info.scale))});
+      if (upsampled)
+        live->full_outputs.push_back(
+            {slot, pool_.acquire(info.format, scaled(enlarged_.width, info.scale), scaled(enlarged_.height, info.scale))});
     }
-    for (const PassGraph::Input& input : node.inputs) {
-      const LivePass& producer = *passes_[graph.position_of(input.producer)];
-      live->frame.inputs.push_back({input.slot, producer.frame.output(input.output)});
-    }
+    for (const PassGraph::Input& input : node.inputs)
+      live->frame.inputs.push_back({input.slot, input_texture(graph, input, *live)});
     timing_pass_ = &timings_.passes.emplace_back(PassTimings{pass_config.name, pass_config.plugin, {}, {}, {}});
     {
       const ParamReadScope reads(audit_.param_reads());
       live->pass = live->plugin->create(*this, live->setup);
     }
-    live->pass->resize(enlarged_.width, enlarged_.height);
+    live->pass->resize(width, height);
     passes_.push_back(std::move(live));
   }
   timing_pass_ = nullptr;
+}
+
+ReducedGeometry& Renderer::reduced_geometry(const PassGraph& graph, float scale, bool& first) {
+  std::unique_ptr<ReducedGeometry>& geometry = reduced_[scale];
+  first = !geometry;
+  if (geometry) return *geometry;
+  // Every pass at a scale reads depth and normal from the same outputs of one pass (check_scales),
+  // which runs before any of them.
+  Texture depth, normal;
+  for (const PassGraph::Node& node : graph.nodes) {
+    if (config_.passes[node.pass].scale.factor != scale) continue;
+    for (const PassGraph::Input& input : node.inputs) {
+      const LivePass& producer = *passes_[graph.position_of(input.producer)];
+      if (input.slot == "depth") depth = producer.frame.output(input.output);
+      if (input.slot == "normal") normal = producer.frame.output(input.output);
+    }
+  }
+  geometry = std::make_unique<ReducedGeometry>(*this, scale, depth, normal);
+  return *geometry;
+}
+
+Texture Renderer::input_texture(const PassGraph& graph, const PassGraph::Input& input, const LivePass& consumer) const {
+  const LivePass& producer = *passes_[graph.position_of(input.producer)];
+  if (producer.scale == consumer.scale) return producer.frame.output(input.output);
+  if (consumer.scale != 1.0f) return input.slot == "depth" ? consumer.geometry->depth() : consumer.geometry->normal();
+  return texture_named(producer.full_outputs, input.output);
 }
 
 void Renderer::set_camera(const CameraConfig& pose) {
@@ -177,7 +238,7 @@ void Renderer::recreate_pass(std::string_view name) {
   timing_pass_ = &timings_.passes[static_cast<std::size_t>(live - passes_.begin())];
   // The new instance is made first, so a program that fails to build leaves the old one running.
   Pass* created = pass.plugin->create(*this, pass.setup);
-  created->resize(enlarged_.width, enlarged_.height);
+  created->resize(pass.frame.width, pass.frame.height);
   pass.plugin->destroy(pass.pass);
   pass.pass = created;
   timing_pass_ = nullptr;
@@ -193,7 +254,7 @@ void Renderer::render_frame() {
     live.timer.begin(timing_pass_->gl_ms);
     std::optional<ParamReadScope> reads;  // the uniform audit watches the first frame's reads
     if (frame_index_ == 0) reads.emplace(audit_.param_reads());
-    live.pass->execute(live.frame);
+    execute(live);
     live.timer.end();
     report_gl_error(live);
     glFinish();
@@ -213,6 +274,20 @@ void Renderer::render_frame() {
   for (std::size_t i = 0; i < passes_.size(); ++i) passes_[i]->timer.collect(timings_.passes[i].gl_ms, false);
 }
 
+void Renderer::execute(LivePass& live) {
+  if (live.downsamples) {
+    begin_section("downsample");
+    live.geometry->downsample(live.frame);
+    end_section();
+  }
+  live.pass->execute(live.frame);
+  if (live.full_outputs.empty()) return;
+  begin_section("upsample");
+  for (std::size_t i = 0; i < live.full_outputs.size(); ++i)
+    live.geometry->upsample(live.frame, live.frame.outputs[i].texture, live.full_outputs[i].texture);
+  end_section();
+}
+
 void Renderer::wait_for_timers() {
   for (std::size_t i = 0; i < passes_.size(); ++i) passes_[i]->timer.collect(timings_.passes[i].gl_ms, true);
 }
@@ -229,11 +304,12 @@ void Renderer::report_gl_error(LivePass& live) {
 std::vector<Renderer::Output> Renderer::outputs() const {
   std::vector<Output> result;
   for (const auto& live : passes_)
-    for (const NamedTexture& output : live->frame.outputs) result.push_back({live->setup.name, output.name, output.texture});
+    for (const NamedTexture& output : live->visible_outputs())
+      result.push_back({live->setup.name, output.name, output.texture});
   return result;
 }
 
-Texture Renderer::final_output() const { return passes_.back()->frame.outputs.front().texture; }
+Texture Renderer::final_output() const { return passes_.back()->visible_outputs().front().texture; }
 
 Image Renderer::read_visible(const Texture& texture) const {
   const PixelRectangle visible = visible_rectangle(enlarged_, texture.width, texture.height);

@@ -8,6 +8,7 @@
 #include "pipeline/pass_graph.hpp"
 #include "pipeline/pass_timings.hpp"
 #include "pipeline/pipeline_config.hpp"
+#include "pipeline/reduced_geometry.hpp"
 #include "pipeline/target_pool.hpp"
 #include "pipeline/uniform_audit.hpp"
 #include "scene/camera.hpp"
@@ -85,6 +86,10 @@ class Renderer final : public Host {
   class Child;
 
   void create_live_passes(const PassGraph& graph);
+  // The geometry shared by the passes at `scale`, made for the first of them (`first` is set then).
+  ReducedGeometry& reduced_geometry(const PassGraph& graph, float scale, bool& first);
+  Texture input_texture(const PassGraph& graph, const PassGraph::Input& input, const LivePass& consumer) const;
+  void execute(LivePass& live);
   void report_gl_error(LivePass& live);
   GLuint bind_targets(const Frame& frame, const std::vector<Texture>& explicit_targets, bool depth_test);
   // Returns the names of the uniforms it sets (whether the program uses them or not).
@@ -109,6 +114,7 @@ class Renderer final : public Host {
   TargetPool pool_;
   FramebufferCache framebuffers_;
   GLuint empty_vertex_array_ = 0;
+  std::map<float, std::unique_ptr<ReducedGeometry>> reduced_;  // by scale, for the scaled passes
   std::vector<std::unique_ptr<LivePass>> passes_;
   FrameTimings timings_;
   PassTimings* timing_pass_ = nullptr;  // the pass running now, for sections
