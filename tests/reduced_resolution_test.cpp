@@ -4,6 +4,7 @@
 #include "test_support.hpp"
 
 #include "gl/readback.hpp"
+#include "pipeline/config_writer.hpp"
 #include "pipeline/pipeline_config.hpp"
 #include "pipeline/reduced_geometry.hpp"
 #include "pipeline/renderer.hpp"
@@ -147,6 +148,15 @@ TEST(ReducedResolution, WorksUnderMssaoAndTemporal) {
                            "accumulated.ao");
   };
   EXPECT_NEAR(mean_ao(temporal("0.5"), 6), mean_ao(temporal("1"), 6), 0.02);
+}
+
+TEST(ReducedResolution, TheConfigWrittenBackKeepsTheScale) {
+  auto run = make_run(scaled_pipeline(technique("sao"), "0.25"));
+  const std::string yaml = pipeline_yaml(run->config());
+  auto reread = make_run(yaml);
+  EXPECT_EQ(reread->config().passes[1].scale.factor, 0.25f);
+  EXPECT_EQ(reread->config().passes[2].scale.factor, 0.25f);
+  EXPECT_EQ(reread->config().passes[0].scale.factor, 1.0f);
 }
 
 TEST(ReducedResolution, TimesTheDownsampleAndTheUpsampleInsideThePasses) {
