@@ -62,6 +62,7 @@ void write_pass(YAML::Emitter& out, const PassConfig& pass) {
     out << YAML::EndMap;
   }
   if (pass.foveation) write_foveation(out, *pass.foveation);
+  if (pass.scale.factor != 1.0f) out << YAML::Key << "scale" << YAML::Value << pass.scale.factor;
   if (!pass.inputs.empty()) {
     out << YAML::Key << "inputs" << YAML::Value << YAML::Flow << YAML::BeginMap;
     for (const InputBinding& input : pass.inputs)

@@ -89,6 +89,24 @@ bool same_texture_shape(const Texture& a, const Texture& b) {
   return a.format == b.format && a.width == b.width && a.height == b.height && a.levels == b.levels;
 }
 
+Texture texture_named(const std::vector<NamedTexture>& list, std::string_view name) {
+  for (const NamedTexture& entry : list)
+    if (entry.name == name) return entry.texture;
+  return {};
+}
+
+// Whether the output of the pass at `position` is read at the frame's resolution: it is the
+// pipeline's output, or a pass at scale 1 reads it.
+bool read_at_full_resolution(const PipelineConfig& config, const PassGraph& graph, std::size_t position) {
+  const int pass = graph.nodes[position].pass;
+  if (pass == graph.final_pass) return true;
+  for (const PassGraph::Node& node : graph.nodes)
+    if (config.passes[node.pass].scale.factor == 1.0f)
+      for (const PassGraph::Input& input : node.inputs)
+        if (input.producer == pass) return true;
+  return false;
+}
+
 }  // namespace
 
 struct Renderer::LivePass {
@@ -108,7 +126,18 @@ struct Renderer::LivePass {
   std::vector<InputSource> input_sources;  // where each of frame.inputs comes from
   const LivePass* shared = nullptr;        // another renderer's pass whose outputs stand for this one's
 
+  float scale = 1.0f;
+  ReducedGeometry* geometry = nullptr;     // a scaled pass's
+  bool downsamples = false;                // the first pass at its scale downsamples the geometry each frame
+  std::vector<NamedTexture> full_outputs;  // a scaled pass's outputs upsampled, where read at full resolution
+
+  // What readers at the frame's resolution see.
+  const std::vector<NamedTexture>& visible_outputs() const { return scale == 1.0f ? frame.outputs : full_outputs; }
+
   Texture output(std::string_view slot) const { return shared ? shared->output(slot) : frame.output(slot); }
+  Texture visible_output(std::string_view slot) const {
+    return shared ? shared->visible_output(slot) : texture_named(visible_outputs(), slot);
+  }
 
   ~LivePass() {
     if (pass) plugin->destroy(pass);
@@ -174,10 +203,19 @@ Renderer::~Renderer() {
 }
 
 void Renderer::create_live_passes(const PassGraph& graph) {
-  for (const PassGraph::Node& node : graph.nodes) {
+  for (std::size_t position = 0; position < graph.nodes.size(); ++position) {
+    const PassGraph::Node& node = graph.nodes[position];
     const PassConfig& pass_config = config_.passes[node.pass];
     auto live = std::make_unique<LivePass>();
     live->id = {passes_.size(), pass_config.name};
+    live->scale = pass_config.scale.factor;
+    int width = enlarged_.width, height = enlarged_.height;
+    if (live->scale != 1.0f) {
+      live->geometry = &reduced_geometry(graph, live->scale, live->downsamples);
+      width = live->geometry->depth().width;
+      height = live->geometry->depth().height;
+    }
+    const bool upsampled = live->scale != 1.0f && read_at_full_resolution(config_, graph, position);
     live->plugin = pass_config.descriptor;
     live->library = plugins_.library_of(*live->plugin);
     live->setup = {pass_config.name, &pass_config.params, node.used_outputs, {}, nullptr};
@@ -186,15 +224,17 @@ void Renderer::create_live_passes(const PassGraph& graph) {
       live->setup.base_plugin = pass_config.base->plugin;
       live->setup.base_params = &pass_config.base->params;
     }
-    live->frame = {&camera_, &pass_config.params, enlarged_.width, enlarged_.height, {}, {}};
+    live->frame = {&camera_, &pass_config.params, width, height, {}, {}};
     for (const std::string& slot : node.used_outputs) {
       const SlotInfo& info = live->plugin->outputs[slot_index(*live->plugin, slot)];
       live->frame.outputs.push_back(
-          {slot, pool_.acquire(info.format, scaled(enlarged_.width, info.scale), scaled(enlarged_.height, info.scale))});
+          {slot, pool_.acquire(info.format, scaled(width, info.scale), scaled(height, info.scale))});
+      if (upsampled)
+        live->full_outputs.push_back(
+            {slot, pool_.acquire(info.format, scaled(enlarged_.width, info.scale), scaled(enlarged_.height, info.scale))});
     }
     for (const PassGraph::Input& input : node.inputs) {
-      const LivePass& producer = *passes_[graph.position_of(input.producer)];
-      live->frame.inputs.push_back({input.slot, producer.frame.output(input.output)});
+      live->frame.inputs.push_back({input.slot, input_texture(graph, input, *live)});
       live->input_sources.push_back({graph.position_of(input.producer), input.output});
     }
     timings_.passes.push_back(PassTimings{pass_config.name, pass_config.plugin, {}, {}, {}});
@@ -203,7 +243,7 @@ void Renderer::create_live_passes(const PassGraph& graph) {
       const ParamReadScope reads(audit_.param_reads());
       live->pass = live->plugin->create(*this, live->setup);
     }
-    live->pass->resize(enlarged_.width, enlarged_.height);
+    live->pass->resize(width, height);
     passes_.push_back(std::move(live));
   }
   running_ = nullptr;
@@ -215,6 +255,32 @@ const Renderer::PassId& Renderer::running() const {
 }
 
 PassTimings& Renderer::timings_of(const LivePass& live) { return timings_.passes[live.id.index]; }
+
+ReducedGeometry& Renderer::reduced_geometry(const PassGraph& graph, float scale, bool& first) {
+  std::unique_ptr<ReducedGeometry>& geometry = reduced_[scale];
+  first = !geometry;
+  if (geometry) return *geometry;
+  // Every pass at a scale reads depth and normal from the same outputs of one pass (check_scales),
+  // which runs before any of them.
+  Texture depth, normal;
+  for (const PassGraph::Node& node : graph.nodes) {
+    if (config_.passes[node.pass].scale.factor != scale) continue;
+    for (const PassGraph::Input& input : node.inputs) {
+      const LivePass& producer = *passes_[graph.position_of(input.producer)];
+      if (input.slot == "depth") depth = producer.frame.output(input.output);
+      if (input.slot == "normal") normal = producer.frame.output(input.output);
+    }
+  }
+  geometry = std::make_unique<ReducedGeometry>(*this, scale, depth, normal);
+  return *geometry;
+}
+
+Texture Renderer::input_texture(const PassGraph& graph, const PassGraph::Input& input, const LivePass& consumer) const {
+  const LivePass& producer = *passes_[graph.position_of(input.producer)];
+  if (producer.scale == consumer.scale) return producer.frame.output(input.output);
+  if (consumer.scale != 1.0f) return input.slot == "depth" ? consumer.geometry->depth() : consumer.geometry->normal();
+  return texture_named(producer.full_outputs, input.output);
+}
 
 void Renderer::set_camera(const CameraConfig& pose) {
   visible_camera_ = make_camera(pose, config_.width, config_.height);
@@ -228,7 +294,7 @@ void Renderer::recreate_pass(std::string_view name) {
   running_ = &pass;
   // The new instance is made first, so a program that fails to build leaves the old one running.
   Pass* created = pass.plugin->create(*this, pass.setup);
-  created->resize(enlarged_.width, enlarged_.height);
+  created->resize(pass.frame.width, pass.frame.height);
   pass.plugin->destroy(pass.pass);
   pass.pass = created;
   running_ = nullptr;
@@ -250,7 +316,7 @@ void Renderer::render_frame(const Renderer* shared) {
     live.timer.begin(timings.gl_ms);
     std::optional<ParamReadScope> reads;  // the uniform audit watches the first frame's reads
     if (frame_index_ == 0) reads.emplace(audit_.param_reads());
-    live.pass->execute(live.frame);
+    execute(live);
     live.timer.end();
     report_gl_error(live);
     glFinish();
@@ -274,6 +340,7 @@ void Renderer::render_frame(const Renderer* shared) {
 // shared this frame, to this one's where not.
 void Renderer::share_passes_of(const Renderer* shared) {
   shared_passes_.clear();
+  if (!reduced_.empty()) return;  // a scaled pass's inputs are its reduced geometry, never shared
   const bool comparable = shared && renders_same_frame_as(*shared);
   for (const std::unique_ptr<LivePass>& live : passes_) {
     live->shared = nullptr;
@@ -294,7 +361,8 @@ void Renderer::share_passes_of(const Renderer* shared) {
 // The other renderer's last frame is this one's: scene, camera and size, and no pass whose output
 // depends on earlier frames (u_frame, histories).
 bool Renderer::renders_same_frame_as(const Renderer& other) const {
-  return other.frame_index_ > 0 && !accumulates_frames_ && !other.accumulates_frames_ &&
+  return other.frame_index_ > 0 && !accumulates_frames_ && !other.accumulates_frames_ && reduced_.empty() &&
+         other.reduced_.empty() &&
          scene_hash_ == other.scene_hash_ && same_camera(camera_, other.previous_camera_) &&
          enlarged_.width == other.enlarged_.width && enlarged_.height == other.enlarged_.height &&
          enlarged_.band_x == other.enlarged_.band_x && enlarged_.band_y == other.enlarged_.band_y;
@@ -324,6 +392,20 @@ bool Renderer::computes_same(const LivePass& mine, const LivePass& theirs, const
   });
 }
 
+void Renderer::execute(LivePass& live) {
+  if (live.downsamples) {
+    begin_section("downsample");
+    live.geometry->downsample(live.frame);
+    end_section();
+  }
+  live.pass->execute(live.frame);
+  if (live.full_outputs.empty()) return;
+  begin_section("upsample");
+  for (std::size_t i = 0; i < live.full_outputs.size(); ++i)
+    live.geometry->upsample(live.frame, live.frame.outputs[i].texture, live.full_outputs[i].texture);
+  end_section();
+}
+
 void Renderer::wait_for_timers() {
   for (const auto& live : passes_) live->timer.collect(timings_of(*live).gl_ms, true);
 }
@@ -340,12 +422,15 @@ void Renderer::report_gl_error(LivePass& live) {
 std::vector<Renderer::Output> Renderer::outputs() const {
   std::vector<Output> result;
   for (const auto& live : passes_)
-    for (const NamedTexture& output : live->frame.outputs)
-      result.push_back({live->id.name, output.name, live->output(output.name)});
+    for (const NamedTexture& output : live->visible_outputs())
+      result.push_back({live->id.name, output.name, live->visible_output(output.name)});
   return result;
 }
 
-Texture Renderer::final_output() const { return passes_.back()->output(passes_.back()->frame.outputs.front().name); }
+Texture Renderer::final_output() const {
+  const LivePass& last = *passes_.back();
+  return last.visible_output(last.visible_outputs().front().name);
+}
 
 Image Renderer::read_visible(const Texture& texture) const {
   const PixelRectangle visible = visible_rectangle(enlarged_, texture.width, texture.height);
