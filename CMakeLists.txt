@@ -35,6 +35,7 @@ find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)  # libglvnd's libEGL: the vendor (Mesa, NVIDIA) is found at run time

@@ -48,7 +48,7 @@ aolab_warnings(aolab_viewer)
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(aolab ${cli_sources})
 target_include_directories(aolab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aolab PRIVATE aolab_core aolab_viewer yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(aolab PRIVATE aolab_core aolab_viewer yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
 # An installed aolab finds its libaolab_core beside it, wherever the prefix is copied.
 file(RELATIVE_PATH bin_to_lib /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
 set_target_properties(aolab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}

@@ -9,6 +9,7 @@ packages=(
   libtinygltf-dev libtinyobjloader-dev libembree-dev libimgui-dev
   libnlopt-dev  # aolab tune's derivative-free search
   nlohmann-json3-dev  # JSON written and read (timings.json, results.jsonl, ...)
+  libcli11-dev  # the aolab command line: every command's options, parse and help
   glmark2-data  # the Stanford bunny of the scene "bunny"
   libgtest-dev libbenchmark-dev python3-matplotlib
   xvfb xauth  # a display for the viewer's tests (xvfb-run)

@@ -70,7 +70,8 @@ TEST(Cli, CommandHelpPrintsThatCommandsUsage) {
   const CommandResult run = run_cli("run --help");
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_TRUE(run.output.starts_with("usage: aolab run CONFIG [--out DIR]")) << run.output;
-  EXPECT_NE(run.output.find("--watch keeps running"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("\n  --watch                   keeps running: whenever the config"), std::string::npos)
+      << run.output;
   EXPECT_EQ(run.output.find("view CONFIG"), std::string::npos) << run.output;
   const CommandResult bench = run_cli("bench -h");
   EXPECT_EQ(bench.exit_code, 0);

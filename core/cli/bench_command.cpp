@@ -2,6 +2,7 @@
 #include "bench/bench_run.hpp"
 #include "bench/report_script.hpp"
 #include "cli/commands.hpp"
+#include "cli/command_line.hpp"
 #include "cli/output_folder.hpp"
 #include "cli/pipeline_options.hpp"
 #include "cli/progress_bar.hpp"
@@ -17,12 +18,18 @@ namespace aolab {
 namespace {
 
 struct BenchArgs {
-  std::filesystem::path sweep;
+  std::optional<std::filesystem::path> sweep;
   std::optional<std::filesystem::path> out;
   Shard shard;
   ContextRequest context;
   bool quick = false;
-  bool report = true;
+  bool no_report = false;
+};
+
+struct MergeArgs {
+  std::vector<std::filesystem::path> shards;
+  std::filesystem::path out;
+  bool no_report = false;
 };
 
 Shard parse_shard(const std::string& text) {
@@ -35,24 +42,13 @@ Shard parse_shard(const std::string& text) {
   throw UsageError("--shard expects I/N with 1 <= I <= N (e.g. 2/8), got '" + text + "'");
 }
 
-BenchArgs parse_bench_args(std::span<const std::string> args) {
-  BenchArgs parsed;
-  std::optional<std::filesystem::path> sweep;
-  ArgumentReader reader(args);
-  while (!reader.done()) {
-    const std::string& arg = reader.next();
-    if (arg == "--out") parsed.out = reader.value_of(arg);
-    else if (arg == "--shard") parsed.shard = parse_shard(reader.value_of(arg));
-    else if (arg == "--quick") parsed.quick = true;
-    else if (arg == "--no-report") parsed.report = false;
-    else if (parse_backend_option(arg, reader, parsed.context)) continue;
-    else if (arg.starts_with("-")) throw UsageError("unknown option '" + arg + "' for 'bench'");
-    else if (sweep) throw UsageError("'bench' takes one sweep file, got a second: '" + arg + "'");
-    else sweep = arg;
-  }
-  if (!sweep) throw UsageError("'bench' needs a sweep file, e.g. aolab bench configs/bench/quick.yaml");
-  parsed.sweep = *sweep;
-  return parsed;
+void declare_bench_options(CLI::App& command, BenchArgs& args) {
+  add_path(command, "sweep", "SWEEP.yaml", args.sweep, "the sweep file, e.g. configs/bench/quick.yaml");
+  add_path(command, "--out", "DIR", args.out, "where the rows, charts and report go (default out/bench/<sweep name>)");
+  add_parsed<Shard>(command, "--shard", "I/N", args.shard, parse_shard, "runs every Nth combination from the Ith");
+  command.add_flag("--quick", args.quick, "runs it at 1/8 size, 1 frame, 16 rays");
+  command.add_flag("--no-report", args.no_report, "skips the charts and report.html");
+  add_backend_options(command, args.context);
 }
 
 // out/bench/<sweep name>, with the shard, so that shards run side by side on one machine keep apart.
@@ -88,37 +84,30 @@ int report_or_warn(const std::filesystem::path& folder) {
                                                              folder / "results.csv", "aolab report " + folder.string()});
 }
 
-int merge_command(std::span<const std::string> args) {
-  std::vector<std::filesystem::path> shards;
-  std::optional<std::filesystem::path> out;
-  bool report = true;
-  ArgumentReader reader(args);
-  while (!reader.done()) {
-    const std::string& arg = reader.next();
-    if (arg == "--out") out = reader.value_of(arg);
-    else if (arg == "--no-report") report = false;
-    else if (arg.starts_with("-")) throw UsageError("unknown option '" + arg + "' for 'bench merge'");
-    else shards.emplace_back(arg);
-  }
-  if (shards.empty() || !out)
-    throw UsageError("'bench merge' needs shard folders and --out, e.g. aolab bench merge a b --out merged");
-  require_output_folder(*out);
-  const MergeOutcome merged = merge_results(shards, *out);
+void declare_merge_options(CLI::App& command, MergeArgs& args) {
+  add_paths(command, "shards", "DIR", args.shards, "the shard folders of one sweep")->required();
+  add_path(command, "--out", "DIR", args.out, "the merged folder")->required();
+  command.add_flag("--no-report", args.no_report, "skips the charts and report.html");
+}
+
+int merge_command(const MergeArgs& args) {
+  const std::filesystem::path& out = args.out;
+  const std::vector<std::filesystem::path>& shards = args.shards;
+  require_output_folder(out);
+  const MergeOutcome merged = merge_results(shards, out);
   std::cout << "merged " << merged.rows << " of " << merged.combinations << " rows into "
-            << (*out / "results.csv").string() << "\n";
+            << (out / "results.csv").string() << "\n";
   if (merged.rows < merged.combinations)
     std::cerr << "aolab: warning: " << merged.combinations - merged.rows
               << " combinations are missing: a shard was not given or has not finished\n";
-  return report ? report_or_warn(*out) : 0;
+  return args.no_report ? 0 : report_or_warn(out);
 }
 
-}  // namespace
 
-int bench_command(std::span<const std::string> args) {
-  if (!args.empty() && args[0] == "merge") return merge_command(args.subspan(1));
-  const BenchArgs parsed = parse_bench_args(args);
+int bench_command(const BenchArgs& parsed, const CLI::App& command) {
+  if (!parsed.sweep) throw_missing(command, *command.get_option("sweep"));
   const PluginRegistry plugins = load_plugins_or_warn();
-  const BenchPlan plan = plan_bench(parsed.sweep, parsed.shard, parsed.quick, plugins);
+  const BenchPlan plan = plan_bench(*parsed.sweep, parsed.shard, parsed.quick, plugins);
   const std::filesystem::path folder = parsed.out.value_or(default_folder(plan));
   require_output_folder(folder);
 
@@ -128,15 +117,43 @@ int bench_command(std::span<const std::string> args) {
   std::cout << "sweep '" << plan.sweep.name << "' shard " << plan.identity.shard << ": " << outcome.in_shard
             << " combinations, " << outcome.already_done << " already done, " << outcome.rendered << " rendered into "
             << (folder / "results.csv").string() << "\n";
-  return parsed.report ? report_or_warn(folder) : 0;
+  return parsed.no_report ? 0 : report_or_warn(folder);
 }
 
-int report_command(std::span<const std::string> args) {
-  if (args.size() != 1 || args[0].starts_with("-"))
-    throw UsageError("'report' takes one results folder, e.g. aolab report bench/quick");
-  if (!std::filesystem::exists(std::filesystem::path(args[0]) / "results.csv"))
-    throw UsageError("'" + args[0] + "' has no results.csv: give a folder that aolab bench wrote");
-  return report_or_warn(args[0]);
+int report_command(const std::filesystem::path& folder) {
+  if (!std::filesystem::exists(folder / "results.csv"))
+    throw UsageError("'" + folder.string() + "' has no results.csv: give a folder that aolab bench wrote");
+  return report_or_warn(folder);
+}
+
+}  // namespace
+
+std::vector<Command> declare_bench(CLI::App& aolab) {
+  CLI::App* bench = aolab.add_subcommand(
+      "bench",
+      "Renders, times and measures every combination of a sweep file. The combinations are techniques x scenes and "
+      "views x sizes x parameter grid; every pass is timed (median, p10, p90) and the AO compared with the ray-traced "
+      "reference. Appends each row to "
+      "DIR/results.csv and DIR/results.jsonl as it finishes, so a rerun skips finished rows; then writes the charts "
+      "and DIR/report.html (see report). Each row's clock column says whether <pass>.primary_ms is GPU time (gpu) or "
+      "wall time (wall).");
+  bench->require_subcommand(0, 1);
+  auto args = std::make_shared<BenchArgs>();
+  declare_bench_options(*bench, *args);
+  CLI::App* merge = bench->add_subcommand(
+      "merge", "Joins shard folders of one sweep into one, checking they come from the same sweep and do not overlap.");
+  auto merge_args = std::make_shared<MergeArgs>();
+  declare_merge_options(*merge, *merge_args);
+  return {{bench, [args, bench] { return bench_command(*args, *bench); }},
+          {merge, [merge_args] { return merge_command(*merge_args); }}};
+}
+
+Command declare_report(CLI::App& aolab) {
+  CLI::App* command = aolab.add_subcommand(
+      "report", "Writes DIR/charts/*.png and DIR/report.html from DIR/results.csv (python3-matplotlib).");
+  auto folder = std::make_shared<std::filesystem::path>();
+  add_path(*command, "folder", "DIR", *folder, "a folder that aolab bench wrote")->required();
+  return {command, [folder] { return report_command(*folder); }};
 }
 
 }  // namespace aolab

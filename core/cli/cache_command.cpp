@@ -1,5 +1,5 @@
-#include "cli/argument_reader.hpp"
 #include "cli/commands.hpp"
+#include "cli/command_line.hpp"
 #include "cli/usage_error.hpp"
 #include "reference/reference_cache.hpp"
 
@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 namespace aolab {
@@ -44,30 +45,30 @@ CacheClock::duration parse_days(const std::string& option, const std::string& te
   return std::chrono::duration_cast<CacheClock::duration>(std::chrono::duration<double, std::ratio<86400>>(days));
 }
 
-void choose(CacheArgs& parsed, CacheAction action, const std::string& arg) {
-  if (parsed.action != CacheAction::List && parsed.action != action)
-    throw UsageError("'cache' takes one of --verify, --prune and --clear, got " + arg + " as well");
-  parsed.action = action;
+void declare_cache_options(CLI::App& command, CacheArgs& args) {
+  command.add_flag_callback("--verify", [&args] { args.action = CacheAction::Verify; },
+                            "checks every entry (header, size, checksum, every value a visibility or the sky marker) and "
+                            "names the bad ones, exit code 1 if any");
+  command.add_flag_callback("--prune", [&args] { args.action = CacheAction::Prune; },
+                            "removes bad entries set aside by a run and stale files, then entries unused for more than "
+                            "DAYS days, then the least recently used until the rest fit SIZE");
+  command.add_flag_callback("--clear", [&args] { args.action = CacheAction::Clear; }, "removes every entry");
+  add_parsed<std::optional<std::uintmax_t>>(
+      command, "--max-size", "SIZE", args.limits.max_bytes,
+      [](const std::string& text) { return parse_size("--max-size", text); },
+      "with --prune: bytes, or with K, M, G or T (500M, 2G)");
+  add_parsed<std::optional<CacheClock::duration>>(
+      command, "--older-than", "DAYS", args.limits.max_age,
+      [](const std::string& text) { return parse_days("--older-than", text); }, "with --prune: days unused");
 }
 
-CacheArgs parse_cache_args(std::span<const std::string> args) {
-  CacheArgs parsed;
-  ArgumentReader reader(args);
-  while (!reader.done()) {
-    const std::string& arg = reader.next();
-    if (arg == "--verify") choose(parsed, CacheAction::Verify, arg);
-    else if (arg == "--prune") choose(parsed, CacheAction::Prune, arg);
-    else if (arg == "--clear") choose(parsed, CacheAction::Clear, arg);
-    else if (arg == "--max-size") parsed.limits.max_bytes = parse_size(arg, reader.value_of(arg));
-    else if (arg == "--older-than") parsed.limits.max_age = parse_days(arg, reader.value_of(arg));
-    else throw UsageError("unknown option '" + arg + "' for 'cache'");
-  }
-  const bool limited = parsed.limits.max_bytes || parsed.limits.max_age;
-  if (parsed.action == CacheAction::Prune && !limited)
+void check_cache_args(const CacheArgs& args, const CLI::App& command) {
+  require_at_most_one(command, {"--verify", "--prune", "--clear"});
+  const bool limited = args.limits.max_bytes || args.limits.max_age;
+  if (args.action == CacheAction::Prune && !limited)
     throw UsageError("--prune needs --max-size SIZE, --older-than DAYS or both");
-  if (parsed.action != CacheAction::Prune && limited)
+  if (args.action != CacheAction::Prune && limited)
     throw UsageError("--max-size and --older-than go with --prune");
-  return parsed;
 }
 
 std::string size_text(std::uintmax_t bytes) {
@@ -146,10 +147,7 @@ int prune(const fs::path& dir, const PruneLimits& limits) {
   return list_cache(dir);
 }
 
-}  // namespace
-
-int cache_command(std::span<const std::string> args) {
-  const CacheArgs parsed = parse_cache_args(args);
+int cache_command(const CacheArgs& parsed) {
   const fs::path dir = reference_cache_dir();
   switch (parsed.action) {
     case CacheAction::List: return list_cache(dir);
@@ -158,6 +156,22 @@ int cache_command(std::span<const std::string> args) {
     case CacheAction::Clear: return prune(dir, {.max_bytes = 0, .max_age = {}});
   }
   return 0;
+}
+
+}  // namespace
+
+Command declare_cache(CLI::App& aolab) {
+  CLI::App* command = aolab.add_subcommand(
+      "cache",
+      "Lists the reference cache: its entries, their total size and the least and most recent use. The cache is "
+      "$AOLAB_CACHE_DIR/reference (default ~/.cache/aolab/reference). Other aolab processes may use the cache meanwhile: they find an "
+      "entry whole or not at all.");
+  auto args = std::make_shared<CacheArgs>();
+  declare_cache_options(*command, *args);
+  return {command, [args, command] {
+            check_cache_args(*args, *command);
+            return cache_command(*args);
+          }};
 }
 
 }  // namespace aolab

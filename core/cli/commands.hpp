@@ -1,24 +1,25 @@
-// The aolab subcommands. Each returns the process exit code.
+// The aolab subcommands, each declared on aolab's command line with what it does once parsed.
 #pragma once
 
-#include <span>
-#include <string>
+#include "cli/command_line.hpp"
+
+#include <vector>
 
 namespace aolab {
 
-int run_command(std::span<const std::string> args);
-int view_command(std::span<const std::string> args);
-int plugins_command(std::span<const std::string> args);
-int scenes_command(std::span<const std::string> args);
-int compare_command(std::span<const std::string> args);
-int reference_command(std::span<const std::string> args);
-int bench_command(std::span<const std::string> args);  // also `bench merge`
-int report_command(std::span<const std::string> args);
-int tune_command(std::span<const std::string> args);
-int recommend_command(std::span<const std::string> args);
-int new_plugin_command(std::span<const std::string> args);
-int check_command(std::span<const std::string> args);
-int stability_command(std::span<const std::string> args);
-int cache_command(std::span<const std::string> args);
+Command declare_run(CLI::App& aolab);
+Command declare_view(CLI::App& aolab);
+Command declare_reference(CLI::App& aolab);
+Command declare_compare(CLI::App& aolab);
+std::vector<Command> declare_bench(CLI::App& aolab);  // bench and bench merge
+Command declare_report(CLI::App& aolab);
+Command declare_stability(CLI::App& aolab);
+Command declare_tune(CLI::App& aolab);
+Command declare_recommend(CLI::App& aolab);
+Command declare_cache(CLI::App& aolab);
+Command declare_plugins(CLI::App& aolab);
+Command declare_scenes(CLI::App& aolab);
+Command declare_new_plugin(CLI::App& aolab);
+Command declare_check(CLI::App& aolab);
 
 }  // namespace aolab

@@ -1,5 +1,5 @@
-#include "cli/argument_reader.hpp"
 #include "cli/commands.hpp"
+#include "cli/command_line.hpp"
 #include "cli/usage_error.hpp"
 #include "image/image.hpp"
 #include "metrics/error_metrics.hpp"
@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 namespace aolab {
@@ -26,23 +27,12 @@ struct CompareArgs {
   bool json = false;
 };
 
-CompareArgs parse_compare_args(std::span<const std::string> args) {
-  CompareArgs parsed;
-  std::vector<fs::path> images;
-  ArgumentReader reader(args);
-  while (!reader.done()) {
-    const std::string& arg = reader.next();
-    if (arg == "--mask") parsed.mask = reader.value_of(arg);
-    else if (arg == "--depth") parsed.depth = reader.value_of(arg);
-    else if (arg == "--json") parsed.json = true;
-    else if (arg.starts_with("-")) throw UsageError("unknown option '" + arg + "' for 'compare'");
-    else images.push_back(arg);
-  }
-  if (images.size() != 2)
-    throw UsageError("'compare' takes two images, the reference and the estimate: aolab compare A.pfm B.pfm");
-  parsed.reference = images[0];
-  parsed.estimate = images[1];
-  return parsed;
+void declare_compare_options(CLI::App& command, CompareArgs& args) {
+  add_path(command, "reference", "A.pfm", args.reference, "the reference: visibility, sky -1")->required();
+  add_path(command, "estimate", "B.pfm", args.estimate, "the estimate, of A's size")->required();
+  add_path(command, "--mask", "M.pfm", args.mask, "compares only where M is nonzero as well");
+  add_path(command, "--depth", "D.pfm", args.depth, "the depth the silhouette region needs (default: depth.pfm beside A)");
+  command.add_flag("--json", args.json, "prints the numbers as JSON");
 }
 
 // Any file that cannot be used is one line naming it, exit code 2.
@@ -128,10 +118,7 @@ int compare_colour_images(const CompareArgs& args, const Image& reference, const
   return 0;
 }
 
-}  // namespace
-
-int compare_command(std::span<const std::string> args) {
-  const CompareArgs parsed = parse_compare_args(args);
+int compare_command(const CompareArgs& parsed) {
   const Image reference = read_input(parsed.reference);
   const Image estimate = read_input(parsed.estimate);
   require_same_size(parsed.estimate, estimate, parsed.reference, reference);
@@ -141,6 +128,20 @@ int compare_command(std::span<const std::string> args) {
                      ": channel counts must match");
   if (reference.channels == 1) return compare_ao_images(parsed, reference, estimate);
   return compare_colour_images(parsed, reference, estimate);
+}
+
+}  // namespace
+
+Command declare_compare(CLI::App& aolab) {
+  CLI::App* command = aolab.add_subcommand(
+      "compare",
+      "Compares an AO estimate B with the reference A: RMSE, MAE, bias, p99, SSIM and a linear fit, by region. Over "
+      "A's geometry pixels (A marks sky -1): all of them and the border, open floor and silhouette regions (the "
+      "silhouette needs depth). Colour (3-channel) images give the percent of pixels different instead, ignoring nothing and ignoring "
+      "less (Resemble.js-style).");
+  auto args = std::make_shared<CompareArgs>();
+  declare_compare_options(*command, *args);
+  return {command, [args] { return compare_command(*args); }};
 }
 
 }  // namespace aolab

@@ -1,5 +1,5 @@
-#include "cli/argument_reader.hpp"
 #include "cli/commands.hpp"
+#include "cli/command_line.hpp"
 #include "cli/plugin_skeleton.hpp"
 #include "cli/usage_error.hpp"
 #include "io/output_path.hpp"
@@ -8,6 +8,7 @@
 #include <cctype>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 namespace aolab {
 
@@ -29,22 +30,16 @@ SkeletonKind parse_kind(const std::string& text) {
   throw UsageError("--kind: expected fullscreen or multipass, got '" + text + "'");
 }
 
-}  // namespace
-
-int new_plugin_command(std::span<const std::string> args) {
+struct NewPluginArgs {
   std::string id;
   fs::path folder;
   SkeletonKind kind = SkeletonKind::Fullscreen;
-  ArgumentReader reader(args);
-  while (!reader.done()) {
-    const std::string& arg = reader.next();
-    if (arg == "--dir") folder = reader.value_of(arg);
-    else if (arg == "--kind") kind = parse_kind(reader.value_of(arg));
-    else if (arg.starts_with("-")) throw UsageError("unknown option '" + arg + "' for 'new-plugin'");
-    else if (id.empty()) id = arg;
-    else throw UsageError("new-plugin takes one NAME, got '" + id + "' and '" + arg + "'");
-  }
-  if (id.empty()) throw UsageError("usage: aolab new-plugin NAME [--dir DIR] [--kind fullscreen|multipass]");
+};
+
+int new_plugin_command(NewPluginArgs& args) {
+  const std::string& id = args.id;
+  const SkeletonKind kind = args.kind;
+  fs::path& folder = args.folder;
   if (!valid_plugin_id(id))
     throw UsageError("plugin name '" + id + "': expected lower-case letters, digits and '_', starting with a letter");
   if (folder.empty()) folder = id;
@@ -61,6 +56,25 @@ int new_plugin_command(std::span<const std::string> args) {
             << "next: cmake -S " << folder.string() << " -B " << (folder / "build").string()
             << " -DCMAKE_PREFIX_PATH=<aolab prefix> && cmake --build " << (folder / "build").string() << "\n";
   return 0;
+}
+
+}  // namespace
+
+Command declare_new_plugin(CLI::App& aolab) {
+  CLI::App* command = aolab.add_subcommand(
+      "new-plugin",
+      "Writes a technique to build outside the aolab tree. The files are CMakeLists.txt (find_package(aolab), aolab_add_plugin), "
+      "NAME.cpp, its shader (multipass: an estimate and a depth-aware blur), NAME.yaml and a README with the "
+      "build-check-render loop. Built unchanged against an install, it passes `aolab check` and renders.");
+  auto args = std::make_shared<NewPluginArgs>();
+  command->add_option("name", args->id, "the plugin's id: lower-case letters, digits and '_', starting with a letter")
+      ->type_name("NAME")
+      ->required();
+  add_path(*command, "--dir", "DIR", args->folder, "where the files go (default ./NAME)");
+  add_parsed<SkeletonKind>(*command, "--kind", "K", args->kind, parse_kind,
+                           "fullscreen (one pass) or multipass (an estimate and a depth-aware blur)")
+      ->default_str("fullscreen");
+  return {command, [args] { return new_plugin_command(*args); }};
 }
 
 }  // namespace aolab

@@ -1,5 +1,6 @@
 #include "cli/pipeline_options.hpp"
 
+#include "cli/command_line.hpp"
 #include "cli/usage_error.hpp"
 #include "pipeline/config_error.hpp"
 #include "pipeline/config_overrides.hpp"
@@ -22,14 +23,6 @@ std::string yaml_quoted(const std::string& text) {
   return quoted + "\"";
 }
 
-// --size WxH becomes two overrides, so it is validated like the config itself.
-void add_size_overrides(const std::string& text, std::vector<TypedOverride>& overrides) {
-  const std::size_t x = text.find('x');
-  if (x == std::string::npos) throw UsageError("--size expects WIDTHxHEIGHT (e.g. 1280x720), got '" + text + "'");
-  overrides.push_back({"output.width=" + text.substr(0, x), "--size " + text});
-  overrides.push_back({"output.height=" + text.substr(x + 1), "--size " + text});
-}
-
 // Errors about an override point at the option the user typed, not at the --set it became.
 [[noreturn]] void rethrow_at_option(const ConfigError& error, std::span<const TypedOverride> overrides) {
   for (const TypedOverride& change : overrides)
@@ -42,34 +35,69 @@ constexpr int kMaxEglDevice = 1023;
 
 }  // namespace
 
-bool parse_backend_option(const std::string& arg, ArgumentReader& reader, ContextRequest& request) {
-  if (arg == "--device") {
-    request.egl_device = parse_count(arg, reader.value_of(arg), 0, kMaxEglDevice);
-    return true;
-  }
-  if (arg != "--backend") return false;
-  const std::string& name = reader.value_of(arg);
-  const std::optional<Backend> backend = backend_named(name);
-  if (!backend) throw UsageError("--backend expects auto, osmesa, egl or glfw, got '" + name + "'");
-  request.backend = *backend;
-  return true;
+// --size WxH becomes two overrides, so it is validated like the config itself.
+void PipelineOptions::add_size(const std::string& size) {
+  const std::size_t x = size.find('x');
+  if (x == std::string::npos) throw UsageError("--size expects WIDTHxHEIGHT (e.g. 1280x720), got '" + size + "'");
+  overrides.push_back({"output.width=" + size.substr(0, x), "--size " + size});
+  overrides.push_back({"output.height=" + size.substr(x + 1), "--size " + size});
 }
 
-bool PipelineOptions::parse(const std::string& command, const std::string& arg, ArgumentReader& reader) {
-  if (parse_backend_option(arg, reader, context)) return true;
-  if (arg == "--size") add_size_overrides(reader.value_of(arg), overrides);
-  else if (arg == "--scene") {
-    const std::string& scene = reader.value_of(arg);
-    overrides.push_back({"scene=" + yaml_quoted(scene), "--scene " + scene});
-  } else if (arg == "--view") view = reader.value_of(arg);
-  else if (arg == "--set") {
-    const std::string& change = reader.value_of(arg);
-    overrides.push_back({change, override_origin(change)});
-  }
-  else if (arg.starts_with("-")) return false;
-  else if (config) throw UsageError("'" + command + "' takes one config file, got a second: '" + arg + "'");
-  else config = arg;
-  return true;
+void PipelineOptions::add_scene(const std::string& scene) {
+  overrides.push_back({"scene=" + yaml_quoted(scene), "--scene " + scene});
+}
+
+CLI::Option* add_config_argument(CLI::App& command, PipelineOptions& options) {
+  return add_path(command, "config", "CONFIG", options.config, "the pipeline file (YAML), e.g. configs/alchemy.yaml")
+      ->required();
+}
+
+void add_frame_options(CLI::App& command, PipelineOptions& options) {
+  command.add_option_function<std::string>("--size", [&options](const std::string& size) { options.add_size(size); },
+                                           "the image size, as output.width and output.height")
+      ->type_name("WxH")
+      ->trigger_on_parse();
+  command
+      .add_option_function<std::string>(
+          "--set",
+          [&options](const std::string& change) { options.overrides.push_back({change, override_origin(change)}); },
+          "changes any config value (YAML): output.width=640, camera.eye=[0,2,5], ao.radius=2, ao.plugin=ue4")
+      ->type_name("KEY=VALUE")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->trigger_on_parse();
+}
+
+void add_placement_options(CLI::App& command, PipelineOptions& options) {
+  command.add_option_function<std::string>("--scene", [&options](const std::string& scene) { options.add_scene(scene); },
+                                           "a built-in scene's name (aolab scenes) or a scene, glTF or OBJ file")
+      ->type_name("SCENE")
+      ->trigger_on_parse();
+  add_parsed<std::optional<std::string>>(command, "--view", "NAME", options.view,
+                                         [](const std::string& name) { return name; },
+                                         "puts the camera at one of the scene's views (--set camera.* still changes it)");
+}
+
+void add_backend_options(CLI::App& command, ContextRequest& context) {
+  add_parsed<Backend>(
+      command, "--backend", "B", context.backend,
+      [](const std::string& name) {
+        const std::optional<Backend> backend = backend_named(name);
+        if (!backend) throw UsageError("--backend expects auto, osmesa, egl or glfw, got '" + name + "'");
+        return *backend;
+      },
+      "the GL backend: auto (EGL on a hardware device when there is one, else OSMesa), osmesa (llvmpipe), egl or glfw "
+      "(a window)")
+      ->default_str("auto");
+  add_parsed<std::optional<int>>(
+      command, "--device", "N", context.egl_device,
+      [](const std::string& text) { return parse_count("--device", text, 0, kMaxEglDevice); },
+      "takes device N of EGL_EXT_platform_device's list (with --backend egl or auto)");
+}
+
+void add_pipeline_options(CLI::App& command, PipelineOptions& options) {
+  add_frame_options(command, options);
+  add_placement_options(command, options);
+  add_backend_options(command, options.context);
 }
 
 PipelineConfig PipelineOptions::load(const std::string& command, const PluginRegistry& plugins) const {

@@ -1,14 +1,14 @@
 // The options every command that renders a pipeline takes: the config file and what changes it.
 #pragma once
 
-#include "cli/argument_reader.hpp"
 #include "gl/context.hpp"
 #include "pipeline/pipeline_config.hpp"
 #include "plugin/plugin_registry.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <filesystem>
 #include <optional>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -20,21 +20,28 @@ struct TypedOverride {
   std::string option;  // "--size 64x36"
 };
 
-// Takes `arg` when it is --backend or --device, which every command that renders accepts.
-bool parse_backend_option(const std::string& arg, ArgumentReader& reader, ContextRequest& request);
-
 struct PipelineOptions {
   std::optional<std::filesystem::path> config;
   std::vector<TypedOverride> overrides;  // in the order given
   std::optional<std::string> view;
   ContextRequest context;  // which GL backend renders
 
-  // Takes `arg` when it is the config file, --size, --scene, --view, --set, --backend or --device;
-  // false otherwise.
-  bool parse(const std::string& command, const std::string& arg, ArgumentReader& reader);
+  void add_size(const std::string& size);    // as --size WxH does
+  void add_scene(const std::string& scene);  // as --scene SCENE does
   // The validated pipeline; `command` names the subcommand in usage errors.
   PipelineConfig load(const std::string& command, const PluginRegistry& plugins) const;
 };
+
+// The config file, CONFIG.
+CLI::Option* add_config_argument(CLI::App& command, PipelineOptions& options);
+// --size and --set, in the order given.
+void add_frame_options(CLI::App& command, PipelineOptions& options);
+// --scene and --view.
+void add_placement_options(CLI::App& command, PipelineOptions& options);
+// --backend and --device, which every command that renders headless takes.
+void add_backend_options(CLI::App& command, ContextRequest& context);
+// --size, --set, --scene, --view, --backend and --device.
+void add_pipeline_options(CLI::App& command, PipelineOptions& options);
 
 // Every plugin on the search path; problems with single plugins are printed as warnings.
 PluginRegistry load_plugins_or_warn();

@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/command_line.hpp"
 #include "cli/usage_error.hpp"
 #include "io/install_layout.hpp"
 #include "io/json.hpp"
@@ -8,6 +9,8 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <sstream>
 
 namespace aolab {
@@ -186,28 +189,49 @@ void print_paths(const PluginRegistry& plugins) {
     std::cout << "plugin " << entry.descriptor->id << ": " << entry.file.string() << "\n";
 }
 
-}  // namespace
+struct PluginsArgs {
+  bool json = false;
+  bool paths = false;
+  std::optional<std::string> markdown;  // a plugin's id
+};
 
-int plugins_command(std::span<const std::string> args) {
+int plugins_command(const PluginsArgs& args, const CLI::App& command) {
+  require_at_most_one(command, {"--json", "--markdown", "--paths"});
   PluginRegistry plugins;
   LoadReport report;
   load_plugins(plugin_search_path(), plugins, report);
   for (const std::string& problem : report.problems) std::cerr << "aolab: warning: " << problem << "\n";
 
-  if (args.empty()) {
-    print_text(plugins);
-  } else if (args[0] == "--json" && args.size() == 1) {
+  if (args.json) {
     print_json(plugins);
-  } else if (args[0] == "--paths" && args.size() == 1) {
+  } else if (args.paths) {
     print_paths(plugins);
-  } else if (args[0] == "--markdown" && args.size() == 2) {
-    const PluginDescriptor* plugin = plugins.find(args[1]);
-    if (!plugin) throw UsageError("unknown plugin '" + args[1] + "'");
+  } else if (args.markdown) {
+    const PluginDescriptor* plugin = plugins.find(*args.markdown);
+    if (!plugin) throw UsageError("unknown plugin '" + *args.markdown + "'");
     print_markdown(*plugin);
   } else {
-    throw UsageError("usage: aolab plugins [--json | --markdown ID | --paths]");
+    print_text(plugins);
   }
   return 0;
+}
+
+}  // namespace
+
+Command declare_plugins(CLI::App& aolab) {
+  CLI::App* command = aolab.add_subcommand(
+      "plugins",
+      "Lists every plugin found with its declared parameters, inputs and outputs. AOLAB_PLUGIN_PATH and "
+      "AOLAB_SHADER_PATH take ':'-separated folders, searched first.");
+  auto args = std::make_shared<PluginsArgs>();
+  command->add_flag("--json", args->json, "prints the list as JSON");
+  add_parsed<std::optional<std::string>>(*command, "--markdown", "ID", args->markdown,
+                                         [](const std::string& id) { return id; },
+                                         "prints one plugin's parameter table for the docs");
+  command->add_flag("--paths", args->paths,
+                    "prints where this aolab reads from: its libaolab_core, the plugin folders and shader roots in "
+                    "search order, and each plugin's library");
+  return {command, [args, command] { return plugins_command(*args, *command); }};
 }
 
 }  // namespace aolab

@@ -1,30 +1,38 @@
-#include "cli/argument_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
 #include "pipeline/config_values.hpp"
 #include "tune/recommendation.hpp"
 
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <vector>
 
 namespace aolab {
 
-int recommend_command(std::span<const std::string> args) {
+namespace {
+
+struct RecommendArgs {
   RecommendQuery query;
   std::optional<double> budget;
   std::vector<std::filesystem::path> folders;
-  ArgumentReader reader(args);
-  while (!reader.done()) {
-    const std::string& arg = reader.next();
-    if (arg == "--budget-ms") budget = parse_budget(arg, reader.value_of(arg));
-    else if (arg == "--radius") query.radius = parse_positive(arg, reader.value_of(arg));
-    else if (arg == "--metric") query.metric = reader.value_of(arg);
-    else if (arg.starts_with("-")) throw UsageError("unknown option '" + arg + "' for 'recommend'");
-    else folders.emplace_back(arg);
-  }
-  if (!budget || folders.empty())
-    throw UsageError("'recommend' needs --budget-ms B and a results folder, e.g. aolab recommend --budget-ms 50 out/bench/study");
+};
+
+void declare_recommend_options(CLI::App& command, RecommendArgs& args) {
+  add_budget(command, "--budget-ms", args.budget, "the time the AO pass and blur may take, in ms")->required();
+  add_parsed<std::optional<double>>(
+      command, "--radius", "R", args.query.radius,
+      [](const std::string& text) { return parse_positive("--radius", text); }, "only settings at this radius in metres");
+  add_parsed<std::string>(command, "--metric", "M", args.query.metric, [](const std::string& name) { return name; },
+                          "the error ranked: rmse, mae or fitted_rmse")
+      ->default_str(args.query.metric);
+  add_paths(command, "folders", "DIR", args.folders, "bench or tune folders")->required();
+}
+
+int recommend_command(RecommendArgs& args) {
+  RecommendQuery& query = args.query;
+  const std::optional<double>& budget = args.budget;
+  const std::vector<std::filesystem::path>& folders = args.folders;
   query.budget_ms = *budget;
   std::vector<ResultRow> rows;
   std::string where;
@@ -49,6 +57,19 @@ int recommend_command(std::span<const std::string> args) {
   std::cout << "within " << format_number(*budget) << " ms: " << describe_setting(*best, query.metric) << " (the most accurate of "
             << settings.size() << " settings in " << where << ")\n";
   return 0;
+}
+
+}  // namespace
+
+Command declare_recommend(CLI::App& aolab) {
+  CLI::App* command = aolab.add_subcommand(
+      "recommend",
+      "Prints the most accurate technique and parameters within a time budget, from bench and tune folders. The AO "
+      "pass and blur fit the budget; the settings come from the results.jsonl of bench folders and the evaluations.jsonl of tune folders (at the largest size among them; "
+      "errors and times are means over the views of a setting).");
+  auto args = std::make_shared<RecommendArgs>();
+  declare_recommend_options(*command, *args);
+  return {command, [args] { return recommend_command(*args); }};
 }
 
 }  // namespace aolab

@@ -6,6 +6,7 @@
 #include "pipeline/run_report.hpp"
 
 #include <iostream>
+#include <memory>
 
 namespace aolab {
 
@@ -18,25 +19,20 @@ struct ReferenceArgs {
   std::filesystem::path out = "out";
 };
 
-ReferenceArgs parse_reference_args(std::span<const std::string> args) {
-  ReferenceArgs parsed;
-  ArgumentReader reader(args);
-  while (!reader.done()) {
-    const std::string& arg = reader.next();
-    if (arg == "--out") parsed.out = reader.value_of(arg);
-    else if (arg == "--screen-space") parsed.occluders = Occluders::ScreenSpace;
-    else if (!parsed.pipeline.parse("reference", arg, reader) && !parsed.reference.parse(arg, reader))
-      throw UsageError("unknown option '" + arg + "' for 'reference'");
-  }
-  if (parsed.reference.layers != 1 && parsed.occluders != Occluders::ScreenSpace)
-    throw UsageError("--layers sets the screen-space limit's layers: add --screen-space");
-  return parsed;
+void declare_reference_options(CLI::App& command, ReferenceArgs& args) {
+  add_config_argument(command, args.pipeline);
+  add_path(command, "--out", "DIR", args.out, "where reference.pfm, reference.png, depth.pfm and camera.json go");
+  add_pipeline_options(command, args.pipeline);
+  command.add_flag_callback("--screen-space", [&args] { args.occluders = Occluders::ScreenSpace; },
+                            "traces the rays against the depth buffer as a height field instead: the screen-space "
+                            "limit, what a perfect screen-space method would output (rays leaving the screen are open)")
+      ->group("reference");
+  add_reference_options(command, args.reference);
 }
 
-}  // namespace
-
-int reference_command(std::span<const std::string> args) {
-  const ReferenceArgs parsed = parse_reference_args(args);
+int reference_command(const ReferenceArgs& parsed) {
+  if (parsed.reference.layers != 1 && parsed.occluders != Occluders::ScreenSpace)
+    throw UsageError("--layers sets the screen-space limit's layers: add --screen-space");
   const PluginRegistry plugins = load_plugins_or_warn();
   PipelineConfig config = parsed.pipeline.load("reference", plugins);
   parsed.reference.settings(config, parsed.occluders);  // fails now, before any rendering, when there is no radius
@@ -52,6 +48,20 @@ int reference_command(std::span<const std::string> args) {
   std::cout << "wrote " << (parsed.out / "reference.pfm").string() << " (sky = " << kNoGeometry << "), "
             << (parsed.out / "reference.png").string() << ", depth.pfm and camera.json\n";
   return 0;
+}
+
+}  // namespace
+
+Command declare_reference(CLI::App& aolab) {
+  CLI::App* command = aolab.add_subcommand(
+      "reference",
+      "Ray-traces the ground truth (Embree) for the pixels the pipeline's G-buffer produced. Each pixel casts "
+      "cosine-weighted rays as long as the AO pass's radius. Writes DIR/reference.pfm (visibility, sky = -1) and .png, DIR/depth.pfm and "
+      "DIR/camera.json. Results are cached in $AOLAB_CACHE_DIR (default ~/.cache/aolab), checked on every read: a bad "
+      "entry is set aside and traced again (see cache).");
+  auto args = std::make_shared<ReferenceArgs>();
+  declare_reference_options(*command, *args);
+  return {command, [args] { return reference_command(*args); }};
 }
 
 }  // namespace aolab

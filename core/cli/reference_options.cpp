@@ -1,5 +1,6 @@
 #include "cli/reference_options.hpp"
 
+#include "cli/command_line.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/usage_error.hpp"
 #include "io/output_path.hpp"
@@ -27,23 +28,43 @@ Image for_display(const Image& visibility) {
 
 }  // namespace
 
-bool ReferenceOptions::parse(const std::string& arg, ArgumentReader& reader) {
-  if (arg == "--rays") rays = parse_count(arg, reader.value_of(arg), 1, kMaxReferenceRays);
-  else if (arg == "--radius") radius = parse_positive(arg, reader.value_of(arg));
-  else if (arg == "--falloff") {
-    try {
-      falloff = parse_falloff(reader.value_of(arg));
-    } catch (const std::invalid_argument& error) {
-      throw UsageError(std::string("--falloff: ") + error.what());
-    }
-  } else if (arg == "--thickness") {
-    const std::string& value = reader.value_of(arg);
-    thickness = value == "infinite" ? std::numeric_limits<float>::infinity() : parse_positive(arg, value);
-  } else if (arg == "--layers") layers = parse_count(arg, reader.value_of(arg), 1, 2);
-  else if (arg == "--march-step") march_step_px = parse_positive(arg, reader.value_of(arg));
-  else if (arg == "--no-cache") cache = false;
-  else return false;
-  return true;
+void add_trace_options(CLI::App& command, ReferenceOptions& options) {
+  add_count(command, "--rays", options.rays, 1, kMaxReferenceRays, "cosine-weighted rays per pixel")->group("reference");
+  add_parsed<Falloff>(
+      command, "--falloff", "F", options.falloff,
+      [](const std::string& name) {
+        try {
+          return parse_falloff(name);
+        } catch (const std::invalid_argument& error) {
+          throw UsageError(std::string("--falloff: ") + error.what());
+        }
+      },
+      "none, linear, quadratic or smooth: any but none gives obscurance instead of occlusion")
+      ->default_str("none")
+      ->group("reference");
+}
+
+void add_reference_options(CLI::App& command, ReferenceOptions& options) {
+  add_trace_options(command, options);
+  add_positive(command, "--radius", "R", options.radius, "the rays' length in metres (default: the AO pass's radius)")
+      ->group("reference");
+  command.add_flag_callback("--no-cache", [&options] { options.cache = false; },
+                            "traces anew instead of reading $AOLAB_CACHE_DIR (default ~/.cache/aolab)")
+      ->group("reference");
+  add_parsed<float>(
+      command, "--thickness", "T", options.thickness,
+      [](const std::string& text) {
+        return text == "infinite" ? std::numeric_limits<float>::infinity() : parse_positive("--thickness", text);
+      },
+      "the screen-space limit's: a ray is blocked where it passes less than T metres behind the depth surface, or "
+      "infinite")
+      ->default_str("infinite")
+      ->group("reference");
+  add_positive(command, "--march-step", "PX", options.march_step_px, "the screen-space limit's march step in pixels")
+      ->group("reference");
+  add_count(command, "--layers", options.layers, 1, 2,
+            "the screen-space limit's depth layers: 2 adds the G-buffer's second layer (needs a finite --thickness)")
+      ->group("reference");
 }
 
 std::filesystem::path ReferenceOptions::cache_dir() const {

@@ -18,15 +18,17 @@ struct ReferenceOptions {
   int layers = 1;  // the screen-space limit's: 2 adds the G-buffer's second layer
   bool cache = true;
 
-  // Takes --rays, --radius, --falloff, --thickness T|infinite, --march-step PX, --layers 1|2 and
-  // --no-cache; false for any other argument.
-  bool parse(const std::string& arg, ArgumentReader& reader);
   // Throws UsageError without a radius, and for a two-layer limit with an infinite thickness or a
   // pipeline whose passes declare no min_separation (the second layer's is the pipeline's).
   ReferenceSettings settings(const PipelineConfig& config, Occluders occluders = Occluders::Scene) const;
   // The cache folder; empty with --no-cache, or with a warning when the folder cannot be written.
   std::filesystem::path cache_dir() const;
 };
+
+// --rays and --falloff, in the group "reference".
+void add_trace_options(CLI::App& command, ReferenceOptions& options);
+// Those, --radius, --thickness T|infinite, --march-step PX, --layers 1|2 and --no-cache.
+void add_reference_options(CLI::App& command, ReferenceOptions& options);
 
 // Traces (or finds in the cache) the reference of a rendered run, with a progress bar on stderr.
 RunReference trace_with_progress(const PipelineRun& run, const ReferenceOptions& options,

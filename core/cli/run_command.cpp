@@ -1,4 +1,5 @@
 #include "cli/commands.hpp"
+#include "cli/command_line.hpp"
 #include "cli/output_folder.hpp"
 #include "cli/pipeline_options.hpp"
 #include "cli/reference_options.hpp"
@@ -12,6 +13,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -32,32 +34,38 @@ struct RunArgs {
   bool strict = false;  // the plugin-author warnings fail the run
 };
 
-RunArgs parse_run_args(std::span<const std::string> args) {
-  RunArgs parsed;
-  bool reference_option_given = false;
-  ArgumentReader reader(args);
-  while (!reader.done()) {
-    const std::string& arg = reader.next();
-    if (arg == "--out") parsed.out = reader.value_of(arg);
-    else if (arg == "--frames") parsed.frames = parse_count(arg, reader.value_of(arg), 1, kMaxFrames);
-    else if (arg == "--warmup") parsed.warmup = parse_count(arg, reader.value_of(arg), 0, kMaxFrames);
-    else if (arg == "--dump") parsed.dump = true;
-    else if (arg == "--watch") parsed.watch = true;
-    else if (arg == "--strict") parsed.strict = true;
-    else if (arg == "--reference") parsed.with_reference = true;
-    else if (arg == "--limit") parsed.with_limit = true;
-    else if (parsed.reference.parse(arg, reader)) reference_option_given = true;
-    else if (!parsed.pipeline.parse("run", arg, reader)) throw UsageError("unknown option '" + arg + "' for 'run'");
-  }
-  if ((reference_option_given || parsed.with_limit) && !parsed.with_reference)
+void declare_run_options(CLI::App& command, RunArgs& args) {
+  add_config_argument(command, args.pipeline);
+  add_path(command, "--out", "DIR", args.out, "where final.png, timings.json and the --dump files go");
+  add_pipeline_options(command, args.pipeline);
+  add_count(command, "--frames", args.frames, 1, kMaxFrames, "measured frames after the warm-up; the outputs are the last one's");
+  add_count(command, "--warmup", args.warmup, 0, kMaxFrames, "frames rendered before the measured ones");
+  command.add_flag("--dump", args.dump, "also writes every pass output as DIR/<pass>.<slot>.pfm and .png, and DIR/camera.json");
+  command.add_flag("--watch", args.watch,
+                   "keeps running: whenever the config, a shader it reads or a plugin library changes, re-renders and "
+                   "rewrites the outputs (an error keeps the last good pipeline) until Ctrl-C");
+  command.add_flag("--strict", args.strict,
+                   "makes the plugin-author warnings errors (exit code 1): a parameter no shader declares and the plugin "
+                   "never reads, a u_* uniform nothing sets, NaN/Inf pixels in a pass output");
+  command.add_flag("--reference", args.with_reference,
+                   "compares every AO image with the (cached) ray-traced reference, as `aolab reference` makes it, and "
+                   "adds the errors to the table and to timings.json");
+  command.add_flag("--limit", args.with_limit,
+                   "with --reference: also the screen-space limit (`reference --screen-space`; minutes at 1280x720) and "
+                   "every image's error against it")
+      ->group("reference");
+  add_reference_options(command, args.reference);
+}
+
+void check_run_args(const RunArgs& args, const CLI::App& command) {
+  if (any_given(command, "reference") && !args.with_reference)
     throw UsageError(
         "--rays, --radius, --falloff, --thickness, --march-step, --layers, --limit and --no-cache set up the reference: "
         "add --reference");
-  if (parsed.reference.layers != 1 && !parsed.with_limit)
+  if (args.reference.layers != 1 && !args.with_limit)
     throw UsageError("--layers sets the screen-space limit's layers: add --limit");
-  if (parsed.watch && parsed.with_reference)
+  if (args.watch && args.with_reference)
     throw UsageError("--reference cannot be combined with --watch (tracing takes far longer than an edit)");
-  return parsed;
 }
 
 // Renders, reporting every measured frame's NaN/Inf outputs; returns how many warnings there were
@@ -138,9 +146,20 @@ int run_watching(const RunArgs& args) {
 
 }  // namespace
 
-int run_command(std::span<const std::string> args) {
-  const RunArgs parsed = parse_run_args(args);
-  return parsed.watch ? run_watching(parsed) : run_once(parsed);
+Command declare_run(CLI::App& aolab) {
+  CLI::App* command = aolab.add_subcommand(
+      "run",
+      "Renders the pipeline headless and writes DIR/final.png and DIR/timings.json, with every pass timed. On a "
+      "hardware renderer each pass's GL_TIME_ELAPSED is the first figure (gl ms) and wall time the second; on a "
+      "software one wall time comes first. --set output.guard_band=F (0 to 0.5) renders F of the width and height "
+      "beyond each side, so the passes see what is just off screen; every image, metric and reference is of the "
+      "visible frame.");
+  auto args = std::make_shared<RunArgs>();
+  declare_run_options(*command, *args);
+  return {command, [args, command] {
+            check_run_args(*args, *command);
+            return args->watch ? run_watching(*args) : run_once(*args);
+          }};
 }
 
 }  // namespace aolab

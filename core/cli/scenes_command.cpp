@@ -1,5 +1,5 @@
-#include "cli/argument_reader.hpp"
 #include "cli/commands.hpp"
+#include "cli/command_line.hpp"
 #include "cli/usage_error.hpp"
 #include "io/json.hpp"
 #include "io/output_path.hpp"
@@ -12,6 +12,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -134,19 +135,53 @@ int generate_scene(const std::string& triangles, const std::string& file) {
   return 0;
 }
 
+// An option of two values; CLI11 would take one at the end of the command line.
+void add_pair(CLI::App& command, const std::string& name, const std::string& placeholder,
+              std::vector<std::string>& target, const std::string& help) {
+  command
+      .add_option_function<std::vector<std::string>>(
+          name,
+          [&target, name, placeholder](const std::vector<std::string>& values) {
+            if (values.size() != 2) throw UsageError(name + " expects " + placeholder);
+            target = values;
+          },
+          help)
+      ->expected(2)
+      ->type_name(placeholder);
+}
+
+struct ScenesArgs {
+  bool json = false;
+  std::vector<std::string> exported;   // SCENE FILE.glb
+  std::vector<std::string> generated;  // TRIANGLES FILE.glb
+};
+
+int scenes_command(const ScenesArgs& args, const CLI::App& command) {
+  require_at_most_one(command, {"--json", "--export", "--generate"});
+  if (!args.exported.empty()) return export_scene(args.exported[0], args.exported[1]);
+  if (!args.generated.empty()) return generate_scene(args.generated[0], args.generated[1]);
+  const std::vector<Listing> listings = build_all();
+  if (args.json)
+    print_json(listings);
+  else
+    print_text(listings);
+  return 0;
+}
+
 }  // namespace
 
-int scenes_command(std::span<const std::string> args) {
-  if (args.size() == 3 && args[0] == "--export") return export_scene(args[1], args[2]);
-  if (args.size() == 3 && args[0] == "--generate") return generate_scene(args[1], args[2]);
-  if (args.size() > 1 || (args.size() == 1 && args[0] != "--json"))
-    throw UsageError("usage: aolab scenes [--json] | aolab scenes --export SCENE FILE.glb | aolab scenes --generate TRIANGLES FILE.glb");
-  const std::vector<Listing> listings = build_all();
-  if (args.empty())
-    print_text(listings);
-  else
-    print_json(listings);
-  return 0;
+Command declare_scenes(CLI::App& aolab) {
+  CLI::App* command = aolab.add_subcommand(
+      "scenes", "Lists the built-in scenes with their triangle counts, bounds, views and camera paths.");
+  auto args = std::make_shared<ScenesArgs>();
+  command->add_flag("--json", args->json, "prints the list as JSON");
+  add_pair(*command, "--export", "SCENE FILE.glb", args->exported,
+           "writes any scene (a built-in name or a scene, glTF or OBJ file) as binary glTF");
+  add_pair(*command, "--generate", "TRIANGLES FILE.glb", args->generated,
+           "writes a field of 64 tori on a floor of about TRIANGLES triangles (" + std::to_string(kMinGeneratedTriangles) +
+               " to " + std::to_string(kMaxGeneratedTriangles) +
+               "), the same file for the same count: for measuring how costs grow with triangles");
+  return {command, [args, command] { return scenes_command(*args, *command); }};
 }
 
 }  // namespace aolab

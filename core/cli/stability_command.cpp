@@ -1,17 +1,20 @@
 #include "bench/report_script.hpp"
 #include "cli/commands.hpp"
+#include "cli/command_line.hpp"
 #include "cli/output_folder.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/reference_options.hpp"
 #include "cli/usage_error.hpp"
 #include "gl/context.hpp"
 #include "pipeline/config_overrides.hpp"
+#include "pipeline/config_values.hpp"
 #include "reference/pixel_geometry.hpp"
 #include "reference/run_reference.hpp"
 #include "stability/stability_report.hpp"
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 namespace aolab {
 namespace {
@@ -26,49 +29,48 @@ struct StabilityArgs {
   StabilitySettings settings;
   std::vector<float> radii = kDefaultCaseRadii;
   std::filesystem::path out = "out/stability";
-  bool report = true;
+  bool no_report = false;
 };
 
-// "0.1,0.3,1": each a radius in metres, greater than 0.
-std::vector<float> parse_radii(const std::string& text) {
-  std::vector<float> radii;
-  for (std::size_t start = 0; start <= text.size();) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    radii.push_back(parse_positive("--radii", text.substr(start, comma - start)));
-    start = comma + 1;
-  }
-  return radii;
+// Where jitter and orbit are measured when neither --scene nor --view is given.
+constexpr const char* kDefaultScene = "forge";
+constexpr const char* kDefaultView = "front";
+
+std::string radii_text(const std::vector<float>& radii) {
+  std::string text;
+  for (float radius : radii) text += (text.empty() ? "" : ",") + format_number(radius);
+  return text;
 }
 
-// Options the command gives itself when the user gives none of their kind.
-void take_options(PipelineOptions& options, const std::vector<std::string>& args) {
-  ArgumentReader reader(args);
-  while (!reader.done()) options.parse("stability", reader.next(), reader);
+void declare_stability_options(CLI::App& command, StabilityArgs& args) {
+  add_paths(command, "configs", "CONFIG", args.configs, "the techniques' pipeline files")->required();
+  add_path(command, "--out", "DIR", args.out, "where stability.json, stability.csv, images/ and charts/ go");
+  add_frame_options(command, args.pipeline);
+  command.get_option("--size")->default_str(kDefaultSize);
+  add_placement_options(command, args.pipeline);
+  command.get_option("--scene")->default_str(kDefaultScene)->description(
+      "where jitter and orbit are measured: a built-in scene's name or a scene file");
+  command.get_option("--view")->default_str(kDefaultView)->description(
+      "the view of SCENE (--scene and --view replace both defaults)");
+  add_count(command, "--frames", args.settings.frames, 2, kMaxStabilityFrames,
+            "frames of jitter (at Halton(2,3) sub-pixel offsets) and of orbit (turned 0.25 degrees each about the "
+            "view's target)");
+  args.settings.rays = kDefaultRays;
+  add_count(command, "--rays", args.settings.rays, 1, kMaxReferenceRays, "reference rays per pixel");
+  add_list<float>(command, "--radii", "R,R,...", args.radii,
+                  [](const std::string& text) { return parse_positive("--radii", text); },
+                  "the radius case's radii in metres, at forge/front")
+      ->default_str(radii_text(kDefaultCaseRadii));
+  command.add_flag("--no-report", args.no_report, "skips the charts");
+  add_backend_options(command, args.pipeline.context);
 }
 
-StabilityArgs parse_stability_args(std::span<const std::string> args) {
-  StabilityArgs parsed;
-  parsed.settings.rays = kDefaultRays;
-  bool sized = false, placed = false;
-  ArgumentReader reader(args);
-  while (!reader.done()) {
-    const std::string& arg = reader.next();
-    if (arg == "--out") parsed.out = reader.value_of(arg);
-    else if (arg == "--frames") parsed.settings.frames = parse_count(arg, reader.value_of(arg), 2, kMaxStabilityFrames);
-    else if (arg == "--rays") parsed.settings.rays = parse_count(arg, reader.value_of(arg), 1, kMaxReferenceRays);
-    else if (arg == "--radii") parsed.radii = parse_radii(reader.value_of(arg));
-    else if (arg == "--no-report") parsed.report = false;
-    else if (!arg.starts_with("-")) parsed.configs.emplace_back(arg);
-    else {
-      sized |= arg == "--size";
-      placed |= arg == "--scene" || arg == "--view";
-      if (!parsed.pipeline.parse("stability", arg, reader)) throw UsageError("unknown option '" + arg + "' for 'stability'");
-    }
-  }
-  if (parsed.configs.empty()) throw UsageError("'stability' needs config files, e.g. aolab stability configs/alchemy.yaml");
-  if (!sized) take_options(parsed.pipeline, {"--size", kDefaultSize});
-  if (!placed) take_options(parsed.pipeline, {"--scene", "forge", "--view", "front"});
-  return parsed;
+// The declared defaults of the options not given.
+void apply_defaults(StabilityArgs& args, const CLI::App& command) {
+  if (command.count("--size") == 0) args.pipeline.add_size(kDefaultSize);
+  if (command.count("--scene") + command.count("--view") > 0) return;
+  args.pipeline.add_scene(kDefaultScene);
+  args.pipeline.view = kDefaultView;
 }
 
 PipelineConfig load_technique(const StabilityArgs& parsed, const std::filesystem::path& config,
@@ -105,10 +107,8 @@ int report_or_warn(const std::filesystem::path& folder) {
                                   folder / "stability.json", "aolab report " + folder.string()});
 }
 
-}  // namespace
-
-int stability_command(std::span<const std::string> args) {
-  StabilityArgs parsed = parse_stability_args(args);
+int stability_command(StabilityArgs& parsed, const CLI::App& command) {
+  apply_defaults(parsed, command);
   const PluginRegistry plugins = load_plugins_or_warn();
   std::vector<PipelineConfig> techniques;
   for (const std::filesystem::path& config : parsed.configs) {
@@ -140,7 +140,21 @@ int stability_command(std::span<const std::string> args) {
   write_stability_csv(parsed.out / "stability.csv", results);
   print_summary(results);
   std::cout << "wrote " << (parsed.out / "stability.json").string() << ", stability.csv and images/\n";
-  return parsed.report ? report_or_warn(parsed.out) : 0;
+  return parsed.no_report ? 0 : report_or_warn(parsed.out);
+}
+
+}  // namespace
+
+Command declare_stability(CLI::App& aolab) {
+  CLI::App* command = aolab.add_subcommand(
+      "stability",
+      "Measures each technique's flicker and failure cases against the ray-traced reference. The reference is traced "
+      "for every frame (cached): jitter and orbit at SCENE/NAME, and the failure cases at their own scenes: halo, screen_edge, thin, thin_occluder, "
+      "grazing_floor, radius, banding and sky. Writes DIR/stability.json, DIR/stability.csv, DIR/images/ (the worst "
+      "frame of each measure beside its reference) and DIR/charts/stability-*.png; see docs/stability.md.");
+  auto args = std::make_shared<StabilityArgs>();
+  declare_stability_options(*command, *args);
+  return {command, [args, command] { return stability_command(*args, *command); }};
 }
 
 }  // namespace aolab

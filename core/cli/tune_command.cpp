@@ -1,6 +1,7 @@
 #include "bench/report_script.hpp"
 #include "bench/row_cells.hpp"
 #include "cli/commands.hpp"
+#include "cli/command_line.hpp"
 #include "cli/output_folder.hpp"
 #include "cli/pipeline_options.hpp"
 #include "cli/progress_bar.hpp"
@@ -28,108 +29,97 @@ struct ViewChoice {
   std::string text() const { return scene.value_or("") + "/" + view.value_or(""); }  // for the identity
 };
 
-struct TuneArgs {
-  std::vector<std::string> config_args;  // the config file, --set and --size, as typed
-  std::vector<std::string> plain_args;   // the config file and --set: what tuned.yaml is written from
-  std::filesystem::path config_file;
+// Each --view adds a view of the latest --scene (or of the config's scene); a --scene that no
+// --view follows adds that scene with the config's camera.
+struct ViewList {
   std::vector<ViewChoice> views;
+  bool scene_open = false;
+
+  void add_scene(const std::string& scene) {
+    views.push_back({scene, {}});
+    scene_open = true;
+  }
+  void add_view(const std::string& view) {
+    if (scene_open) views.back().view = view;
+    else views.push_back({views.empty() ? std::nullopt : views.back().scene, view});
+    scene_open = false;
+  }
+};
+
+struct TuneArgs {
+  PipelineOptions pipeline;         // the config file, --size and --set
+  std::vector<std::string> typed;   // the same as typed: part of the folder's identity
+  ViewList views;
   std::vector<ViewChoice> validation;
   ReferenceOptions reference;
   std::size_t metric = kRmse;  // an index into metrics()
   std::vector<std::string> params;
   SearchSettings search;
   std::optional<std::filesystem::path> out;
-  bool chart = true;
+  bool no_chart = false;
   bool all_techniques = false;
 };
 
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  for (std::size_t start = 0; start <= text.size();) {
-    const std::size_t end = std::min(text.find(separator, start), text.size());
-    if (end > start) parts.push_back(text.substr(start, end - start));
-    start = end + 1;
-  }
-  return parts;
+ViewChoice parse_scene_view(const std::string& pair) {
+  const std::size_t colon = pair.find(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == pair.size())
+    throw UsageError("--validate expects SCENE:VIEW,... (e.g. creature:three_quarter,village:street), got '" + pair + "'");
+  return {pair.substr(0, colon), pair.substr(colon + 1)};
 }
 
-std::vector<ViewChoice> parse_validate(const std::string& text) {
-  std::vector<ViewChoice> views;
-  for (const std::string& pair : split(text, ',')) {
-    const std::size_t colon = pair.find(':');
-    if (colon == std::string::npos || colon == 0 || colon + 1 == pair.size())
-      throw UsageError("--validate expects SCENE:VIEW,... (e.g. creature:three_quarter,village:street), got '" + text + "'");
-    views.push_back({pair.substr(0, colon), pair.substr(colon + 1)});
-  }
-  return views;
+void declare_tune_options(CLI::App& command, TuneArgs& args) {
+  add_config_argument(command, args.pipeline)->each([&args](const std::string& file) { args.typed.push_back(file); });
+  add_positive(command, "--reference-radius", "R", args.reference.radius,
+               "the radius in metres of the ray-traced AO to fit")
+      ->required();
+  command.add_option_function<std::string>("--scene", [&args](const std::string& scene) { args.views.add_scene(scene); },
+                                           "adds SCENE's views that follow (or the config's camera in it)")
+      ->type_name("SCENE")
+      ->trigger_on_parse();
+  command.add_option_function<std::string>("--view", [&args](const std::string& view) { args.views.add_view(view); },
+                                           "adds a view of the latest --scene (or of the config's scene) to tune on")
+      ->type_name("V")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->trigger_on_parse();
+  add_frame_options(command, args.pipeline);
+  command.get_option("--size")->each([&args](const std::string& size) { args.typed.insert(args.typed.end(), {"--size", size}); });
+  command.get_option("--set")->each([&args](const std::string& change) { args.typed.insert(args.typed.end(), {"--set", change}); });
+  add_budget(command, "--budget-ms", args.search.budget_ms, "the AO passes' time limit in ms");
+  add_parsed<std::size_t>(
+      command, "--metric", "M", args.metric,
+      [](const std::string& name) {
+        try {
+          return parse_tune_metric(name);
+        } catch (const std::invalid_argument& error) {
+          throw UsageError(std::string("--metric: ") + error.what());
+        }
+      },
+      "the error to minimise, any declared metric that ranks: rmse, mae, bias as |bias|, p99_abs, ssim as 1 - ssim, "
+      "fitted_rmse, nonfinite")
+      ->default_str(std::string(metric_name(args.metric)));
+  add_list<std::string>(command, "--params", "ID,...", args.params, [](const std::string& id) { return id; },
+                        "the parameters searched (default: the AO pass's declared ones and its base's; others as PASS.ID, "
+                        "e.g. blur.radius)");
+  add_count(command, "--evaluations", args.search.evaluations, 1, 100000, "distinct evaluations");
+  add_parsed<std::uint64_t>(
+      command, "--seed", "N", args.search.seed,
+      [](const std::string& text) { return static_cast<std::uint64_t>(parse_count("--seed", text, 0)); },
+      "the Latin hypercube's seed")
+      ->default_str(std::to_string(args.search.seed));
+  add_list<ViewChoice>(command, "--validate", "SCENE:VIEW,...", args.validation, parse_scene_view,
+                       "views measured before and after but not tuned on");
+  add_trace_options(command, args.reference);
+  add_path(command, "--out", "DIR", args.out, "where the evaluations and results go (default out/tune/<config name>)");
+  command.add_flag("--no-chart", args.no_chart, "skips DIR/search.png");
+  command.add_flag("--all-techniques", args.all_techniques,
+                   "tunes every technique that can run as the AO pass into DIR/<technique> and prints the most "
+                   "accurate of them all at budgets from the cheapest up");
 }
 
-// Each --view adds a view of the latest --scene (or of the config's scene); a --scene that no
-// --view follows adds that scene with the config's camera.
-void add_view_option(TuneArgs& parsed, const std::string& arg, const std::string& value, bool& scene_open) {
-  if (arg == "--scene") {
-    parsed.views.push_back({value, {}});
-    scene_open = true;
-    return;
-  }
-  if (scene_open) parsed.views.back().view = value;
-  else parsed.views.push_back({parsed.views.empty() ? std::nullopt : parsed.views.back().scene, value});
-  scene_open = false;
-}
-
-TuneArgs parse_tune_args(std::span<const std::string> args) {
-  TuneArgs parsed;
-  bool scene_open = false;
-  bool has_radius = false;
-  ArgumentReader reader(args);
-  while (!reader.done()) {
-    const std::string& arg = reader.next();
-    if (arg == "--scene" || arg == "--view") add_view_option(parsed, arg, reader.value_of(arg), scene_open);
-    else if (arg == "--size") parsed.config_args.insert(parsed.config_args.end(), {arg, reader.value_of(arg)});
-    else if (arg == "--set") {
-      const std::string& change = reader.value_of(arg);
-      parsed.config_args.insert(parsed.config_args.end(), {arg, change});
-      parsed.plain_args.insert(parsed.plain_args.end(), {arg, change});
-    } else if (arg == "--reference-radius") {
-      parsed.reference.radius = parse_positive(arg, reader.value_of(arg));
-      has_radius = true;
-    } else if (arg == "--rays" || arg == "--falloff") parsed.reference.parse(arg, reader);
-    else if (arg == "--budget-ms") parsed.search.budget_ms = parse_budget(arg, reader.value_of(arg));
-    else if (arg == "--metric") {
-      try {
-        parsed.metric = parse_tune_metric(reader.value_of(arg));
-      } catch (const std::invalid_argument& error) {
-        throw UsageError(std::string("--metric: ") + error.what());
-      }
-    } else if (arg == "--params") parsed.params = split(reader.value_of(arg), ',');
-    else if (arg == "--evaluations") parsed.search.evaluations = parse_count(arg, reader.value_of(arg), 1, 100000);
-    else if (arg == "--seed") parsed.search.seed = static_cast<std::uint64_t>(parse_count(arg, reader.value_of(arg), 0));
-    else if (arg == "--validate") parsed.validation = parse_validate(reader.value_of(arg));
-    else if (arg == "--out") parsed.out = reader.value_of(arg);
-    else if (arg == "--no-chart") parsed.chart = false;
-    else if (arg == "--all-techniques") parsed.all_techniques = true;
-    else if (arg.starts_with("-")) throw UsageError("unknown option '" + arg + "' for 'tune'");
-    else {
-      parsed.config_args.push_back(arg);
-      parsed.plain_args.push_back(arg);
-      parsed.config_file = arg;
-    }
-  }
-  if (!has_radius)
-    throw UsageError("'tune' needs --reference-radius R: the radius in metres of the ray-traced AO to fit");
-  if (parsed.views.empty()) parsed.views.push_back({});
-  return parsed;
-}
-
-PipelineOptions pipeline_options(const std::vector<std::string>& args) {
-  PipelineOptions options;
-  ArgumentReader reader(args);
-  while (!reader.done()) options.parse("tune", reader.next(), reader);
+// The config file and --set: what tuned.yaml is written from (--size tunes at a size, not for one).
+PipelineOptions without_size(PipelineOptions options) {
+  std::erase_if(options.overrides, [](const TypedOverride& change) { return change.option.starts_with("--size "); });
   return options;
-}
-
-PipelineConfig load_config(const std::vector<std::string>& args, const PluginRegistry& plugins) {
-  return pipeline_options(args).load("tune", plugins);
 }
 
 // The config with `technique` (when given) running as its AO pass, as the viewer switches it.
@@ -140,33 +130,33 @@ PipelineConfig running(PipelineConfig config, const PluginDescriptor* technique,
 
 ViewSpec load_view(const TuneArgs& parsed, const ViewChoice& choice, const PluginDescriptor* technique,
                    const PluginRegistry& plugins) {
-  std::vector<std::string> args = parsed.config_args;
-  if (choice.scene) args.insert(args.end(), {"--scene", *choice.scene});
-  if (choice.view) args.insert(args.end(), {"--view", *choice.view});
-  PipelineConfig config = running(load_config(args, plugins), technique, plugins);
+  PipelineOptions options = parsed.pipeline;
+  if (choice.scene) options.add_scene(*choice.scene);
+  options.view = choice.view;
+  PipelineConfig config = running(options.load("tune", plugins), technique, plugins);
   const std::string scene = config.scene;
   return {scene + "/" + choice.view.value_or("camera"), std::move(config)};
 }
 
 // Everything the evaluations depend on, as typed: the identity of the folder.
 std::vector<std::string> option_texts(const TuneArgs& parsed) {
-  std::vector<std::string> texts = parsed.config_args;
-  for (const ViewChoice& view : parsed.views) texts.push_back(view.text());
+  std::vector<std::string> texts = parsed.typed;
+  for (const ViewChoice& view : parsed.views.views) texts.push_back(view.text());
   return texts;
 }
 
 TunePlan plan_tune(const TuneArgs& parsed, const PluginDescriptor* technique, const PluginRegistry& plugins) {
-  PipelineConfig config = running(load_config(parsed.plain_args, plugins), technique, plugins);
+  PipelineConfig config = running(without_size(parsed.pipeline).load("tune", plugins), technique, plugins);
   SearchSpace space(config, parsed.params, "--params");
   TunePlan plan{std::move(config), {}, {}, std::move(space), {}, parsed.metric, parsed.search, {}, {}};
-  for (const ViewChoice& view : parsed.views) plan.views.push_back(load_view(parsed, view, technique, plugins));
+  for (const ViewChoice& view : parsed.views.views) plan.views.push_back(load_view(parsed, view, technique, plugins));
   for (const ViewChoice& view : parsed.validation)
     plan.validation.push_back(load_view(parsed, view, technique, plugins));
   plan.reference = parsed.reference.settings(plan.config);
   std::vector<std::string> texts = option_texts(parsed);
   if (technique) texts.push_back(std::string("technique ") + technique->id);
   plan.identity_hash = tune_identity_hash(plan, texts);
-  plan.context = pipeline_options(parsed.plain_args).context;
+  plan.context = parsed.pipeline.context;
   return plan;
 }
 
@@ -206,7 +196,7 @@ int tune_into(const TuneArgs& parsed, const TunePlan& plan, const PluginRegistry
     std::cerr << "aolab: warning: timed again, no candidate stayed within " << format_number(*plan.search.budget_ms)
               << " ms: the machine is noisy or the budget is tight; tuned.yaml holds the best as first measured\n";
   std::cout << "wrote " << (folder / "tuned.yaml").string() << " and " << (folder / "tune.json").string() << "\n";
-  if (!parsed.chart) return 0;
+  if (parsed.no_chart) return 0;
   return announce_script_outcome(run_tune_chart_script(folder), {"the chart", (folder / "search.png").string(),
                                                                  "evaluations", folder / "evaluations.csv", ""});
 }
@@ -214,7 +204,7 @@ int tune_into(const TuneArgs& parsed, const TunePlan& plan, const PluginRegistry
 // --all-techniques: every technique that can run as the AO pass tuned into DIR/<id>, then the most
 // accurate of all their evaluations at each budget.
 int tune_all_techniques(const TuneArgs& parsed, const PluginRegistry& plugins, const std::filesystem::path& folder) {
-  const PipelineConfig config = load_config(parsed.plain_args, plugins);
+  const PipelineConfig config = without_size(parsed.pipeline).load("tune", plugins);
   std::vector<TunePlan> plans;
   std::vector<std::string> ids;
   for (const PluginDescriptor* technique : compatible_techniques(config, technique_pass(config), plugins)) {
@@ -237,12 +227,10 @@ int tune_all_techniques(const TuneArgs& parsed, const PluginRegistry& plugins, c
   return status;
 }
 
-}  // namespace
-
-int tune_command(std::span<const std::string> args) {
-  const TuneArgs parsed = parse_tune_args(args);
+int tune_command(TuneArgs& parsed) {
+  if (parsed.views.views.empty()) parsed.views.views.push_back({});
   const PluginRegistry plugins = load_plugins_or_warn();
-  const std::filesystem::path default_folder = std::filesystem::path("out") / "tune" / parsed.config_file.stem();
+  const std::filesystem::path default_folder = std::filesystem::path("out") / "tune" / parsed.pipeline.config->stem();
   if (parsed.all_techniques) {
     const std::filesystem::path folder = parsed.out.value_or(default_folder.string() + "-all");
     require_output_folder(folder);
@@ -252,6 +240,21 @@ int tune_command(std::span<const std::string> args) {
   const std::filesystem::path folder = parsed.out.value_or(default_folder);
   require_output_folder(folder);
   return tune_into(parsed, plan, plugins, folder);
+}
+
+}  // namespace
+
+Command declare_tune(CLI::App& aolab) {
+  CLI::App* command = aolab.add_subcommand(
+      "tune",
+      "Searches the AO pass's parameters for the lowest error against the ray-traced reference of radius R. The error "
+      "of the final AO is averaged over the views, with the AO passes within the budget: a Latin hypercube, then "
+      "NLopt's BOBYQA (COBYLA with a budget). Each evaluation is appended to DIR/evaluations.jsonl, so a rerun "
+      "continues. Writes DIR/tuned.yaml (the config with the tuned values), DIR/tune.json (before and after, every "
+      "metric and view), DIR/search.png (the search's chart) and prints the table.");
+  auto args = std::make_shared<TuneArgs>();
+  declare_tune_options(*command, *args);
+  return {command, [args] { return tune_command(*args); }};
 }
 
 }  // namespace aolab

@@ -1,7 +1,9 @@
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/command_line.hpp"
 #include "cli/pipeline_options.hpp"
 #include "cli/usage_error.hpp"
 #include "gl/glfw_context.hpp"
@@ -38,33 +40,29 @@ CompareView compare_view_named(const std::string& name) {
   throw UsageError("--compare-view expects split, A, B or difference, got '" + name + "'");
 }
 
-ViewArgs parse_view_args(std::span<const std::string> args) {
-  ViewArgs parsed;
-  ArgumentReader reader(args);
-  while (!reader.done()) {
-    const std::string& arg = reader.next();
-    if (arg == "--frames")
-      parsed.viewer.frames = parse_count(arg, reader.value_of(arg), 1, kMaxFrames);
-    else if (arg == "--screenshot")
-      parsed.viewer.screenshot = reader.value_of(arg);
-    else if (arg == "--out")
-      parsed.viewer.out = reader.value_of(arg);
-    else if (arg == "--show")
-      parsed.viewer.show = reader.value_of(arg);
-    else if (arg == "--compare")
-      parsed.compare = reader.value_of(arg);
-    else if (arg == "--compare-view")
-      parsed.viewer.compare_view = compare_view_named(reader.value_of(arg));
-    else if (!parsed.pipeline.parse("view", arg, reader))
-      throw UsageError("unknown option '" + arg + "' for 'view'");
-  }
-  if (parsed.viewer.screenshot && parsed.viewer.frames == 0) parsed.viewer.frames = kScreenshotFrames;
-  if (parsed.viewer.compare_view != CompareView::Split && !parsed.compare)
+void declare_view_options(CLI::App& command, ViewArgs& args) {
+  add_config_argument(command, args.pipeline);
+  add_pipeline_options(command, args.pipeline);
+  add_path(command, "--compare", "CONFIG_B", args.compare,
+           "shows CONFIG_B (read with the same options) beside it on the same camera, split by a draggable divider");
+  add_parsed<CompareView>(command, "--compare-view", "VIEW", args.viewer.compare_view, compare_view_named,
+                          "split, A, B or difference (A - B in the error's colours)")
+      ->default_str("split");
+  add_path(command, "--out", "DIR", args.viewer.out, "where \"save config\" and \"screenshot\" write");
+  add_parsed<std::string>(command, "--show", "IMAGE", args.viewer.show, [](const std::string& name) { return name; },
+                          "the image shown first: final, PASS.SLOT, reference or error")
+      ->default_str(args.viewer.show);
+  add_count(command, "--frames", args.viewer.frames, 1, kMaxFrames, "renders N frames and exits")->default_str("");
+  add_path(command, "--screenshot", "FILE", args.viewer.screenshot, "writes the window's PNG after the last frame");
+}
+
+void check_view_args(ViewArgs& args) {
+  if (args.viewer.screenshot && args.viewer.frames == 0) args.viewer.frames = kScreenshotFrames;
+  if (args.viewer.compare_view != CompareView::Split && !args.compare)
     throw UsageError("--compare-view needs --compare CONFIG_B");
-  const ContextRequest& context = parsed.pipeline.context;
+  const ContextRequest& context = args.pipeline.context;
   if ((context.backend != Backend::Auto && context.backend != Backend::Glfw) || context.egl_device)
     throw UsageError("'view' renders in a window: it takes no --backend other than glfw, and no --device");
-  return parsed;
 }
 
 bool has_display() {
@@ -79,10 +77,8 @@ std::vector<std::string> scene_choices(const std::string& current) {
   return scenes;
 }
 
-}  // namespace
-
-int view_command(std::span<const std::string> args) {
-  ViewArgs parsed = parse_view_args(args);
+int view_command(ViewArgs& parsed) {
+  check_view_args(parsed);
   PluginRegistry plugins = load_plugins_or_warn();
   const PipelineConfig config = parsed.pipeline.load("view", plugins);  // bad input fails before a window opens
   if (parsed.compare) parsed.compared().load("view", plugins);
@@ -118,6 +114,20 @@ int view_command(std::span<const std::string> args) {
   } catch (const ViewerOptionError& error) {
     throw UsageError(error.what());
   }
+}
+
+}  // namespace
+
+Command declare_view(CLI::App& aolab) {
+  CLI::App* command = aolab.add_subcommand(
+      "view",
+      "Renders the pipeline live in a window (GLFW), with panels for its timings, parameters, images and camera. The "
+      "image shown is the final one, any pass output, the ray-traced reference or the signed error. Shaders, "
+      "the config, plugins and the scene file reload when their files change, keeping the edits made in the window. "
+      "The render follows the window's size (--size is the first). F1 hides the panels.");
+  auto args = std::make_shared<ViewArgs>();
+  declare_view_options(*command, *args);
+  return {command, [args] { return view_command(*args); }};
 }
 
 }  // namespace aolab
