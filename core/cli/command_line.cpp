@@ -17,7 +17,10 @@ std::string number_text(double value) {
   return text;
 }
 
-std::string quoted(const std::string& command_name) { return "'" + command_name.substr(6) + "'"; }  // no "aolab "
+// "'bench merge'": the command as messages name it, without "aolab ".
+std::string quoted_name(const CLI::App& command) {
+  return "'" + command_path(command).substr(std::string("aolab ").size()) + "'";
+}
 
 // The option CLI11 names at the start of its message ("--out: 1 required TEXT missing").
 const CLI::Option* option_named_in(const CLI::App& command, const std::string& message, const std::string& end) {
@@ -44,7 +47,7 @@ std::string missing_value_message(const CLI::Option& option) {
 std::string missing_message(const CLI::App& command, const CLI::Option& option) {
   const std::string what = option.get_positional() ? option.get_type_name()
                                                    : option.get_name() + " " + option.get_type_name();
-  return quoted(command_path(command)) + " needs " + what + ": " + option.get_description();
+  return quoted_name(command) + " needs " + what + ": " + option.get_description();
 }
 
 }  // namespace
@@ -138,7 +141,7 @@ std::string command_path(const CLI::App& command) {
 void require_only_declared(const CLI::App& command) {
   const std::vector<std::string> extra = command.remaining();
   if (extra.empty()) return;
-  const std::string name = quoted(command_path(command));
+  const std::string name = quoted_name(command);
   if (extra[0].starts_with("-")) throw UsageError("unknown option '" + extra[0] + "' for " + name);
   std::string positionals;
   for (const CLI::Option* option : command.get_options([](const CLI::Option* o) { return o->get_positional(); }))
@@ -158,7 +161,7 @@ void require_at_most_one(const CLI::App& command, const std::vector<std::string>
   bool one_given = false;
   for (const std::string& option : options) {
     if (command.count(option) == 0) continue;
-    if (one_given) throw UsageError(quoted(command_path(command)) + " takes one of " + list + ", got " + option + " as well");
+    if (one_given) throw UsageError(quoted_name(command) + " takes one of " + list + ", got " + option + " as well");
     one_given = true;
   }
 }
