@@ -48,7 +48,7 @@ struct ViewList {
 
 struct TuneArgs {
   PipelineOptions pipeline;         // the config file, --size and --set
-  std::vector<std::string> typed;   // the same as typed: part of the folder's identity
+  std::vector<std::string> typed;   // --size and --set as typed, in order: part of the folder's identity
   ViewList views;
   std::vector<ViewChoice> validation;
   ReferenceOptions reference;
@@ -68,7 +68,7 @@ ViewChoice parse_scene_view(const std::string& pair) {
 }
 
 void declare_tune_options(CLI::App& command, TuneArgs& args) {
-  add_config_argument(command, args.pipeline)->each([&args](const std::string& file) { args.typed.push_back(file); });
+  add_config_argument(command, args.pipeline);
   add_positive(command, "--reference-radius", "R", args.reference.radius,
                "the radius in metres of the ray-traced AO to fit")
       ->required();
@@ -140,7 +140,8 @@ ViewSpec load_view(const TuneArgs& parsed, const ViewChoice& choice, const Plugi
 
 // Everything the evaluations depend on, as typed: the identity of the folder.
 std::vector<std::string> option_texts(const TuneArgs& parsed) {
-  std::vector<std::string> texts = parsed.typed;
+  std::vector<std::string> texts{parsed.pipeline.config->string()};
+  texts.insert(texts.end(), parsed.typed.begin(), parsed.typed.end());
   for (const ViewChoice& view : parsed.views.views) texts.push_back(view.text());
   return texts;
 }
