@@ -129,31 +129,28 @@ int report_command(const std::filesystem::path& folder) {
 }  // namespace
 
 std::vector<Command> declare_bench(CLI::App& aolab) {
-  CLI::App* bench = aolab.add_subcommand(
-      "bench",
+  const Command bench = declare_command<BenchArgs>(
+      aolab, "bench",
       "Renders, times and measures every combination of a sweep file. The combinations are techniques x scenes and "
       "views x sizes x parameter grid; every pass is timed (median, p10, p90) and the AO compared with the ray-traced "
-      "reference. Appends each row to "
-      "DIR/results.csv and DIR/results.jsonl as it finishes, so a rerun skips finished rows; then writes the charts "
-      "and DIR/report.html (see report). Each row's clock column says whether <pass>.primary_ms is GPU time (gpu) or "
-      "wall time (wall).");
-  bench->require_subcommand(0, 1);
-  auto args = std::make_shared<BenchArgs>();
-  declare_bench_options(*bench, *args);
-  CLI::App* merge = bench->add_subcommand(
-      "merge", "Joins shard folders of one sweep into one, checking they come from the same sweep and do not overlap.");
-  auto merge_args = std::make_shared<MergeArgs>();
-  declare_merge_options(*merge, *merge_args);
-  return {{bench, [args, bench] { return bench_command(*args, *bench); }},
-          {merge, [merge_args] { return merge_command(*merge_args); }}};
+      "reference. Appends each row to DIR/results.csv and DIR/results.jsonl as it finishes, so a rerun skips "
+      "finished rows; then writes the charts and DIR/report.html (see report). Each row's clock column says whether "
+      "<pass>.primary_ms is GPU time (gpu) or wall time (wall).",
+      declare_bench_options, bench_command);
+  bench.app->require_subcommand(0, 1);
+  return {bench, declare_command<MergeArgs>(*bench.app, "merge",
+                                            "Joins shard folders of one sweep into one, checking they come from the "
+                                            "same sweep and do not overlap.",
+                                            declare_merge_options, merge_command)};
 }
 
 Command declare_report(CLI::App& aolab) {
-  CLI::App* command = aolab.add_subcommand(
-      "report", "Writes DIR/charts/*.png and DIR/report.html from DIR/results.csv (python3-matplotlib).");
-  auto folder = std::make_shared<std::filesystem::path>();
-  add_path(*command, "folder", "DIR", *folder, "a folder that aolab bench wrote")->required();
-  return {command, [folder] { return report_command(*folder); }};
+  return declare_command<std::filesystem::path>(
+      aolab, "report", "Writes DIR/charts/*.png and DIR/report.html from DIR/results.csv (python3-matplotlib).",
+      [](CLI::App& command, std::filesystem::path& folder) {
+        add_path(command, "folder", "DIR", folder, "a folder that aolab bench wrote")->required();
+      },
+      report_command);
 }
 
 }  // namespace aolab

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
-#include <memory>
 #include <optional>
 
 namespace aolab {
@@ -147,7 +146,8 @@ int prune(const fs::path& dir, const PruneLimits& limits) {
   return list_cache(dir);
 }
 
-int cache_command(const CacheArgs& parsed) {
+int cache_command(const CacheArgs& parsed, const CLI::App& command) {
+  check_cache_args(parsed, command);
   const fs::path dir = reference_cache_dir();
   switch (parsed.action) {
     case CacheAction::List: return list_cache(dir);
@@ -161,17 +161,12 @@ int cache_command(const CacheArgs& parsed) {
 }  // namespace
 
 Command declare_cache(CLI::App& aolab) {
-  CLI::App* command = aolab.add_subcommand(
-      "cache",
+  return declare_command<CacheArgs>(
+      aolab, "cache",
       "Lists the reference cache: its entries, their total size and the least and most recent use. The cache is "
       "$AOLAB_CACHE_DIR/reference (default ~/.cache/aolab/reference). Other aolab processes may use the cache meanwhile: they find an "
-      "entry whole or not at all.");
-  auto args = std::make_shared<CacheArgs>();
-  declare_cache_options(*command, *args);
-  return {command, [args, command] {
-            check_cache_args(*args, *command);
-            return cache_command(*args);
-          }};
+      "entry whole or not at all.",
+      declare_cache_options, cache_command);
 }
 
 }  // namespace aolab

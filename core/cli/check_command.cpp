@@ -37,17 +37,18 @@ int check_command(const std::vector<std::string>& ids) {
 }  // namespace
 
 Command declare_check(CLI::App& aolab) {
-  CLI::App* command = aolab.add_subcommand(
-      "check",
-      "Runs the conformance suite on techniques found on the plugin search path. At 96x64 with the radius at 1 m: a flat "
-      "plane stays unoccluded (min >= 0.98) from above and obliquely, a contact crease darkens (< 0.8) while open "
+  return declare_command<std::vector<std::string>>(
+      aolab, "check",
+      "Runs the conformance suite on techniques found on the plugin search path. At 96x64 with the radius at 1 m: a "
+      "flat plane stays unoccluded (min >= 0.98) from above and obliquely, a contact crease darkens (< 0.8) while open "
       "floor stays bright (> 0.95), darkening grows with the declared intensity parameter, values are finite and in "
       "[0, 1] with 1 on sky, every parameter reaches a shader or the plugin's code and every u_* uniform is set, and a "
       "base technique does the same under mssao. One line per check with its measured value; exit code 1 when one "
-      "fails.");
-  auto plugins = std::make_shared<std::vector<std::string>>();
-  command->add_option("plugins", *plugins, "the plugins' ids")->type_name("PLUGIN")->required();
-  return {command, [plugins] { return check_command(*plugins); }};
+      "fails.",
+      [](CLI::App& command, std::vector<std::string>& ids) {
+        command.add_option("plugins", ids, "the plugins' ids")->type_name("PLUGIN")->required();
+      },
+      check_command);
 }
 
 }  // namespace aolab

@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace aolab {
@@ -20,6 +22,20 @@ struct Command {
   CLI::App* app;
   std::function<int()> run;
 };
+
+// The command `name` under `parent`: `declare` binds its options to an Args the command owns, and
+// `run` runs it with them (and with the parsed command, when it takes one).
+template <class Args, class Declare, class Run>
+Command declare_command(CLI::App& parent, const std::string& name, const std::string& description, Declare declare,
+                        Run run) {
+  CLI::App* command = parent.add_subcommand(name, description);
+  auto args = std::make_shared<Args>();
+  declare(*command, *args);
+  return {command, [args, command, run] {
+            if constexpr (std::is_invocable_v<Run, Args&, const CLI::App&>) return run(*args, *command);
+            else return run(*args);
+          }};
+}
 
 // An integer from `minimum` to `maximum`, or a UsageError naming the option and the range.
 int parse_count(const std::string& option, const std::string& text, int minimum,

@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <memory>
 #include <optional>
 
 namespace aolab {
@@ -133,15 +132,13 @@ int compare_command(const CompareArgs& parsed) {
 }  // namespace
 
 Command declare_compare(CLI::App& aolab) {
-  CLI::App* command = aolab.add_subcommand(
-      "compare",
+  return declare_command<CompareArgs>(
+      aolab, "compare",
       "Compares an AO estimate B with the reference A: RMSE, MAE, bias, p99, SSIM and a linear fit, by region. Over "
       "A's geometry pixels (A marks sky -1): all of them and the border, open floor and silhouette regions (the "
       "silhouette needs depth). Colour (3-channel) images give the percent of pixels different instead, ignoring nothing and ignoring "
-      "less (Resemble.js-style).");
-  auto args = std::make_shared<CompareArgs>();
-  declare_compare_options(*command, *args);
-  return {command, [args] { return compare_command(*args); }};
+      "less (Resemble.js-style).",
+      declare_compare_options, compare_command);
 }
 
 }  // namespace aolab

@@ -8,7 +8,6 @@
 #include <cctype>
 #include <filesystem>
 #include <iostream>
-#include <memory>
 
 namespace aolab {
 
@@ -36,6 +35,16 @@ struct NewPluginArgs {
   SkeletonKind kind = SkeletonKind::Fullscreen;
 };
 
+void declare_new_plugin_options(CLI::App& command, NewPluginArgs& args) {
+  command.add_option("name", args.id, "the plugin's id: lower-case letters, digits and '_', starting with a letter")
+      ->type_name("NAME")
+      ->required();
+  add_path(command, "--dir", "DIR", args.folder, "where the files go (default ./NAME)");
+  add_parsed<SkeletonKind>(command, "--kind", "K", args.kind, parse_kind,
+                           "fullscreen (one pass) or multipass (an estimate and a depth-aware blur)")
+      ->default_str("fullscreen");
+}
+
 int new_plugin_command(NewPluginArgs& args) {
   const std::string& id = args.id;
   const SkeletonKind kind = args.kind;
@@ -61,20 +70,12 @@ int new_plugin_command(NewPluginArgs& args) {
 }  // namespace
 
 Command declare_new_plugin(CLI::App& aolab) {
-  CLI::App* command = aolab.add_subcommand(
-      "new-plugin",
-      "Writes a technique to build outside the aolab tree. The files are CMakeLists.txt (find_package(aolab), aolab_add_plugin), "
-      "NAME.cpp, its shader (multipass: an estimate and a depth-aware blur), NAME.yaml and a README with the "
-      "build-check-render loop. Built unchanged against an install, it passes `aolab check` and renders.");
-  auto args = std::make_shared<NewPluginArgs>();
-  command->add_option("name", args->id, "the plugin's id: lower-case letters, digits and '_', starting with a letter")
-      ->type_name("NAME")
-      ->required();
-  add_path(*command, "--dir", "DIR", args->folder, "where the files go (default ./NAME)");
-  add_parsed<SkeletonKind>(*command, "--kind", "K", args->kind, parse_kind,
-                           "fullscreen (one pass) or multipass (an estimate and a depth-aware blur)")
-      ->default_str("fullscreen");
-  return {command, [args] { return new_plugin_command(*args); }};
+  return declare_command<NewPluginArgs>(
+      aolab, "new-plugin",
+      "Writes a technique to build outside the aolab tree. The files are CMakeLists.txt (find_package(aolab), "
+      "aolab_add_plugin), NAME.cpp, its shader (multipass: an estimate and a depth-aware blur), NAME.yaml and a README "
+      "with the build-check-render loop. Built unchanged against an install, it passes `aolab check` and renders.",
+      declare_new_plugin_options, new_plugin_command);
 }
 
 }  // namespace aolab

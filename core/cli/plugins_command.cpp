@@ -9,7 +9,6 @@
 
 #include <cstdio>
 #include <iostream>
-#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -195,6 +194,16 @@ struct PluginsArgs {
   std::optional<std::string> markdown;  // a plugin's id
 };
 
+void declare_plugins_options(CLI::App& command, PluginsArgs& args) {
+  command.add_flag("--json", args.json, "prints the list as JSON");
+  add_parsed<std::optional<std::string>>(command, "--markdown", "ID", args.markdown,
+                                         [](const std::string& id) { return id; },
+                                         "prints one plugin's parameter table for the docs");
+  command.add_flag("--paths", args.paths,
+                   "prints where this aolab reads from: its libaolab_core, the plugin folders and shader roots in "
+                   "search order, and each plugin's library");
+}
+
 int plugins_command(const PluginsArgs& args, const CLI::App& command) {
   require_at_most_one(command, {"--json", "--markdown", "--paths"});
   PluginRegistry plugins;
@@ -219,19 +228,11 @@ int plugins_command(const PluginsArgs& args, const CLI::App& command) {
 }  // namespace
 
 Command declare_plugins(CLI::App& aolab) {
-  CLI::App* command = aolab.add_subcommand(
-      "plugins",
+  return declare_command<PluginsArgs>(
+      aolab, "plugins",
       "Lists every plugin found with its declared parameters, inputs and outputs. AOLAB_PLUGIN_PATH and "
-      "AOLAB_SHADER_PATH take ':'-separated folders, searched first.");
-  auto args = std::make_shared<PluginsArgs>();
-  command->add_flag("--json", args->json, "prints the list as JSON");
-  add_parsed<std::optional<std::string>>(*command, "--markdown", "ID", args->markdown,
-                                         [](const std::string& id) { return id; },
-                                         "prints one plugin's parameter table for the docs");
-  command->add_flag("--paths", args->paths,
-                    "prints where this aolab reads from: its libaolab_core, the plugin folders and shader roots in "
-                    "search order, and each plugin's library");
-  return {command, [args, command] { return plugins_command(*args, *command); }};
+      "AOLAB_SHADER_PATH take ':'-separated folders, searched first.",
+      declare_plugins_options, plugins_command);
 }
 
 }  // namespace aolab

@@ -4,7 +4,6 @@
 #include "tune/recommendation.hpp"
 
 #include <iostream>
-#include <memory>
 #include <optional>
 #include <vector>
 
@@ -62,14 +61,12 @@ int recommend_command(RecommendArgs& args) {
 }  // namespace
 
 Command declare_recommend(CLI::App& aolab) {
-  CLI::App* command = aolab.add_subcommand(
-      "recommend",
+  return declare_command<RecommendArgs>(
+      aolab, "recommend",
       "Prints the most accurate technique and parameters within a time budget, from bench and tune folders. The AO "
       "pass and blur fit the budget; the settings come from the results.jsonl of bench folders and the evaluations.jsonl of tune folders (at the largest size among them; "
-      "errors and times are means over the views of a setting).");
-  auto args = std::make_shared<RecommendArgs>();
-  declare_recommend_options(*command, *args);
-  return {command, [args] { return recommend_command(*args); }};
+      "errors and times are means over the views of a setting).",
+      declare_recommend_options, recommend_command);
 }
 
 }  // namespace aolab

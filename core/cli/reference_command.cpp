@@ -53,15 +53,13 @@ int reference_command(const ReferenceArgs& parsed) {
 }  // namespace
 
 Command declare_reference(CLI::App& aolab) {
-  CLI::App* command = aolab.add_subcommand(
-      "reference",
+  return declare_command<ReferenceArgs>(
+      aolab, "reference",
       "Ray-traces the ground truth (Embree) for the pixels the pipeline's G-buffer produced. Each pixel casts "
       "cosine-weighted rays as long as the AO pass's radius. Writes DIR/reference.pfm (visibility, sky = -1) and .png, DIR/depth.pfm and "
       "DIR/camera.json. Results are cached in $AOLAB_CACHE_DIR (default ~/.cache/aolab), checked on every read: a bad "
-      "entry is set aside and traced again (see cache).");
-  auto args = std::make_shared<ReferenceArgs>();
-  declare_reference_options(*command, *args);
-  return {command, [args] { return reference_command(*args); }};
+      "entry is set aside and traced again (see cache).",
+      declare_reference_options, reference_command);
 }
 
 }  // namespace aolab

@@ -144,22 +144,22 @@ int run_watching(const RunArgs& args) {
   return 0;
 }
 
+int run_command(const RunArgs& args, const CLI::App& command) {
+  check_run_args(args, command);
+  return args.watch ? run_watching(args) : run_once(args);
+}
+
 }  // namespace
 
 Command declare_run(CLI::App& aolab) {
-  CLI::App* command = aolab.add_subcommand(
-      "run",
+  return declare_command<RunArgs>(
+      aolab, "run",
       "Renders the pipeline headless and writes DIR/final.png and DIR/timings.json, with every pass timed. On a "
       "hardware renderer each pass's GL_TIME_ELAPSED is the first figure (gl ms) and wall time the second; on a "
       "software one wall time comes first. --set output.guard_band=F (0 to 0.5) renders F of the width and height "
       "beyond each side, so the passes see what is just off screen; every image, metric and reference is of the "
-      "visible frame.");
-  auto args = std::make_shared<RunArgs>();
-  declare_run_options(*command, *args);
-  return {command, [args, command] {
-            check_run_args(*args, *command);
-            return args->watch ? run_watching(*args) : run_once(*args);
-          }};
+      "visible frame.",
+      declare_run_options, run_command);
 }
 
 }  // namespace aolab

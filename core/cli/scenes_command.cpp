@@ -12,7 +12,6 @@
 
 #include <cstdio>
 #include <iostream>
-#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -156,6 +155,16 @@ struct ScenesArgs {
   std::vector<std::string> generated;  // TRIANGLES FILE.glb
 };
 
+void declare_scenes_options(CLI::App& command, ScenesArgs& args) {
+  command.add_flag("--json", args.json, "prints the list as JSON");
+  add_pair(command, "--export", "SCENE FILE.glb", args.exported,
+           "writes any scene (a built-in name or a scene, glTF or OBJ file) as binary glTF");
+  add_pair(command, "--generate", "TRIANGLES FILE.glb", args.generated,
+           "writes a field of 64 tori on a floor of about TRIANGLES triangles (" + std::to_string(kMinGeneratedTriangles) +
+               " to " + std::to_string(kMaxGeneratedTriangles) +
+               "), the same file for the same count: for measuring how costs grow with triangles");
+}
+
 int scenes_command(const ScenesArgs& args, const CLI::App& command) {
   require_at_most_one(command, {"--json", "--export", "--generate"});
   if (!args.exported.empty()) return export_scene(args.exported[0], args.exported[1]);
@@ -171,17 +180,9 @@ int scenes_command(const ScenesArgs& args, const CLI::App& command) {
 }  // namespace
 
 Command declare_scenes(CLI::App& aolab) {
-  CLI::App* command = aolab.add_subcommand(
-      "scenes", "Lists the built-in scenes with their triangle counts, bounds, views and camera paths.");
-  auto args = std::make_shared<ScenesArgs>();
-  command->add_flag("--json", args->json, "prints the list as JSON");
-  add_pair(*command, "--export", "SCENE FILE.glb", args->exported,
-           "writes any scene (a built-in name or a scene, glTF or OBJ file) as binary glTF");
-  add_pair(*command, "--generate", "TRIANGLES FILE.glb", args->generated,
-           "writes a field of 64 tori on a floor of about TRIANGLES triangles (" + std::to_string(kMinGeneratedTriangles) +
-               " to " + std::to_string(kMaxGeneratedTriangles) +
-               "), the same file for the same count: for measuring how costs grow with triangles");
-  return {command, [args, command] { return scenes_command(*args, *command); }};
+  return declare_command<ScenesArgs>(
+      aolab, "scenes", "Lists the built-in scenes with their triangle counts, bounds, views and camera paths.",
+      declare_scenes_options, scenes_command);
 }
 
 }  // namespace aolab

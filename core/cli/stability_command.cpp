@@ -146,15 +146,13 @@ int stability_command(StabilityArgs& parsed, const CLI::App& command) {
 }  // namespace
 
 Command declare_stability(CLI::App& aolab) {
-  CLI::App* command = aolab.add_subcommand(
-      "stability",
+  return declare_command<StabilityArgs>(
+      aolab, "stability",
       "Measures each technique's flicker and failure cases against the ray-traced reference. The reference is traced "
       "for every frame (cached): jitter and orbit at SCENE/NAME, and the failure cases at their own scenes: halo, screen_edge, thin, thin_occluder, "
       "grazing_floor, radius, banding and sky. Writes DIR/stability.json, DIR/stability.csv, DIR/images/ (the worst "
-      "frame of each measure beside its reference) and DIR/charts/stability-*.png; see docs/stability.md.");
-  auto args = std::make_shared<StabilityArgs>();
-  declare_stability_options(*command, *args);
-  return {command, [args, command] { return stability_command(*args, *command); }};
+      "frame of each measure beside its reference) and DIR/charts/stability-*.png; see docs/stability.md.",
+      declare_stability_options, stability_command);
 }
 
 }  // namespace aolab

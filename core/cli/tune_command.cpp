@@ -246,16 +246,14 @@ int tune_command(TuneArgs& parsed) {
 }  // namespace
 
 Command declare_tune(CLI::App& aolab) {
-  CLI::App* command = aolab.add_subcommand(
-      "tune",
+  return declare_command<TuneArgs>(
+      aolab, "tune",
       "Searches the AO pass's parameters for the lowest error against the ray-traced reference of radius R. The error "
       "of the final AO is averaged over the views, with the AO passes within the budget: a Latin hypercube, then "
       "NLopt's BOBYQA (COBYLA with a budget). Each evaluation is appended to DIR/evaluations.jsonl, so a rerun "
       "continues. Writes DIR/tuned.yaml (the config with the tuned values), DIR/tune.json (before and after, every "
-      "metric and view), DIR/search.png (the search's chart) and prints the table.");
-  auto args = std::make_shared<TuneArgs>();
-  declare_tune_options(*command, *args);
-  return {command, [args] { return tune_command(*args); }};
+      "metric and view), DIR/search.png (the search's chart) and prints the table.",
+      declare_tune_options, tune_command);
 }
 
 }  // namespace aolab

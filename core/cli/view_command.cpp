@@ -119,15 +119,13 @@ int view_command(ViewArgs& parsed) {
 }  // namespace
 
 Command declare_view(CLI::App& aolab) {
-  CLI::App* command = aolab.add_subcommand(
-      "view",
+  return declare_command<ViewArgs>(
+      aolab, "view",
       "Renders the pipeline live in a window (GLFW), with panels for its timings, parameters, images and camera. The "
       "image shown is the final one, any pass output, the ray-traced reference or the signed error. Shaders, "
       "the config, plugins and the scene file reload when their files change, keeping the edits made in the window. "
-      "The render follows the window's size (--size is the first). F1 hides the panels.");
-  auto args = std::make_shared<ViewArgs>();
-  declare_view_options(*command, *args);
-  return {command, [args] { return view_command(*args); }};
+      "The render follows the window's size (--size is the first). F1 hides the panels.",
+      declare_view_options, view_command);
 }
 
 }  // namespace aolab
