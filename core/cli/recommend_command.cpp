@@ -1,4 +1,3 @@
-#include "cli/argument_reader.hpp"
 #include "cli/commands.hpp"
 #include "cli/usage_error.hpp"
 #include "io/config_values.hpp"
@@ -7,31 +6,41 @@
 
 #include <iostream>
 #include <optional>
-#include <stdexcept>
 #include <vector>
 
 namespace aolab {
 
-int recommend_command(std::span<const std::string> args) {
+namespace {
+
+struct RecommendArgs {
   RecommendQuery query;
   std::optional<double> budget;
   std::vector<std::filesystem::path> folders;
-  ArgumentReader reader(args);
-  while (!reader.done()) {
-    const std::string& arg = reader.next();
-    if (arg == "--budget-ms") budget = parse_budget(arg, reader.value_of(arg));
-    else if (arg == "--radius") query.radius = parse_positive(arg, reader.value_of(arg));
-    else if (arg == "--metric") {
-      try {
-        query.metric = parse_tune_metric(reader.value_of(arg));
-      } catch (const std::invalid_argument& error) {
-        throw UsageError(std::string("--metric: ") + error.what());
-      }
-    } else if (arg.starts_with("-")) throw UsageError("unknown option '" + arg + "' for 'recommend'");
-    else folders.emplace_back(arg);
-  }
-  if (!budget || folders.empty())
-    throw UsageError("'recommend' needs --budget-ms B and a results folder, e.g. aolab recommend --budget-ms 50 out/bench/study");
+};
+
+void declare_recommend_options(CLI::App& command, RecommendArgs& args) {
+  add_budget(command, "--budget-ms", args.budget, "the time the AO pass and blur may take, in ms")->required();
+  add_parsed<std::optional<double>>(
+      command, "--radius", "R", args.query.radius,
+      [](const std::string& text) { return parse_positive("--radius", text); }, "only settings at this radius in metres");
+  add_parsed<std::size_t>(
+      command, "--metric", "M", args.query.metric,
+      [](const std::string& name) {
+        try {
+          return parse_tune_metric(name);
+        } catch (const std::invalid_argument& error) {
+          throw UsageError(std::string("--metric: ") + error.what());
+        }
+      },
+      "the metric ranked, any declared metric that ranks, the way its declaration says is better")
+      ->default_str(std::string(metric_name(args.query.metric)));
+  add_paths(command, "folders", "DIR", args.folders, "bench or tune folders")->required();
+}
+
+int recommend_command(RecommendArgs& args) {
+  RecommendQuery& query = args.query;
+  const std::optional<double>& budget = args.budget;
+  const std::vector<std::filesystem::path>& folders = args.folders;
   query.budget_ms = *budget;
   std::vector<ResultRow> rows;
   std::string where;
@@ -46,7 +55,7 @@ int recommend_command(std::span<const std::string> args) {
   }
   const std::vector<MeasuredSetting> settings = measured_settings(rows, query);
   if (settings.empty())
-    throw UsageError(where + ": no rows with err.*." + std::string(metric_name(query.metric)) + " and a time" +
+    throw UsageError(where + ": no rows with err.*." + query.metric + " and a time" +
                      (query.radius ? " at radius " + format_number(*query.radius) + " m" : std::string()));
   const std::optional<MeasuredSetting> best = recommend(settings, *budget);
   if (!best) {
@@ -56,6 +65,17 @@ int recommend_command(std::span<const std::string> args) {
   std::cout << "within " << format_number(*budget) << " ms: " << describe_setting(*best, query.metric) << " (the most accurate of "
             << settings.size() << " settings in " << where << ")\n";
   return 0;
+}
+
+}  // namespace
+
+Command declare_recommend(CLI::App& aolab) {
+  return declare_command<RecommendArgs>(
+      aolab, "recommend",
+      "Prints the most accurate technique and parameters within a time budget, from bench and tune folders. The AO "
+      "pass and blur fit the budget; the settings come from the results.jsonl of bench folders and the evaluations.jsonl of tune folders (at the largest size among them; "
+      "errors and times are means over the views of a setting).",
+      declare_recommend_options, recommend_command);
 }
 
 }  // namespace aolab
