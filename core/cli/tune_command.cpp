@@ -141,7 +141,7 @@ void declare_tune_options(CLI::App& command, TuneArgs& args) {
       "adds W times the mean squared distance from the declared defaults in the unit cube")
       ->default_str("0");
   add_count(command, "--starts", args.search.starts, 1, 1000,
-            "the local search runs from the best K points of the hypercube, sharing the evaluations left");
+            "the local search runs from the best N points of the hypercube, sharing the evaluations left");
   add_trace_options(command, args.reference);
   add_path(command, "--out", "DIR", args.out, "where the evaluations and results go (default out/tune/<config name>)");
   command.add_flag("--no-chart", args.no_chart, "skips DIR/search.png");
