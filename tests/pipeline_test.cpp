@@ -1,4 +1,5 @@
 // The renderer: culling and allocation, blur, blend, and running plugins as children.
+#include "test_pipelines.hpp"
 #include "test_support.hpp"
 
 #include "gl/readback.hpp"
@@ -12,14 +13,6 @@
 namespace aolab::test {
 namespace {
 
-const std::string kHeader =
-    "output: {width: 80, height: 48}\n"
-    "scene: default\n"
-    "camera: {eye: [5.5, 3.2, 6.5], target: [0, 0.6, 0], fov_y_deg: 50}\n"
-    "passes:\n"
-    "  - {name: gbuffer, plugin: gbuffer}\n";
-const std::string kAlchemy =
-    "  - {name: ao, plugin: alchemy, inputs: {depth: gbuffer.depth, normal: gbuffer.normal}}\n";
 
 std::vector<std::string> output_names(PipelineRun& run) {
   std::vector<std::string> names;
@@ -83,7 +76,7 @@ TEST(PassTimings, AGlTimeLongerThanTheWallClockAroundThePassIsDropped) {
 }
 
 TEST(Pipeline, DepthOnlyTechniqueAllocatesNoNormalTarget) {
-  auto run = make_run(kHeader +
+  auto run = make_run(kDefaultSceneGBuffer +
                       "  - {name: ao, plugin: depth_only, inputs: {depth: gbuffer.depth}}\n"
                       "  - {name: blend, plugin: blend, params: {mode: ao_only}, inputs: {ao: ao.ao}}\n");
   run->render(1);
@@ -97,7 +90,7 @@ TEST(Pipeline, DepthOnlyTechniqueAllocatesNoNormalTarget) {
 }
 
 TEST(Pipeline, PassesNobodyReadsAreNotRun) {
-  auto run = make_run(kHeader + kAlchemy +
+  auto run = make_run(kDefaultSceneGBuffer + kAlchemyPass +
                       "  - {name: unused, plugin: blur, inputs: {ao: ao.ao}}\n"
                       "  - {name: blend, plugin: blend, inputs: {ao: ao.ao, color: gbuffer.color}}\n");
   run->render(1);
@@ -108,7 +101,7 @@ TEST(Pipeline, PassesNobodyReadsAreNotRun) {
 }
 
 TEST(Pipeline, BlurKeepsTheMeanAndRemovesNoise) {
-  auto run = make_run(kHeader + kAlchemy + "  - {name: blur, plugin: blur, inputs: {ao: ao.ao}}\n",
+  auto run = make_run(kDefaultSceneGBuffer + kAlchemyPass + "  - {name: blur, plugin: blur, inputs: {ao: ao.ao}}\n",
                       {"ao.samples=3"});
   run->render(1);
   const Image noisy = run->read("ao", "ao");
@@ -123,7 +116,7 @@ TEST(Pipeline, BlurKeepsTheMeanAndRemovesNoise) {
 // heights leave the last row without a 2x2 quad partner inside the image.
 void expect_blur_is_its_definition(const std::string& mode, int width, float tolerance) {
   SCOPED_TRACE(mode + " at width " + std::to_string(width));
-  auto run = make_run(kHeader + kAlchemy +
+  auto run = make_run(kDefaultSceneGBuffer + kAlchemyPass +
                           "  - {name: blur, plugin: blur, params: {mode: " + mode +
                           "}, inputs: {ao: ao.ao, depth: gbuffer.depth}}\n",
                       {"output.width=" + std::to_string(width), "output.height=47", "ao.samples=3"});
@@ -156,14 +149,14 @@ TEST(Pipeline, GaussianBlurIsItsDefinition) {
 }
 
 TEST(Pipeline, BilateralBlurNeedsDepth) {
-  const std::string blur = kHeader + kAlchemy + "  - {name: blur, plugin: blur, inputs: {ao: ao.ao}}\n";
+  const std::string blur = kDefaultSceneGBuffer + kAlchemyPass + "  - {name: blur, plugin: blur, inputs: {ao: ao.ao}}\n";
   EXPECT_EQ(load_error(blur, {"blur.mode=bilateral"}),
             "missing required input 'blur.inputs.depth' (r32f) of plugin 'blur', required by blur.mode = bilateral");
   EXPECT_NO_THROW(make_run(blur, {"blur.mode=gaussian"}));
 }
 
 TEST(Pipeline, AParameterEditThatNeedsAnUnwiredInputIsRefused) {
-  auto run = make_run(kHeader + kAlchemy + "  - {name: blur, plugin: blur, inputs: {ao: ao.ao}}\n");
+  auto run = make_run(kDefaultSceneGBuffer + kAlchemyPass + "  - {name: blur, plugin: blur, inputs: {ao: ao.ao}}\n");
   ParamValues bilateral = run->config().passes[2].params;
   bilateral.values[bilateral.index_of("mode")] = {1};
   EXPECT_THROW(run->set_params("blur", bilateral), ConfigError);
@@ -172,14 +165,14 @@ TEST(Pipeline, AParameterEditThatNeedsAnUnwiredInputIsRefused) {
 }
 
 TEST(Pipeline, MultiplyBlendNeedsTheColour) {
-  const std::string blend = kHeader + kAlchemy + "  - {name: blend, plugin: blend, inputs: {ao: ao.ao}}\n";
+  const std::string blend = kDefaultSceneGBuffer + kAlchemyPass + "  - {name: blend, plugin: blend, inputs: {ao: ao.ao}}\n";
   EXPECT_EQ(load_error(blend),
             "missing required input 'blend.inputs.color' (rgba8) of plugin 'blend', required by blend.mode = multiply");
   EXPECT_NO_THROW(make_run(blend, {"blend.mode=ao_only"}));
 }
 
 TEST(Pipeline, BlendIsColourTimesAo) {
-  auto run = make_run(kHeader + kAlchemy +
+  auto run = make_run(kDefaultSceneGBuffer + kAlchemyPass +
                       "  - {name: blend, plugin: blend, inputs: {ao: ao.ao, color: gbuffer.color}}\n");
   run->render(1);
   const Image color = run->read("gbuffer", "color");
@@ -195,7 +188,7 @@ TEST(Pipeline, BlendIsColourTimesAo) {
 }
 
 TEST(Pipeline, AoOnlyBlendShowsTheAo) {
-  auto run = make_run(kHeader + kAlchemy +
+  auto run = make_run(kDefaultSceneGBuffer + kAlchemyPass +
                       "  - {name: blend, plugin: blend, params: {mode: ao_only}, inputs: {ao: ao.ao}}\n");
   run->render(1);
   const Image ao = run->read("ao", "ao");
@@ -206,8 +199,8 @@ TEST(Pipeline, AoOnlyBlendShowsTheAo) {
 
 TEST(Pipeline, ChildPassRunsAPluginAtAnySize) {
   // A half-size G-buffer and Alchemy run as children must equal the same pipeline run at half size.
-  auto full = make_run(kHeader + kAlchemy);
-  auto half = make_run(kHeader + kAlchemy, {"output.width=40", "output.height=24"});
+  auto full = make_run(kDefaultSceneGBuffer + kAlchemyPass);
+  auto half = make_run(kDefaultSceneGBuffer + kAlchemyPass, {"output.width=40", "output.height=24"});
   half->render(1);
 
   Host& host = full->renderer();
@@ -229,7 +222,7 @@ TEST(Pipeline, ChildPassRunsAPluginAtAnySize) {
 }
 
 TEST(Pipeline, TimingsHaveOneSamplePerMeasuredFrame) {
-  auto run = make_run(kHeader + kAlchemy);
+  auto run = make_run(kDefaultSceneGBuffer + kAlchemyPass);
   run->render(3, 2);
   const FrameTimings& timings = run->renderer().timings();
   ASSERT_EQ(timings.frame_ms.size(), 3u);
@@ -261,7 +254,7 @@ TEST(Pipeline, AGlErrorInAPassIsReportedOnceNamingIt) {
              "#version 450 core\nuniform sampler2D u_depth;\nuniform int u_near;\nlayout(location = 0) out float o_ao;\n"
              "void main() { o_ao = u_near > 100 ? 0.5 : 1.0; }\n");
   setenv("AOLAB_SHADER_PATH", (shaders.string() + ":" + saved).c_str(), 1);
-  auto run = make_run(kHeader + "  - {name: ao, plugin: depth_only, inputs: {depth: gbuffer.depth}}\n");
+  auto run = make_run(kDefaultSceneGBuffer + "  - {name: ao, plugin: depth_only, inputs: {depth: gbuffer.depth}}\n");
   setenv("AOLAB_SHADER_PATH", saved.c_str(), 1);
   const ExpectedGlErrors gl_errors;
   testing::internal::CaptureStderr();

@@ -1,5 +1,6 @@
 // A renderer that takes another's outputs for the passes that compute the same: how the viewer's
 // second pipeline uses the first's G-buffer.
+#include "test_pipelines.hpp"
 #include "test_support.hpp"
 
 #include "gl/readback.hpp"
@@ -11,15 +12,7 @@
 namespace aolab::test {
 namespace {
 
-const std::string kHeader =
-    "output: {width: 80, height: 48}\n"
-    "scene: default\n"
-    "camera: {eye: [5.5, 3.2, 6.5], target: [0, 0.6, 0], fov_y_deg: 50}\n"
-    "passes:\n"
-    "  - {name: gbuffer, plugin: gbuffer}\n";
 // A's G-buffer writes depth and normals, B's depth alone: B's outputs are some of A's.
-const std::string kAlchemy =
-    "  - {name: ao, plugin: alchemy, inputs: {depth: gbuffer.depth, normal: gbuffer.normal}}\n";
 const std::string kSao = "  - {name: ao, plugin: sao, inputs: {depth: gbuffer.depth}}\n";
 
 Texture output_of(const Renderer& renderer, const std::string& pass, const std::string& slot) {
@@ -41,8 +34,8 @@ void render_sharing(PipelineRun& a, PipelineRun& b) {
 }
 
 TEST(SharedPasses, BDrawsNoGBufferOfItsOwnAndRendersTheSameImage) {
-  auto a = make_run(kHeader + kAlchemy);
-  auto b = make_run(kHeader + kSao);
+  auto a = make_run(kDefaultSceneGBuffer + kAlchemyPass);
+  auto b = make_run(kDefaultSceneGBuffer + kSao);
   b->render(1);
   const Image alone = b->read("ao", "ao");
   const Texture own_depth = output_of(b->renderer(), "gbuffer", "depth");
@@ -61,11 +54,11 @@ TEST(SharedPasses, BDrawsNoGBufferOfItsOwnAndRendersTheSameImage) {
 }
 
 TEST(SharedPasses, APassThatComputesSomethingElseDrawsItsOwn) {
-  auto a = make_run(kHeader + kAlchemy);
-  auto b = make_run(kHeader + kSao);
+  auto a = make_run(kDefaultSceneGBuffer + kAlchemyPass);
+  auto b = make_run(kDefaultSceneGBuffer + kSao);
   b->render(1);
   const Image alone = b->read("ao", "ao");
-  auto not_rendered = make_run(kHeader + kAlchemy);
+  auto not_rendered = make_run(kDefaultSceneGBuffer + kAlchemyPass);
   b->renderer().render_frame(&not_rendered->renderer());
   EXPECT_TRUE(b->renderer().shared_passes().empty()) << "a renderer that has drawn no frame has nothing to share";
 

@@ -17,6 +17,17 @@ inline std::string ao_pipeline(const std::string& plugin, const std::string& sce
          ", params: " + params + ", inputs: " + inputs + "}\n";
 }
 
+// The default scene at 80x48 from its config camera, up to its G-buffer: the renderer's tests add
+// their passes after it.
+inline const std::string kDefaultSceneGBuffer =
+    "output: {width: 80, height: 48}\n"
+    "scene: default\n"
+    "camera: {eye: [5.5, 3.2, 6.5], target: [0, 0.6, 0], fov_y_deg: 50}\n"
+    "passes:\n"
+    "  - {name: gbuffer, plugin: gbuffer}\n";
+inline const std::string kAlchemyPass =
+    "  - {name: ao, plugin: alchemy, inputs: {depth: gbuffer.depth, normal: gbuffer.normal}}\n";
+
 // The reference's views of the analytic scenes (tests/reference_test.cpp).
 inline const std::string kCornerView = "{eye: [0, 2.2, 2.6], target: [0, 0, 0.9], fov_y_deg: 60}";
 inline const std::string kSphereView = "{eye: [0, 4, 3], target: [0, 0.5, 0], fov_y_deg: 60}";
