@@ -55,7 +55,7 @@ int recommend_command(RecommendArgs& args) {
   }
   const std::vector<MeasuredSetting> settings = measured_settings(rows, query);
   if (settings.empty())
-    throw UsageError(where + ": no rows with err.*." + query.metric + " and a time" +
+    throw UsageError(where + ": no rows with err.*." + std::string(metric_name(query.metric)) + " and a time" +
                      (query.radius ? " at radius " + format_number(*query.radius) + " m" : std::string()));
   const std::optional<MeasuredSetting> best = recommend(settings, *budget);
   if (!best) {
