@@ -55,6 +55,8 @@ TEST(ViewCli, ShowsTheRenderedImageBesideItsPanels) {
   ASSERT_EQ(window.height, kHeight);
   EXPECT_LT(difference(window, final_image, kPanelRight + 10, kWidth), 1.0 / 255.0)
       << "beside the panels the window shows the pipeline's final image";
+  EXPECT_LT(difference(window, final_image, 0, 6), 1.0 / 255.0)
+      << "so does the margin left of the panel, which the image is drawn around";
   EXPECT_GT(difference(window, final_image, 20, kPanelRight - 20), 0.05) << "the panels are drawn over it";
 }
 

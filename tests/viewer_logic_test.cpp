@@ -1,6 +1,7 @@
 // The viewer's logic that needs no window: saving a config, swapping techniques, editing
 // parameters the way the sliders do, edits carried over a reload, the camera controller,
-// cancelling a reference, the debounced render size and the comparison's tables.
+// cancelling a reference, the debounced render size, the comparison's tables and the window
+// parts left around the panel.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "test_support.hpp"
 #include "viewer/comparison_table.hpp"
 #include "viewer/orbit_camera.hpp"
+#include "viewer/pixel_rect.hpp"
 #include "viewer/reference_job.hpp"
 #include "viewer/render_size.hpp"
 
@@ -308,6 +310,24 @@ TEST(ReferenceJob, TracesInTheBackgroundAndCancels) {
   }
   ASSERT_TRUE(result);
   EXPECT_EQ(result->settings.rays, 16) << "the cancelled trace left no result";
+}
+
+TEST(PixelRect, AWindowLessThePanelIsTheColumnsBesideItAndTheRowsAboveAndBelow) {
+  const PixelRect window{0, 0, 1280, 720}, panel{8, 8, 408, 712};
+  const std::vector<PixelRect> parts = subtract(window, panel);
+  const std::vector<PixelRect> expected{{0, 0, 8, 720}, {408, 0, 1280, 720}, {8, 0, 408, 8}, {8, 712, 408, 720}};
+  EXPECT_EQ(parts, expected);
+  long area = 0;
+  for (const PixelRect& part : parts) area += static_cast<long>(part.x1 - part.x0) * (part.y1 - part.y0);
+  EXPECT_EQ(area, 1280L * 720 - 400L * 704);
+}
+
+TEST(PixelRect, AHoleOutsideLeavesTheRectWholeAndOneOverItLeavesNothing) {
+  const PixelRect column{640, 0, 1280, 720};
+  EXPECT_EQ(subtract(column, {8, 8, 408, 712}), std::vector<PixelRect>{column});
+  EXPECT_TRUE(subtract(column, {600, -10, 1300, 800}).empty());
+  EXPECT_EQ(subtract(column, {1200, 8, 1400, 712}),
+            (std::vector<PixelRect>{{640, 0, 1200, 720}, {1200, 0, 1280, 8}, {1200, 712, 1280, 720}}));
 }
 
 }  // namespace

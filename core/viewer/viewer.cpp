@@ -30,6 +30,17 @@ double milliseconds(std::chrono::steady_clock::duration duration) {
   return std::chrono::duration<double, std::milli>(duration).count();
 }
 
+// Runs `draw` once for each part of `region` within `column`, with the scissor box on that part.
+void draw_within(const std::vector<PixelRect>& region, const PixelRect& column, const std::function<void()>& draw) {
+  glEnable(GL_SCISSOR_TEST);
+  for (const PixelRect& rect : region)
+    if (const PixelRect part = intersection(rect, column); !part.empty()) {
+      glScissor(part.x0, part.y0, part.x1 - part.x0, part.y1 - part.y0);
+      draw();
+    }
+  glDisable(GL_SCISSOR_TEST);
+}
+
 }  // namespace
 
 // Occlusion at the AO pass's radius, as `aolab reference` traces by default.
@@ -75,6 +86,7 @@ void Viewer::compare_with(std::unique_ptr<LivePipeline> compared) {
     compared->set_config(std::move(config));
   }
   sides_.resize(1);
+  ++pipelines_changed_;
   compared_ = std::move(compared);
   if (!compared_) return;
   sides_.push_back(Side{compared_.get(), display_choices(compared_->run().renderer()), {}, {}, {}});
@@ -156,13 +168,17 @@ void Viewer::frame() {
   if (frames_rendered_ + 1 == options_.frames) wait_for_reference();
   measure_errors();
 
+  // The panel laid out last frame is opaque and covers the image again, unless it moves this frame.
+  const std::optional<PixelRect> covered = panel_;
   const Clock::time_point display_start = Clock::now();
-  draw_images();
+  draw_images(covered ? subtract(window_rect(), *covered) : std::vector<PixelRect>{window_rect()});
   glFinish();
   display_ms_.push_back(milliseconds(Clock::now() - display_start));
 
   const Clock::time_point draw_start = Clock::now();
+  const int changes_before_ui = pipelines_changed_;
   draw_ui();
+  draw_uncovered(covered, changes_before_ui);
   imgui_.end_frame();
   glFinish();
   ui_ms += milliseconds(Clock::now() - draw_start);
@@ -189,6 +205,7 @@ void Viewer::apply_file_changes() {
 
 // A's camera is the window's; B follows it.
 void Viewer::pipeline_changed(Side& side) {
+  ++pipelines_changed_;
   if (side.live == &live_)
     set_camera(live_.run().config().camera);
   else
@@ -362,23 +379,23 @@ DisplayChoice Viewer::shown_choice(const Side& side) const {
   return side.choices.front();
 }
 
-void Viewer::draw_images() {
-  const int width = window_width();
+void Viewer::draw_images(const std::vector<PixelRect>& region) {
+  const PixelRect window = window_rect();
   if (!comparing() || compare_view_ == CompareView::A) {
-    draw_image(sides_[0], 0, width);
+    draw_image(sides_[0], window, region);
   } else if (compare_view_ == CompareView::B) {
-    draw_image(sides_[1], 0, width);
+    draw_image(sides_[1], window, region);
   } else if (compare_view_ == CompareView::Difference) {
-    draw_difference();
+    draw_difference(region);
   } else {
-    const int divider = static_cast<int>(std::lround(divider_ * static_cast<float>(width)));
-    draw_image(sides_[0], 0, divider);
-    draw_image(sides_[1], divider, width);
+    const int divider = static_cast<int>(std::lround(divider_ * static_cast<float>(window.x1)));
+    draw_image(sides_[0], {0, 0, divider, window.y1}, region);
+    draw_image(sides_[1], {divider, 0, window.x1, window.y1}, region);
   }
 }
 
-// The image shown, filling the window, drawn into columns [x0, x1) alone.
-void Viewer::draw_image(const Side& side, int x0, int x1) {
+// The image shown, filling the window, drawn into `column` alone.
+void Viewer::draw_image(const Side& side, const PixelRect& column, const std::vector<PixelRect>& region) {
   DisplayChoice choice = shown_choice(side);
   PipelineRun& run = side.live->run();
   if (choice.inspected) {
@@ -394,15 +411,14 @@ void Viewer::draw_image(const Side& side, int x0, int x1) {
   }
   // The reference is of the visible frame; every other image covers the guard band too.
   const glm::vec2 band = choice.label == kReferenceChoice ? glm::vec2(0.0f) : run.renderer().enlarged_frame().band_fraction();
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(x0, 0, std::max(x1 - x0, 0), window_height());
-  display_.draw(choice, run.renderer().camera(), window_width(), window_height(), band,
-                {reference_image_.texture(), glm::vec2(0.0f)});
-  glDisable(GL_SCISSOR_TEST);
+  draw_within(region, column, [&] {
+    display_.draw(choice, run.renderer().camera(), window_width(), window_height(), band,
+                  {reference_image_.texture(), glm::vec2(0.0f)});
+  });
 }
 
 // A - B of the image shown (of the final AO images for the reference and the error).
-void Viewer::draw_difference() {
+void Viewer::draw_difference(const std::vector<PixelRect>& region) {
   const auto compared = [&](const Side& side) {
     DisplayChoice choice = shown_choice(side);
     if (choice.label == kReferenceChoice || choice.label == kErrorChoice) choice.texture = final_ao_texture(side);
@@ -414,8 +430,25 @@ void Viewer::draw_difference() {
   if (!a.texture || !b.texture) return;
   a.mode = DisplayMode::Difference;
   const Renderer& renderer = live_.run().renderer();
-  display_.draw(a, renderer.camera(), window_width(), window_height(), renderer.enlarged_frame().band_fraction(),
-                {b.texture, sides_[1].live->run().renderer().enlarged_frame().band_fraction()});
+  draw_within(region, window_rect(), [&] {
+    display_.draw(a, renderer.camera(), window_width(), window_height(), renderer.enlarged_frame().band_fraction(),
+                  {b.texture, sides_[1].live->run().renderer().enlarged_frame().band_fraction()});
+  });
+}
+
+// Where the panel covered the image last frame and no longer does (it moved, shrank or was hidden
+// this frame). A control that changed a pipeline this frame may have replaced the textures the
+// image is drawn from, and the new ones hold no image until the next frame: black there.
+void Viewer::draw_uncovered(const std::optional<PixelRect>& covered, int changes_before) {
+  if (!covered) return;
+  const std::vector<PixelRect> uncovered = panel_ ? subtract(*covered, *panel_) : std::vector<PixelRect>{*covered};
+  if (uncovered.empty()) return;
+  if (pipelines_changed_ == changes_before) {
+    draw_images(uncovered);
+    return;
+  }
+  constexpr float kBlack[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+  draw_within(uncovered, window_rect(), [&] { glClearNamedFramebufferfv(0, GL_COLOR, 0, kBlack); });
 }
 
 Texture Viewer::final_ao_texture(const Side& side) {
@@ -439,6 +472,7 @@ void Viewer::rebuild(Side& side, PipelineConfig config) {
 void Viewer::edit_params(Side& side, const std::string& pass, ParamValues params, bool base) {
   try {
     side.live->run().set_params(pass, std::move(params), base);
+    ++pipelines_changed_;
     errors_.clear();
     results_changed();
   } catch (const std::exception& error) {
@@ -502,6 +536,8 @@ int Viewer::window_width() const {
   glfwGetFramebufferSize(window_.window(), &width, &height);
   return std::max(width, 1);
 }
+
+PixelRect Viewer::window_rect() const { return {0, 0, window_width(), window_height()}; }
 
 int Viewer::window_height() const {
   int width = 0, height = 0;

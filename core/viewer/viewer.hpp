@@ -17,6 +17,7 @@
 #include "viewer/imgui_layer.hpp"
 #include "viewer/orbit_camera.hpp"
 #include "viewer/output_display.hpp"
+#include "viewer/pixel_rect.hpp"
 #include "viewer/reference_job.hpp"
 #include "viewer/render_size.hpp"
 #include "viewer/timing_history.hpp"
@@ -96,9 +97,10 @@ class Viewer {
   void measure_errors();
   DisplayChoice shown_choice(const Side& side) const;
   static Texture final_ao_texture(const Side& side);
-  void draw_images();
-  void draw_image(const Side& side, int x0, int x1);
-  void draw_difference();
+  void draw_images(const std::vector<PixelRect>& region);  // the image shown, within `region` alone
+  void draw_image(const Side& side, const PixelRect& column, const std::vector<PixelRect>& region);
+  void draw_difference(const std::vector<PixelRect>& region);
+  void draw_uncovered(const std::optional<PixelRect>& covered, int changes_before);
   void print_closing_report() const;
 
   // Panels (viewer_panels.cpp)
@@ -121,6 +123,7 @@ class Viewer {
   void report(const std::string& message);  // terminal and status line
   int window_width() const;
   int window_height() const;
+  PixelRect window_rect() const;
 
   GlfwContext& window_;
   LivePipeline& live_;
@@ -139,6 +142,8 @@ class Viewer {
   bool ui_visible_ = true;
   bool f1_was_down_ = false;
   bool fovea_at_mouse_ = false;  // foveated passes look where the mouse points
+  std::optional<PixelRect> panel_;  // the opaque panel's pixels as last laid out: the image need not fill them
+  int pipelines_changed_ = 0;       // counts the changes that may replace the textures the image is drawn from
 
   ReferenceJob reference_job_;
   std::optional<RunReference> reference_;

@@ -2,6 +2,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "pipeline/technique_pass.hpp"
 #include "pipeline/technique_switch.hpp"
@@ -65,15 +66,24 @@ void comparison_table(const char* id, const char* title, const std::vector<Compa
 
 constexpr const char* kCompareViews[] = {"split", "A", "B", "A - B"};
 
+// The pixels a window at `pos` of `size` (ImGui's coordinates: y down) covers whole.
+PixelRect covered_pixels(ImVec2 pos, ImVec2 size, int window_height) {
+  return {static_cast<int>(std::ceil(pos.x)), window_height - static_cast<int>(std::floor(pos.y + size.y)),
+          static_cast<int>(std::floor(pos.x + size.x)), window_height - static_cast<int>(std::ceil(pos.y))};
+}
+
 }  // namespace
 
 void Viewer::draw_ui() {
   error_overlay();
   if (comparing() && compare_view_ == CompareView::Split) draw_divider();
+  panel_.reset();
   if (!ui_visible_) return;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Once);
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, static_cast<float>(window_height()) - 16.0f), ImGuiCond_Once);
+  ImGui::SetNextWindowBgAlpha(1.0f);  // opaque, so that the image beneath need not be drawn
   ImGui::Begin("aolab (F1 hides)");
+  if (!ImGui::IsWindowCollapsed()) panel_ = covered_pixels(ImGui::GetWindowPos(), ImGui::GetWindowSize(), window_height());
   if (ImGui::CollapsingHeader("Pipeline", ImGuiTreeNodeFlags_DefaultOpen)) pipeline_panel();
   if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen))
     for (Side& side : sides_) parameter_panel(side);
