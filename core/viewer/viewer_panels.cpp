@@ -66,6 +66,17 @@ void comparison_table(const char* id, const char* title, const std::vector<Compa
 
 constexpr const char* kCompareViews[] = {"split", "A", "B", "A - B"};
 
+// Drawn first among the windows (a callback at the end of the background list, after the divider):
+// the panel's background colour as a clear, where ImGui would blend a textured quad into every pixel.
+void clear_to_panel_background(const ImDrawList*, const ImDrawCmd* command) {
+  const auto& panel = *static_cast<const std::optional<PixelRect>*>(command->UserCallbackData);
+  if (!panel) return;
+  const ImVec4 colour = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  const float opaque[4] = {colour.x, colour.y, colour.z, 1.0f};
+  glScissor(panel->x0, panel->y0, panel->x1 - panel->x0, panel->y1 - panel->y0);  // the renderer's scissor test is on
+  glClearNamedFramebufferfv(0, GL_COLOR, 0, opaque);
+}
+
 // The pixels a window at `pos` of `size` (ImGui's coordinates: y down) covers whole.
 PixelRect covered_pixels(ImVec2 pos, ImVec2 size, int window_height) {
   return {static_cast<int>(std::ceil(pos.x)), window_height - static_cast<int>(std::floor(pos.y + size.y)),
@@ -81,8 +92,10 @@ void Viewer::draw_ui() {
   if (!ui_visible_) return;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Once);
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, static_cast<float>(window_height()) - 16.0f), ImGuiCond_Once);
-  ImGui::SetNextWindowBgAlpha(1.0f);  // opaque, so that the image beneath need not be drawn
-  ImGui::Begin("aolab (F1 hides)");
+  // Opaque, so that the image beneath need not be drawn; its background is cleared before the windows are
+  // drawn (clear_to_panel_background), so it stays behind the error overlay.
+  ImGui::SetNextWindowBgAlpha(0.0f);
+  ImGui::Begin("aolab (F1 hides)", nullptr, ImGuiWindowFlags_NoBringToFrontOnFocus);
   if (!ImGui::IsWindowCollapsed()) panel_ = covered_pixels(ImGui::GetWindowPos(), ImGui::GetWindowSize(), window_height());
   if (ImGui::CollapsingHeader("Pipeline", ImGuiTreeNodeFlags_DefaultOpen)) pipeline_panel();
   if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen))
@@ -93,6 +106,7 @@ void Viewer::draw_ui() {
   if (ImGui::CollapsingHeader("Save")) save_panel();
   if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
   ImGui::End();
+  ImGui::GetBackgroundDrawList()->AddCallback(clear_to_panel_background, &panel_);
 }
 
 // A line down the window where A ends, with the names of both sides at its top.
