@@ -82,7 +82,8 @@ TEST(PluginLoader, ADeclarationTheToolsCannotUseIsNamed) {
   const SlotInfo required{"depth", Format::R32F, 1.0f, false, "", {"mode", "edges"}};
   EXPECT_EQ(declaration_problem(declaring(std::array{mode}, std::array{required})),
             "input 'depth' is required when mode = edges, but it is not optional");
-  PluginDescriptor foveating_a_mode = declaring(std::array{mode}, {});
+  const std::array mode_alone{mode};  // outlives the descriptor that points into it
+  PluginDescriptor foveating_a_mode = declaring(mode_alone, {});
   foveating_a_mode.foveated_count = "mode";
   EXPECT_EQ(declaration_problem(foveating_a_mode), "foveated_count names 'mode', which is no int parameter of role cost");
 }

@@ -266,9 +266,9 @@ ReducedGeometry& Renderer::reduced_geometry(const PassGraph& graph, float scale,
   for (const PassGraph::Node& node : graph.nodes) {
     if (config_.passes[node.pass].scale.factor != scale) continue;
     for (const PassGraph::Input& input : node.inputs) {
+      if (input.slot != "depth" && input.slot != "normal") continue;  // other producers may not exist yet
       const LivePass& producer = *passes_[graph.position_of(input.producer)];
-      if (input.slot == "depth") depth = producer.frame.output(input.output);
-      if (input.slot == "normal") normal = producer.frame.output(input.output);
+      (input.slot == "depth" ? depth : normal) = producer.frame.output(input.output);
     }
   }
   geometry = std::make_unique<ReducedGeometry>(*this, scale, depth, normal);
