@@ -29,7 +29,11 @@ Texture upload(Host& host, Format format, int width, int height, const std::vect
 
 float reduced_value(int x, int y) { return 0.1f + 0.1f * x + 0.05f * y; }
 
-TEST(ReducedResolution, UpsampleWeighsOnlyTexelsOfItsOwnSurface) {
+// A 4x2 image upsampled to the 8x4 frame, with the reduced geometry downsampled from the frame's:
+// depths 1, 1, 10, 10 in the lower reduced row and 1, 1, 10, 4 in the upper one. With `normals`,
+// every surface faces the camera, so the normals change no weight and the result is the depth-only
+// one, read from the packed keys.
+Image upsampled_at_depth_edge(bool normals) {
   auto run = make_run("output: {width: 8, height: 4}\nscene: plane\n"
                       "camera: {eye: [0, 2, 4], target: [0, 0, 0], fov_y_deg: 50}\n"
                       "passes:\n  - {name: gbuffer, plugin: gbuffer}\n");
@@ -38,32 +42,43 @@ TEST(ReducedResolution, UpsampleWeighsOnlyTexelsOfItsOwnSurface) {
   for (int y = 0; y < kHeight; ++y)
     for (int x = 0; x < kWidth; ++x) full_depth[y * kWidth + x] = x < kWidth / 2 ? 1.0f : 10.0f;
   full_depth[3 * kWidth + 6] = 3.0f;  // a pixel like no reduced texel around it: a thin feature
-  ReducedGeometry geometry(host, 0.5f, upload(host, Format::R32F, kWidth, kHeight, full_depth), {});
-  std::vector<float> reduced_depth = {1, 1, 10, 10, 1, 1, 10, 4};
-  glTextureSubImage2D(geometry.depth().id, 0, 0, 0, 4, 2, GL_RED, GL_FLOAT, reduced_depth.data());
+  full_depth[3 * kWidth + 7] = 4.0f;  // the texel reduced texel (3, 1) keeps
+  Texture full_normal;
+  if (normals) {
+    full_normal = host.acquire(Format::RGBA16F, kWidth, kHeight);
+    const float facing_camera[4] = {0, 0, 1, 0};
+    glClearTexImage(full_normal.id, 0, GL_RGBA, GL_FLOAT, facing_camera);
+  }
+  ReducedGeometry geometry(host, 0.5f, upload(host, Format::R32F, kWidth, kHeight, full_depth), full_normal);
+  const ParamValues params = ParamValues::defaults(*plugins().find("blend"));
+  const Frame frame{&run->renderer().camera(), &params, kWidth, kHeight, {}, {}};
+  geometry.downsample(frame);
   std::vector<float> image(8);
   for (int y = 0; y < 2; ++y)
     for (int x = 0; x < 4; ++x) image[y * 4 + x] = reduced_value(x, y);
   const Texture reduced = upload(host, Format::R32F, 4, 2, image);
   const Texture full = host.acquire(Format::R32F, kWidth, kHeight);
-
-  const ParamValues params = ParamValues::defaults(*plugins().find("blend"));
-  const Frame frame{&run->renderer().camera(), &params, kWidth, kHeight, {}, {}};
   geometry.upsample(frame, reduced, full);
-  const Image result = read_texture(full);
+  return read_texture(full);
+}
 
-  // Pixel (3, 1) sits a quarter texel left of reduced column 2 (x 1.25, y 0.25): bilinear weights
-  // 0.75/0.25 across, 0.75/0.25 up; column 2 lies 9 m behind, beyond the 10 % tolerance, so only
-  // column 1 counts: 0.75 v(1,0) + 0.25 v(1,1). A plain bilinear upsample would mix in column 2.
-  EXPECT_NEAR(result.at(3, 1), 0.75f * reduced_value(1, 0) + 0.25f * reduced_value(1, 1), 1e-6f);
-  // Pixel (4, 1), across the edge, the other way round: only column 2.
-  EXPECT_NEAR(result.at(4, 1), 0.75f * reduced_value(2, 0) + 0.25f * reduced_value(2, 1), 1e-6f);
-  // Pixel (1, 2) on the near plane: every neighbour alike, plain bilinear (x 0.25, y 0.75).
-  const float bilinear = 0.75f * (0.25f * reduced_value(0, 0) + 0.75f * reduced_value(0, 1)) +
-                         0.25f * (0.25f * reduced_value(1, 0) + 0.75f * reduced_value(1, 1));
-  EXPECT_NEAR(result.at(1, 2), bilinear, 1e-6f);
-  // Pixel (6, 3) at 3 m: no texel within tolerance, so the nearest in depth, texel (3, 1) at 4 m.
-  EXPECT_NEAR(result.at(6, 3), reduced_value(3, 1), 1e-6f);
+TEST(ReducedResolution, UpsampleWeighsOnlyTexelsOfItsOwnSurface) {
+  for (bool normals : {false, true}) {
+    SCOPED_TRACE(normals ? "depth and normals" : "depth");
+    const Image result = upsampled_at_depth_edge(normals);
+    // Pixel (3, 1) sits a quarter texel left of reduced column 2 (x 1.25, y 0.25): bilinear weights
+    // 0.75/0.25 across, 0.75/0.25 up; column 2 lies 9 m behind, beyond the 10 % tolerance, so only
+    // column 1 counts: 0.75 v(1,0) + 0.25 v(1,1). A plain bilinear upsample would mix in column 2.
+    EXPECT_NEAR(result.at(3, 1), 0.75f * reduced_value(1, 0) + 0.25f * reduced_value(1, 1), 1e-6f);
+    // Pixel (4, 1), across the edge, the other way round: only column 2.
+    EXPECT_NEAR(result.at(4, 1), 0.75f * reduced_value(2, 0) + 0.25f * reduced_value(2, 1), 1e-6f);
+    // Pixel (1, 2) on the near plane: every neighbour alike, plain bilinear (x 0.25, y 0.75).
+    const float bilinear = 0.75f * (0.25f * reduced_value(0, 0) + 0.75f * reduced_value(0, 1)) +
+                           0.25f * (0.25f * reduced_value(1, 0) + 0.75f * reduced_value(1, 1));
+    EXPECT_NEAR(result.at(1, 2), bilinear, 1e-6f);
+    // Pixel (6, 3) at 3 m: no texel within tolerance, so the nearest in depth, texel (3, 1) at 4 m.
+    EXPECT_NEAR(result.at(6, 3), reduced_value(3, 1), 1e-6f);
+  }
 }
 
 const std::string kBoxView = "{eye: [0, 2.5, 4], target: [0, 0.3, 0], fov_y_deg: 50}";
@@ -166,7 +181,37 @@ TEST(ReducedResolution, TimesTheDownsampleAndTheUpsampleInsideThePasses) {
   EXPECT_EQ(timings.passes[1].sections_ms.count("downsample"), 1u);  // ao: the first pass at its scale
   EXPECT_EQ(timings.passes[1].sections_ms.count("upsample"), 0u);    // read only by the blur at its scale
   EXPECT_EQ(timings.passes[2].sections_ms.count("upsample"), 1u);    // the blur, read at full resolution
-  for (const Renderer::Output& output : run->renderer().outputs()) EXPECT_NE(output.pass, "ao");  // nothing reads it at full resolution
+  // Nothing reads the AO pass's output at full resolution: it is upsampled only when the host
+  // reads it back, after the frame, at the frame's size.
+  bool listed = false;
+  for (const Renderer::Output& output : run->renderer().outputs())
+    if (output.pass == "ao") {
+      listed = true;
+      EXPECT_EQ(output.texture.width, 96);
+    }
+  EXPECT_TRUE(listed);
+}
+
+// A blend after a blur at half resolution upsamples the blur's AO as it reads it: the blur has no
+// upsample of its own, and the final image is the AO the host upsamples for inspection.
+TEST(ReducedResolution, TheBlendUpsamplesAScaledInputOnReadingIt) {
+  auto run = make_run(scaled_pipeline(technique("gtao"), "0.5") +
+                      "  - {name: blend, plugin: blend, params: {mode: ao_only}, inputs: {ao: blur.ao, color: gbuffer.color}}\n");
+  run->render(1);
+  EXPECT_EQ(run->renderer().timings().passes[2].sections_ms.count("upsample"), 0u);
+  Image upsampled;
+  for (const Renderer::Output& output : run->renderer().outputs())
+    if (output.pass == "blur") upsampled = read_texture(output.texture);
+  const Image final_image = read_texture(run->renderer().final_output());
+  ASSERT_EQ(upsampled.width, final_image.width);
+  double largest = 0.0, darkest = 1.0;
+  for (int y = 0; y < upsampled.height; ++y)
+    for (int x = 0; x < upsampled.width; ++x) {
+      largest = std::max(largest, static_cast<double>(std::abs(final_image.at(x, y) - upsampled.at(x, y))));
+      darkest = std::min(darkest, static_cast<double>(final_image.at(x, y)));
+    }
+  EXPECT_LT(largest, 1e-3);  // the blend's R16F input against the host's R16F target, through RGBA16F
+  EXPECT_LT(darkest, 0.9);   // the image has occlusion to compare
 }
 
 }  // namespace

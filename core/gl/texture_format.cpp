@@ -10,6 +10,7 @@ GlFormat gl_format(Format format) {
     case Format::RGBA8: return {GL_RGBA8, 4, 4};
     case Format::RGBA16F: return {GL_RGBA16F, 4, 8};
     case Format::RGBA32UI: return {GL_RGBA32UI, 4, 16};
+    case Format::R32UI: return {GL_R32UI, 1, 4};
   }
   return {GL_RGBA8, 4, 4};
 }

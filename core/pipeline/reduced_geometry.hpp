@@ -1,9 +1,13 @@
 // What the passes at one reduced scale (pass_scale.hpp) share: the frame's depth and normal
-// downsampled once a frame, and the joint bilateral upsample that brings their outputs back to
-// the frame's resolution without haloes at depth edges.
+// downsampled once a frame, and the joint bilateral upsample (common/upsample.glsl) that brings
+// their outputs back to the frame's resolution without haloes at depth edges, either as a pass of
+// its own or inside a full-resolution pass that reads its input through it.
 #pragma once
 
 #include <aolab/host.hpp>
+
+#include <string>
+#include <vector>
 
 namespace aolab {
 
@@ -25,10 +29,15 @@ class ReducedGeometry {
   // `reduced`, an image of this scale's size, into `full`, one of the frame's size.
   void upsample(const Frame& frame, const Texture& reduced, const Texture& full);
 
+  // What a full-resolution pass that upsamples an input of this scale and `format` on reading it
+  // is built with, and the textures it reads besides.
+  std::vector<std::string> upsample_defines(Format format) const;
+  std::vector<NamedTexture> upsample_textures() const;
+
  private:
   Host& host_;
   Texture full_depth_, full_normal_;
-  Texture depth_, normal_;
+  Texture depth_, normal_, key_;
   ProgramId downsample_ = 0;
   ProgramId upsample_[2] = {};  // [the image has one channel]
 };

@@ -95,15 +95,34 @@ Texture texture_named(const std::vector<NamedTexture>& list, std::string_view na
   return {};
 }
 
-// Whether the output of the pass at `position` is read at the frame's resolution: it is the
-// pipeline's output, or a pass at scale 1 reads it.
-bool read_at_full_resolution(const PipelineConfig& config, const PassGraph& graph, std::size_t position) {
+float scale_of(const PipelineConfig& config, int pass) { return config.passes[pass].scale.factor; }
+
+const SlotInfo* input_slot(const PluginDescriptor& plugin, std::string_view slot) {
+  for (std::uint32_t i = 0; i < plugin.input_count; ++i)
+    if (plugin.inputs[i].name == slot) return &plugin.inputs[i];
+  return nullptr;
+}
+
+// Whether `consumer`, a pass at the frame's resolution, upsamples `input` itself on reading it:
+// the input declares upsampled_on_read and is the pass's only input from a reduced scale.
+bool upsamples_on_read(const PipelineConfig& config, const PassGraph::Node& consumer, const PassGraph::Input& input) {
+  if (scale_of(config, consumer.pass) != 1.0f || scale_of(config, input.producer) == 1.0f) return false;
+  const SlotInfo* slot = input_slot(*config.passes[consumer.pass].descriptor, input.slot);
+  if (!slot || !slot->upsampled_on_read) return false;
+  return std::count_if(consumer.inputs.begin(), consumer.inputs.end(), [&](const PassGraph::Input& other) {
+           return scale_of(config, other.producer) != 1.0f;
+         }) == 1;
+}
+
+// Whether every frame upsamples the outputs of the scaled pass at `position`: it is the pipeline's
+// output, or a pass at the frame's resolution reads it without upsampling it on reading.
+bool upsampled_every_frame(const PipelineConfig& config, const PassGraph& graph, std::size_t position) {
   const int pass = graph.nodes[position].pass;
   if (pass == graph.final_pass) return true;
   for (const PassGraph::Node& node : graph.nodes)
-    if (config.passes[node.pass].scale.factor == 1.0f)
+    if (scale_of(config, node.pass) == 1.0f)
       for (const PassGraph::Input& input : node.inputs)
-        if (input.producer == pass) return true;
+        if (input.producer == pass && !upsamples_on_read(config, node, input)) return true;
   return false;
 }
 
@@ -127,9 +146,21 @@ struct Renderer::LivePass {
   const LivePass* shared = nullptr;        // another renderer's pass whose outputs stand for this one's
 
   float scale = 1.0f;
-  ReducedGeometry* geometry = nullptr;     // a scaled pass's
-  bool downsamples = false;                // the first pass at its scale downsamples the geometry each frame
-  std::vector<NamedTexture> full_outputs;  // a scaled pass's outputs upsampled, where read at full resolution
+  ReducedGeometry* geometry = nullptr;  // a scaled pass's
+  bool downsamples = false;             // the first pass at its scale downsamples the geometry each frame
+  // A scaled pass's outputs at the frame's resolution: upsampled every frame where a pass reads them
+  // so (upsampled_every_frame), else only when the host shows or measures them (outputs()).
+  bool upsamples_every_frame = false;
+  std::vector<NamedTexture> full_outputs;
+  std::optional<int> inspected_after;       // how many frames were rendered when they were last upsampled for the host
+
+  // A pass at the frame's resolution that upsamples an input from a scaled pass on reading it
+  // (upsamples_on_read): that pass's geometry, and the input's format.
+  struct UpsampledInput {
+    const ReducedGeometry* geometry;
+    Format format;
+  };
+  std::optional<UpsampledInput> upsampled_input;
 
   // What readers at the frame's resolution see.
   const std::vector<NamedTexture>& visible_outputs() const { return scale == 1.0f ? frame.outputs : full_outputs; }
@@ -210,12 +241,13 @@ void Renderer::create_live_passes(const PassGraph& graph) {
     live->id = {passes_.size(), pass_config.name};
     live->scale = pass_config.scale.factor;
     int width = enlarged_.width, height = enlarged_.height;
+    running_ = nullptr;  // the geometry's programs are the host's, not the previous pass's
     if (live->scale != 1.0f) {
       live->geometry = &reduced_geometry(graph, live->scale, live->downsamples);
       width = live->geometry->depth().width;
       height = live->geometry->depth().height;
+      live->upsamples_every_frame = upsampled_every_frame(config_, graph, position);
     }
-    const bool upsampled = live->scale != 1.0f && read_at_full_resolution(config_, graph, position);
     live->plugin = pass_config.descriptor;
     live->library = plugins_.library_of(*live->plugin);
     live->setup = {pass_config.name, &pass_config.params, node.used_outputs, {}, nullptr};
@@ -229,10 +261,13 @@ void Renderer::create_live_passes(const PassGraph& graph) {
       const SlotInfo& info = live->plugin->outputs[slot_index(*live->plugin, slot)];
       live->frame.outputs.push_back(
           {slot, pool_.acquire(info.format, scaled(width, info.scale), scaled(height, info.scale))});
-      if (upsampled)
-        live->full_outputs.push_back(
-            {slot, pool_.acquire(info.format, scaled(enlarged_.width, info.scale), scaled(enlarged_.height, info.scale))});
     }
+    if (live->scale != 1.0f) allocate_full_outputs(*live);
+    for (const PassGraph::Input& input : node.inputs)
+      if (upsamples_on_read(config_, node, input)) {
+        const LivePass& producer = *passes_[graph.position_of(input.producer)];
+        live->upsampled_input = {producer.geometry, producer.frame.output(input.output).format};
+      }
     for (const PassGraph::Input& input : node.inputs) {
       live->frame.inputs.push_back({input.slot, input_texture(graph, input, *live)});
       live->input_sources.push_back({graph.position_of(input.producer), input.output});
@@ -279,6 +314,7 @@ Texture Renderer::input_texture(const PassGraph& graph, const PassGraph::Input& 
   const LivePass& producer = *passes_[graph.position_of(input.producer)];
   if (producer.scale == consumer.scale) return producer.frame.output(input.output);
   if (consumer.scale != 1.0f) return input.slot == "depth" ? consumer.geometry->depth() : consumer.geometry->normal();
+  if (consumer.upsampled_input) return producer.frame.output(input.output);  // its only scaled input
   return texture_named(producer.full_outputs, input.output);
 }
 
@@ -399,11 +435,32 @@ void Renderer::execute(LivePass& live) {
     end_section();
   }
   live.pass->execute(live.frame);
-  if (live.full_outputs.empty()) return;
+  if (!live.upsamples_every_frame) return;
   begin_section("upsample");
+  upsample_full_outputs(live);
+  end_section();
+}
+
+void Renderer::allocate_full_outputs(LivePass& live) {
+  for (const NamedTexture& output : live.frame.outputs) {
+    const SlotInfo& info = live.plugin->outputs[slot_index(*live.plugin, output.name)];
+    live.full_outputs.push_back(
+        {output.name, pool_.acquire(info.format, scaled(enlarged_.width, info.scale), scaled(enlarged_.height, info.scale))});
+  }
+}
+
+void Renderer::upsample_full_outputs(LivePass& live) const {
   for (std::size_t i = 0; i < live.full_outputs.size(); ++i)
     live.geometry->upsample(live.frame, live.frame.outputs[i].texture, live.full_outputs[i].texture);
-  end_section();
+}
+
+// A scaled pass's outputs that no pass reads at the frame's resolution are upsampled when shown or
+// measured, after the frame and outside its timings: outputs() is const as the images it returns
+// are those outputs; upsampling them is how they are read.
+void Renderer::upsample_for_inspection(LivePass& live) const {
+  if (live.scale == 1.0f || live.upsamples_every_frame || live.inspected_after == frame_index_) return;
+  upsample_full_outputs(live);
+  live.inspected_after = frame_index_;
 }
 
 void Renderer::wait_for_timers() {
@@ -421,14 +478,17 @@ void Renderer::report_gl_error(LivePass& live) {
 
 std::vector<Renderer::Output> Renderer::outputs() const {
   std::vector<Output> result;
-  for (const auto& live : passes_)
+  for (const auto& live : passes_) {
+    upsample_for_inspection(*live);
     for (const NamedTexture& output : live->visible_outputs())
       result.push_back({live->id.name, output.name, live->visible_output(output.name)});
+  }
   return result;
 }
 
 Texture Renderer::final_output() const {
-  const LivePass& last = *passes_.back();
+  LivePass& last = *passes_.back();
+  upsample_for_inspection(last);
   return last.visible_output(last.visible_outputs().front().name);
 }
 
@@ -441,10 +501,13 @@ Image Renderer::read_visible(const Texture& texture) const {
 // per pixel; the others keep the constant count their loops unroll over.
 ProgramId Renderer::program(std::string_view fragment_path, const std::vector<std::string>& defines,
                             std::string_view vertex_path) {
-  if (!running_foveation()) return programs_.get(vertex_path, fragment_path, defines);
-  std::vector<std::string> foveated = defines;
-  foveated.emplace_back("FOVEATED");
-  return programs_.get(vertex_path, fragment_path, foveated);
+  std::vector<std::string> all = defines;
+  if (running_foveation()) all.emplace_back("FOVEATED");
+  if (running_ && running_->upsampled_input) {
+    const std::vector<std::string> upsample = running_->upsampled_input->geometry->upsample_defines(running_->upsampled_input->format);
+    all.insert(all.end(), upsample.begin(), upsample.end());
+  }
+  return programs_.get(vertex_path, fragment_path, all);
 }
 
 GLuint Renderer::bind_targets(const Frame& frame, const std::vector<Texture>& explicit_targets, bool depth_test) {
@@ -527,6 +590,11 @@ void Renderer::bind_inputs(const Frame& frame, ProgramId program, const std::vec
     glUniform1i(location, unit++);
   };
   for (const NamedTexture& input : frame.inputs) bind_texture(input);
+  if (running_ && running_->upsampled_input)
+    for (const NamedTexture& geometry : running_->upsampled_input->geometry->upsample_textures()) {
+      bind_texture(geometry);
+      names.push_back("u_" + geometry.name);
+    }
   for (const NamedTexture& extra : textures) bind_texture(extra);
   for (const NamedTexture& extra : textures) names.push_back("u_" + extra.name);
   for (const Uniform& uniform : uniforms) {

@@ -59,7 +59,8 @@ class Renderer final : public Host {
   // Creates pass `name` anew from its (edited) config: programs its parameters compile in are
   // built, others come from the cache; its targets stay. Throws std::out_of_range for no such pass.
   void recreate_pass(std::string_view name);
-  std::vector<Output> outputs() const;  // every computed pass output, in execution order
+  // Every computed pass output, in execution order; a scaled pass's at the frame's resolution.
+  std::vector<Output> outputs() const;
   Texture final_output() const;         // first output of the final pass
   // The visible frame's part of a texture that covers the enlarged frame (one of outputs(), an
   // inspected image), read back.
@@ -113,6 +114,9 @@ class Renderer final : public Host {
   ReducedGeometry& reduced_geometry(const PassGraph& graph, float scale, bool& first);
   Texture input_texture(const PassGraph& graph, const PassGraph::Input& input, const LivePass& consumer) const;
   void execute(LivePass& live);
+  void allocate_full_outputs(LivePass& live);
+  void upsample_full_outputs(LivePass& live) const;
+  void upsample_for_inspection(LivePass& live) const;
   void report_gl_error(LivePass& live);
   GLuint bind_targets(const Frame& frame, const std::vector<Texture>& explicit_targets, bool depth_test);
   // Returns the names of the uniforms it sets (whether the program uses them or not).

@@ -72,6 +72,7 @@ const char* format_name(Format format) {
     case Format::RGBA8: return "rgba8";
     case Format::RGBA16F: return "rgba16f";
     case Format::RGBA32UI: return "rgba32ui";
+    case Format::R32UI: return "r32ui";
   }
   return "unknown";
 }

@@ -14,7 +14,7 @@ constexpr ParamInfo kParams[] = {
 };
 
 constexpr SlotInfo kInputs[] = {
-    {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1]."},
+    {"ao", Format::R16F, 1.0f, false, "Visibility in [0, 1]; from a pass at a reduced scale, upsampled here.", {}, true},
     {"color", Format::RGBA8, 1.0f, true, "The lit scene; unused in ao_only mode.", {"mode", "multiply"}},
 };
 constexpr SlotInfo kOutputs[] = {

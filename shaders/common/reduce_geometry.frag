@@ -5,7 +5,9 @@
 // with its own normal. Measured against the block's nearest depth and the MSSAO pyramid's rule
 // (the plane's depth at the centre where the block is planar, else the second nearest), it gives
 // the lowest error behind silhouettes and overall (docs/results.md) and reads one texel, not all.
+// With normals it also writes both as the upsample's key (common/geometry_key.glsl).
 #include "common/texel.glsl"
+#include "common/geometry_key.glsl"
 
 uniform sampler2D u_full_depth;
 uniform sampler2D u_full_normal;
@@ -13,6 +15,7 @@ uniform sampler2D u_full_normal;
 layout(location = 0) out float o_depth;
 #ifdef WITH_NORMALS
 layout(location = 1) out vec4 o_normal;
+layout(location = 2) out uint o_key;
 #endif
 
 void main() {
@@ -20,5 +23,6 @@ void main() {
   o_depth = texel_at(u_full_depth, chosen).r;
 #ifdef WITH_NORMALS
   o_normal = texel_at(u_full_normal, chosen);
+  o_key = geometry_key(o_depth, o_normal.xyz);
 #endif
 }

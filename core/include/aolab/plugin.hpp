@@ -12,7 +12,7 @@
 namespace aolab {
 
 // Bump on any change to this header or to host.hpp that alters layout or behaviour.
-inline constexpr std::uint32_t kAbiVersion = 7;
+inline constexpr std::uint32_t kAbiVersion = 8;
 
 enum class ParamType : std::uint32_t { Float, Int, Bool, Enum, FloatList };
 
@@ -44,9 +44,9 @@ struct ParamInfo {
 };
 
 // Texture formats of slots and pooled targets. Depth slots carry linear view depth (metres,
-// positive) in R32F. RGBA32UI holds four unsigned integers for data a pass packs itself (e.g.
-// packHalf2x16 pairs); shaders sample it as usampler2D.
-enum class Format : std::uint32_t { R32F, R16F, RG16F, RGBA8, RGBA16F, RGBA32UI };
+// positive) in R32F. RGBA32UI and R32UI hold four or one unsigned integers for data a pass packs
+// itself (e.g. packHalf2x16 pairs); shaders sample them as usampler2D.
+enum class Format : std::uint32_t { R32F, R16F, RG16F, RGBA8, RGBA16F, RGBA32UI, R32UI };
 
 // A parameter's value that makes an optional input required: the pass reads the input while the
 // Enum parameter `param` has the choice `choice` (for a Bool, "true" or "false").
@@ -63,6 +63,10 @@ struct SlotInfo {
   const char* doc;
   // Optional inputs only: the config validator requires the input wired while this holds.
   ParamCondition required_when = {};
+  // Inputs only: the shader reads the input through common/upsample.glsl's
+  // full_resolution_at_fragment, so a producer at a reduced `scale` is upsampled inside this pass
+  // rather than by a pass of the host's own.
+  bool upsampled_on_read = false;
 };
 
 class Host;
