@@ -152,7 +152,7 @@ struct Renderer::LivePass {
   // so (upsampled_every_frame), else only when the host shows or measures them (outputs()).
   bool upsamples_every_frame = false;
   std::vector<NamedTexture> full_outputs;
-  std::optional<int> inspected_after;       // how many frames were rendered when they were last upsampled for the host
+  std::optional<int> inspected_after;  // how many frames were rendered when they were last upsampled for the host
 
   // A pass at the frame's resolution that upsamples an input from a scaled pass on reading it
   // (upsamples_on_read): that pass's geometry, and the input's format.
@@ -458,7 +458,8 @@ void Renderer::upsample_full_outputs(LivePass& live) const {
 // measured, after the frame and outside its timings: outputs() is const as the images it returns
 // are those outputs; upsampling them is how they are read.
 void Renderer::upsample_for_inspection(LivePass& live) const {
-  if (live.scale == 1.0f || live.upsamples_every_frame || live.inspected_after == frame_index_) return;
+  if (live.scale == 1.0f || live.upsamples_every_frame || frame_index_ == 0 || live.inspected_after == frame_index_)
+    return;
   upsample_full_outputs(live);
   live.inspected_after = frame_index_;
 }
@@ -504,7 +505,8 @@ ProgramId Renderer::program(std::string_view fragment_path, const std::vector<st
   std::vector<std::string> all = defines;
   if (running_foveation()) all.emplace_back("FOVEATED");
   if (running_ && running_->upsampled_input) {
-    const std::vector<std::string> upsample = running_->upsampled_input->geometry->upsample_defines(running_->upsampled_input->format);
+    const LivePass::UpsampledInput& input = *running_->upsampled_input;
+    const std::vector<std::string> upsample = input.geometry->upsample_defines(input.format);
     all.insert(all.end(), upsample.begin(), upsample.end());
   }
   return programs_.get(vertex_path, fragment_path, all);
