@@ -89,12 +89,6 @@ bool same_texture_shape(const Texture& a, const Texture& b) {
   return a.format == b.format && a.width == b.width && a.height == b.height && a.levels == b.levels;
 }
 
-Texture texture_named(const std::vector<NamedTexture>& list, std::string_view name) {
-  for (const NamedTexture& entry : list)
-    if (entry.name == name) return entry.texture;
-  return {};
-}
-
 // Whether the output of the pass at `position` is read at the frame's resolution: it is the
 // pipeline's output, or a pass at scale 1 reads it.
 bool read_at_full_resolution(const PipelineConfig& config, const PassGraph& graph, std::size_t position) {

@@ -44,6 +44,13 @@ struct NamedTexture {
   Texture texture;
 };
 
+// The texture of the entry called `name`; none (id 0) when there is no such entry.
+inline Texture texture_named(std::span<const NamedTexture> list, std::string_view name) {
+  for (const NamedTexture& entry : list)
+    if (entry.name == name) return entry.texture;
+  return {};
+}
+
 struct Camera {
   glm::mat4 view{1.0f};
   glm::mat4 projection{1.0f};
@@ -86,15 +93,8 @@ struct Frame {
   std::vector<NamedTexture> inputs;
   std::vector<NamedTexture> outputs;
 
-  Texture input(std::string_view name) const { return find(inputs, name); }
-  Texture output(std::string_view name) const { return find(outputs, name); }
-
- private:
-  static Texture find(const std::vector<NamedTexture>& list, std::string_view name) {
-    for (const NamedTexture& entry : list)
-      if (entry.name == name) return entry.texture;
-    return {};
-  }
+  Texture input(std::string_view name) const { return texture_named(inputs, name); }
+  Texture output(std::string_view name) const { return texture_named(outputs, name); }
 };
 
 using ProgramId = std::uint32_t;  // stays valid across hot reloads
