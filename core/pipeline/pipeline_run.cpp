@@ -15,8 +15,8 @@ PipelineRun::PipelineRun(const PluginRegistry& plugins, PipelineConfig config)
 
 void PipelineRun::reconfigure(const PluginRegistry& plugins, PipelineConfig config) {
   auto next_config = std::make_unique<PipelineConfig>(std::move(config));
-  std::optional<Scene> next_scene;
-  if (next_config->scene != config_->scene) next_scene = load_scene(next_config->scene);
+  std::optional<LoadedScene> next_scene;
+  if (next_config->scene != config_->scene) next_scene.emplace(load_scene(next_config->scene));
   auto next_renderer = std::make_unique<Renderer>(*next_config, plugins, next_scene ? *next_scene : scene_, programs_);
   renderer_ = std::move(next_renderer);  // first: the old renderer refers to the old config
   config_ = std::move(next_config);
@@ -24,7 +24,7 @@ void PipelineRun::reconfigure(const PluginRegistry& plugins, PipelineConfig conf
 }
 
 void PipelineRun::reload_scene(const PluginRegistry& plugins) {
-  Scene next_scene = load_scene(config_->scene);
+  LoadedScene next_scene(load_scene(config_->scene));
   renderer_ = std::make_unique<Renderer>(*config_, plugins, next_scene, programs_);
   scene_ = std::move(next_scene);
 }

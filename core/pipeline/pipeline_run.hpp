@@ -3,10 +3,10 @@
 #pragma once
 
 #include "image/image.hpp"
+#include "pipeline/loaded_scene.hpp"
 #include "pipeline/pipeline_config.hpp"
 #include "pipeline/renderer.hpp"
 #include "plugin/plugin_registry.hpp"
-#include "scene/scene.hpp"
 #include "shader/program_cache.hpp"
 
 #include <filesystem>
@@ -49,7 +49,7 @@ class PipelineRun {
   // Where the viewer looks, in [0, 1]^2 of the visible frame, for every pass with a `foveation:`
   // option, from the next frame on (the viewer's mouse).
   void set_foveation_center(glm::vec2 center);
-  const Scene& scene() const { return scene_; }
+  const Scene& scene() const { return scene_.scene; }
   Renderer& renderer() { return *renderer_; }
   const Renderer& renderer() const { return *renderer_; }
   ProgramCache& programs() { return programs_; }
@@ -58,7 +58,7 @@ class PipelineRun {
 
  private:
   std::unique_ptr<PipelineConfig> config_;  // the renderer refers to it
-  Scene scene_;
+  LoadedScene scene_;
   ProgramCache programs_;
   std::unique_ptr<Renderer> renderer_;
 };

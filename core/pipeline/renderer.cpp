@@ -2,7 +2,6 @@
 
 #include "gl/hardware.hpp"
 #include "gl/readback.hpp"
-#include "pipeline/content_hash.hpp"
 #include "pipeline/foveation_uniforms.hpp"
 #include "pipeline/timer_ring.hpp"
 #include "scene/camera.hpp"
@@ -65,17 +64,6 @@ bool any_accumulates_frames(const PipelineConfig& config) {
 }
 
 int scaled(int size, float scale) { return std::max(1, static_cast<int>(std::lround(size * scale))); }
-
-std::string scene_hash(const Scene& scene) {
-  ContentHash hash;
-  for (const Mesh& mesh : scene.meshes) {
-    hash.add_bytes(std::span(mesh.positions));
-    hash.add_bytes(std::span(mesh.normals));
-    hash.add_bytes(std::span(mesh.indices));
-    hash.add_value(mesh.albedo);
-  }
-  return hash.hex();
-}
 
 bool same_camera(const Camera& a, const Camera& b) {
   return a.view == b.view && a.projection == b.projection && a.near == b.near && a.far == b.far;
@@ -180,8 +168,9 @@ class Renderer::Child final : public ChildPass {
   int width_ = 0, height_ = 0;
 };
 
-Renderer::Renderer(const PipelineConfig& config, const PluginRegistry& plugins, const Scene& scene, ProgramCache& programs)
-    : config_(config), plugins_(plugins), programs_(programs), scene_(scene), scene_hash_(scene_hash(scene)),
+Renderer::Renderer(const PipelineConfig& config, const PluginRegistry& plugins, const LoadedScene& scene,
+                   ProgramCache& programs)
+    : config_(config), plugins_(plugins), programs_(programs), scene_(scene.scene), scene_hash_(scene.content_hash),
       enlarged_(aolab::enlarged_frame(config.width, config.height, config.guard_band)),
       visible_camera_(make_camera(config.camera, config.width, config.height)),
       camera_(widen_for_guard_band(visible_camera_, enlarged_)), previous_camera_(camera_),

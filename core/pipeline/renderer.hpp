@@ -5,6 +5,7 @@
 #include "gl/framebuffer_cache.hpp"
 #include "image/image.hpp"
 #include "pipeline/guard_band.hpp"
+#include "pipeline/loaded_scene.hpp"
 #include "pipeline/pass_graph.hpp"
 #include "pipeline/pass_timings.hpp"
 #include "pipeline/pipeline_config.hpp"
@@ -35,7 +36,8 @@ class Renderer final : public Host {
     Texture texture;
   };
 
-  Renderer(const PipelineConfig& config, const PluginRegistry& plugins, const Scene& scene, ProgramCache& programs);
+  Renderer(const PipelineConfig& config, const PluginRegistry& plugins, const LoadedScene& scene,
+           ProgramCache& programs);
   ~Renderer();
 
   // Renders a frame. With `shared`, a renderer that has just rendered its own frame of the same
