@@ -84,5 +84,21 @@ TEST(SharedPasses, APassThatComputesSomethingElseDrawsItsOwn) {
   EXPECT_TRUE(a->renderer().shared_passes().empty()) << "B's G-buffer writes no normals for A's alchemy";
 }
 
+// Each rebuilt A is a renderer B has not seen, though it may lie where a freed one lay: B's AO pass
+// reads the new G-buffer.
+TEST(SharedPasses, BFollowsARebuiltA) {
+  auto a = make_run(kDefaultSceneGBuffer + kAlchemyPass);
+  auto b = make_run(kDefaultSceneGBuffer + kSao);
+  b->render(1);
+  const Image alone = b->read("ao", "ao");
+  render_sharing(*a, *b);
+  for (int rebuild = 0; rebuild < 3; ++rebuild) {
+    a->reconfigure(plugins(), a->config());
+    render_sharing(*a, *b);
+    EXPECT_EQ(b->renderer().shared_passes(), std::vector<std::string>{"gbuffer"}) << rebuild;
+    EXPECT_EQ(b->read("ao", "ao").pixels, alone.pixels) << rebuild;
+  }
+}
+
 }  // namespace
 }  // namespace aolab::test

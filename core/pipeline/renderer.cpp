@@ -63,6 +63,11 @@ bool any_accumulates_frames(const PipelineConfig& config) {
                      [](const PassConfig& pass) { return pass.descriptor->accumulates_frames; });
 }
 
+std::uint64_t next_build() {
+  static std::uint64_t builds = 0;
+  return ++builds;
+}
+
 int scaled(int size, float scale) { return std::max(1, static_cast<int>(std::lround(size * scale))); }
 
 bool same_camera(const Camera& a, const Camera& b) {
@@ -170,7 +175,8 @@ class Renderer::Child final : public ChildPass {
 
 Renderer::Renderer(const PipelineConfig& config, const PluginRegistry& plugins, const LoadedScene& scene,
                    ProgramCache& programs)
-    : config_(config), plugins_(plugins), programs_(programs), scene_(scene.scene), scene_hash_(scene.content_hash),
+    : build_(next_build()), config_(config), plugins_(plugins), programs_(programs), scene_(scene.scene),
+      scene_hash_(scene.content_hash),
       enlarged_(aolab::enlarged_frame(config.width, config.height, config.guard_band)),
       visible_camera_(make_camera(config.camera, config.width, config.height)),
       camera_(widen_for_guard_band(visible_camera_, enlarged_)), previous_camera_(camera_),
@@ -320,25 +326,33 @@ void Renderer::render_frame(const Renderer* shared) {
 }
 
 // Every pass's inputs follow its producers: to the other renderer's textures where a producer is
-// shared this frame, to this one's where not.
+// shared this frame, to this one's where not. They are bound anew only when that changes: another
+// pass is shared, or the same passes of another renderer (which may lie where a freed one lay).
 void Renderer::share_passes_of(const Renderer* shared) {
-  shared_passes_.clear();
   if (!reduced_.empty()) return;  // a scaled pass's inputs are its reduced geometry, never shared
   const bool comparable = shared && renders_same_frame_as(*shared);
+  bool changed = false;
+  shared_passes_.clear();
   for (const std::unique_ptr<LivePass>& live : passes_) {
-    live->shared = nullptr;
-    if (comparable)
-      for (const std::unique_ptr<LivePass>& theirs : shared->passes_)
-        if (computes_same(*live, *theirs, *shared)) {
-          live->shared = theirs.get();
-          shared_passes_.push_back(live->id.name);
-          break;
-        }
+    const LivePass* match = comparable ? match_in(*live, *shared) : nullptr;
+    changed |= live->shared != match;
+    live->shared = match;
+    if (match) shared_passes_.push_back(live->id.name);
+  }
+  const std::uint64_t sharing_with = shared_passes_.empty() ? 0 : shared->build_;
+  if (!changed && sharing_with == sharing_with_) return;
+  sharing_with_ = sharing_with;
+  for (const std::unique_ptr<LivePass>& live : passes_)
     for (std::size_t i = 0; i < live->input_sources.size(); ++i) {
       const LivePass::InputSource& source = live->input_sources[i];
       live->frame.inputs[i].texture = passes_[source.producer]->output(source.output);
     }
-  }
+}
+
+const Renderer::LivePass* Renderer::match_in(const LivePass& mine, const Renderer& other) const {
+  for (const std::unique_ptr<LivePass>& theirs : other.passes_)
+    if (computes_same(mine, *theirs, other)) return theirs.get();
+  return nullptr;
 }
 
 // The other renderer's last frame is this one's: scene, camera and size, and no pass whose output

@@ -20,6 +20,7 @@
 #include <aolab/host.hpp>
 
 #include <chrono>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -111,6 +112,8 @@ class Renderer final : public Host {
   void share_passes_of(const Renderer* shared);
   bool renders_same_frame_as(const Renderer& other) const;
   bool computes_same(const LivePass& mine, const LivePass& theirs, const Renderer& other) const;
+  // The pass of `other` that computes what `mine` computes; null when none does.
+  const LivePass* match_in(const LivePass& mine, const Renderer& other) const;
   // The geometry shared by the passes at `scale`, made for the first of them (`first` is set then).
   ReducedGeometry& reduced_geometry(const PassGraph& graph, float scale, bool& first);
   Texture input_texture(const PassGraph& graph, const PassGraph::Input& input, const LivePass& consumer) const;
@@ -126,6 +129,8 @@ class Renderer final : public Host {
                    const std::vector<Uniform>& uniforms, std::vector<std::string>& names);
   void record_draw(const Frame& frame, ProgramId program, std::vector<std::string> names);
 
+  const std::uint64_t build_;  // this renderer's number among all made: tells it from one made at its address later
+  std::uint64_t sharing_with_ = 0;  // the build whose passes the inputs were last bound to; 0 for none
   const PipelineConfig& config_;
   const PluginRegistry& plugins_;
   ProgramCache& programs_;
