@@ -144,6 +144,24 @@ TEST(TuneSearchSpace, AnUndeclaredParameterGetsADidYouMean) {
   }
 }
 
+// A technique is what its plugin declares, a base technique or a wrapper: tint declares no radius.
+TEST(TuneSearchSpace, TheAoPassIsTheFirstPassOfATechnique) {
+  const std::string gbuffer = "output: {width: 32, height: 18}\nscene: plane\ncamera: {view: oblique}\npasses:\n"
+                              "  - {name: gbuffer, plugin: gbuffer}\n";
+  const fs::path tint = write_file(temp_dir() / "tint.yaml",
+                                   gbuffer + "  - {name: ao, plugin: tint, inputs: {depth: gbuffer.depth}}\n");
+  const std::vector<std::string> none_named;
+  EXPECT_EQ(names(SearchSpace(load_pipeline(tint, {}, plugins(), builtin_scene_names()), none_named, "--params")),
+            (std::vector<std::string>{"strength", "gain"}));
+  const fs::path no_technique = write_file(temp_dir() / "gbuffer.yaml", gbuffer);
+  try {
+    const SearchSpace space(load_pipeline(no_technique, {}, plugins(), builtin_scene_names()), none_named, "--params");
+    FAIL() << "no error";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.message(), "no pass runs an AO technique (a plugin declaring base_technique or wraps_base) to tune");
+  }
+}
+
 TEST(TuneSearch, TheLatinHypercubeFillsEverySliceAndRepeatsForASeed) {
   const std::vector<std::vector<double>> points = latin_hypercube(3, 8, 7);
   ASSERT_EQ(points.size(), 8u);

@@ -16,7 +16,7 @@ const ParamValues* technique_params(const PassConfig& pass) {
 
 int technique_pass(const PipelineConfig& config) {
   for (std::size_t i = 0; i < config.passes.size(); ++i)
-    if (technique_params(config.passes[i])) return static_cast<int>(i);
+    if (is_technique_pass(config.passes[i])) return static_cast<int>(i);
   return -1;
 }
 

@@ -12,7 +12,7 @@ bool is_technique_pass(const PassConfig& pass);
 // pass's own or its base's; null when neither does.
 const ParamValues* technique_params(const PassConfig& pass);
 
-// The first pass with technique parameters (technique_params); -1 when there is none.
+// The first technique pass (is_technique_pass); -1 when there is none.
 int technique_pass(const PipelineConfig& config);
 
 }  // namespace aolab

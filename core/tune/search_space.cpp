@@ -110,7 +110,8 @@ SearchSpace::SearchSpace(const PipelineConfig& config, std::span<const std::stri
                          const std::string& option) {
   const int ao_pass = technique_pass(config);
   if (ao_pass < 0)
-    throw ConfigError({config.file.string(), 0, 0, {}}, "no pass declares an AO radius (a parameter of role radius) to tune");
+    throw ConfigError({config.file.string(), 0, 0, {}},
+                      "no pass runs an AO technique (a plugin declaring base_technique or wraps_base) to tune");
   const PassConfig& technique = config.passes[static_cast<std::size_t>(ao_pass)];
   if (requested.empty()) {
     add_defaults(parameters_, "", technique, false);

@@ -239,9 +239,7 @@ void Viewer::compare_panel() {
     return;
   }
   const PipelineConfig& config = live_.run().config();
-  const auto technique_pass = std::find_if(config.passes.begin(), config.passes.end(), is_technique_pass);
-  if (technique_pass != config.passes.end()) {
-    const int pass = static_cast<int>(technique_pass - config.passes.begin());
+  if (const int pass = technique_pass(config); pass >= 0) {
     const std::vector<const PluginDescriptor*> techniques = compatible_techniques(config, pass, live_.plugins());
     if (const int picked = combo("with technique", ids_of(techniques), -1); picked >= 0)
       compare_with_technique(*techniques[static_cast<std::size_t>(picked)], pass);
