@@ -4,6 +4,7 @@
 #include "reference/pixel_geometry.hpp"
 #include "reference/run_reference.hpp"
 #include "stability/stability_cases.hpp"
+#include "stability/stability_run.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -97,6 +98,30 @@ TEST_P(StabilityOfEveryTechnique, RunsThroughEveryCaseWithFiniteNumbers) {
   EXPECT_EQ(technique.at("cases").at("sky").at("plane").at("sky_not_one"), 0);
   EXPECT_TRUE(fs::exists(out / "stability.csv"));
   EXPECT_TRUE(fs::exists(out / "images" / GetParam() / "halo-edge.reference.png"));
+}
+
+PassConfig pass_of(const PluginDescriptor& plugin) {
+  PassConfig pass;
+  pass.name = pass.plugin = plugin.id;
+  pass.descriptor = &plugin;
+  return pass;
+}
+
+// By their declarations: a filter of the AO (a smoothing pass of any id, such as the blur) is left out.
+TEST(StabilityLabel, NamesTheTechniqueAndWhatAccumulatesFramesOverItButNoFilter) {
+  static constexpr SlotInfo kAo[] = {{"ao", Format::R16F, 1.0f, false, ""}};
+  const PluginDescriptor smooth{.abi_version = kAbiVersion, .id = "smooth", .version = "1", .summary = "",
+                                .params = nullptr, .param_count = 0, .inputs = kAo, .input_count = 1,
+                                .outputs = kAo, .output_count = 1, .base_technique = false,
+                                .create = nullptr, .destroy = nullptr};
+  PipelineConfig accumulated;
+  for (const char* id : {"gbuffer", "gtao", "temporal", "blur", "blend"})
+    accumulated.passes.push_back(pass_of(*plugins().find(id)));
+  accumulated.passes.insert(accumulated.passes.begin() + 3, pass_of(smooth));
+  EXPECT_EQ(ao_plugins(accumulated), "temporal+gtao");
+  PipelineConfig wrapped;
+  for (const char* id : {"gbuffer", "mssao", "blur"}) wrapped.passes.push_back(pass_of(*plugins().find(id)));
+  EXPECT_EQ(ao_plugins(wrapped), "mssao");
 }
 
 const std::string kStability = "stability " AOLAB_SOURCE_DIR "/configs/alchemy.yaml --size 32x18 --no-report";

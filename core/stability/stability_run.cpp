@@ -1,16 +1,14 @@
 #include "stability/stability_run.hpp"
 
+#include "pipeline/technique_pass.hpp"
+
 namespace aolab {
 
 std::string ao_plugins(const PipelineConfig& config) {
   std::string names;
-  for (const PassConfig& pass : config.passes) {
-    if (pass.plugin == "blur" || pass.descriptor == nullptr) continue;
-    bool computes_ao = false;
-    for (std::uint32_t i = 0; i < pass.descriptor->output_count; ++i)
-      computes_ao |= std::string_view(pass.descriptor->outputs[i].name) == "ao";
-    if (computes_ao) names = names.empty() ? pass.plugin : pass.plugin + "+" + names;
-  }
+  for (const PassConfig& pass : config.passes)
+    if (is_technique_pass(pass) || pass.descriptor->accumulates_frames)
+      names = names.empty() ? pass.plugin : pass.plugin + "+" + names;
   return names;
 }
 

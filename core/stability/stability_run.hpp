@@ -18,7 +18,7 @@ struct CaseResult {
 
 struct TechniqueStability {
   std::string config;
-  std::string plugin;  // "temporal+gtao": the AO passes, the last first
+  std::string plugin;  // "temporal+gtao": ao_plugins
   SequenceResult jitter;
   SequenceResult orbit;
   std::vector<CaseResult> cases;
@@ -35,7 +35,9 @@ TechniqueStability measure_stability(const PluginRegistry& plugins, const Config
 // The steps measure_stability reports for one technique.
 int stability_steps(const PipelineConfig& technique, const StabilitySettings& settings, const std::vector<float>& radii);
 
-// "temporal+gtao": the plugins of the passes that compute an AO image, other than blurs, last first.
+// "temporal+gtao": the plugins of the passes whose AO the measures describe, last first: the
+// technique passes (is_technique_pass) and those that accumulate frames over them. A filter (the
+// blur) is neither: it changes the measures but is no part of the technique's name.
 std::string ao_plugins(const PipelineConfig& config);
 
 }  // namespace aolab
