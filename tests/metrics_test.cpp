@@ -289,9 +289,9 @@ TEST(Metrics, ADeclaredMetricReachesEveryOutput) {
   EXPECT_TRUE(metric_declarations_json().at(kFitGain).at("max").is_null());  // unbounded
   EXPECT_EQ(metric_declarations_json().at(kSsim).at("better"), "higher");
 
-  EXPECT_EQ(parse_tune_metric("test_largest_abs"), largest);
+  EXPECT_EQ(parse_ranking_metric("test_largest_abs"), largest);
   EXPECT_DOUBLE_EQ(metric_error(comparison.all, largest), comparison.all[largest]);
-  EXPECT_THROW(parse_tune_metric("fit_gain"), std::invalid_argument);  // describes, does not rank
+  EXPECT_THROW(parse_ranking_metric("fit_gain"), std::invalid_argument);  // describes, does not rank
 }
 
 Image grey(int width, int height, int level) {

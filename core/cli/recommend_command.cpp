@@ -27,7 +27,7 @@ void declare_recommend_options(CLI::App& command, RecommendArgs& args) {
       command, "--metric", "M", args.query.metric,
       [](const std::string& name) {
         try {
-          return parse_tune_metric(name);
+          return parse_ranking_metric(name);
         } catch (const std::invalid_argument& error) {
           throw UsageError(std::string("--metric: ") + error.what());
         }

@@ -107,7 +107,7 @@ void declare_tune_options(CLI::App& command, TuneArgs& args) {
       command, "--metric", "M", args.metric,
       [](const std::string& name) {
         try {
-          return parse_tune_metric(name);
+          return parse_ranking_metric(name);
         } catch (const std::invalid_argument& error) {
           throw UsageError(std::string("--metric: ") + error.what());
         }

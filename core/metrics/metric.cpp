@@ -85,6 +85,13 @@ std::vector<Metric>& declared() {
   return table;
 }
 
+std::string ranking_choices() {
+  std::string text;
+  for (const Metric& metric : declared())
+    if (metric.better != Better::Neither) text += (text.empty() ? "" : ", ") + metric.id;
+  return text;
+}
+
 }  // namespace
 
 const std::vector<Metric>& metrics() { return declared(); }
@@ -94,6 +101,12 @@ std::size_t declare_metric(Metric metric) {
     if (existing.id == metric.id) throw std::invalid_argument("metric '" + metric.id + "' is declared twice");
   declared().push_back(std::move(metric));
   return declared().size() - 1;
+}
+
+std::size_t parse_ranking_metric(std::string_view name) {
+  for (std::size_t i = 0; i < metrics().size(); ++i)
+    if (metrics()[i].id == name && metrics()[i].better != Better::Neither) return i;
+  throw std::invalid_argument("unknown metric '" + std::string(name) + "': expected one of " + ranking_choices());
 }
 
 std::optional<double> metric_error(const Metric& metric, double value) {

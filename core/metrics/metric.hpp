@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace aolab {
@@ -43,6 +44,10 @@ std::size_t declare_metric(Metric metric);
 // The metric as an error to minimise: the value where lower is better, max - value where higher
 // is, |value| where nearer zero is; nothing for a metric that does not rank (std::nullopt).
 std::optional<double> metric_error(const Metric& metric, double value);
+
+// The index of the declared metric `name` that ranks (tune's objective, recommend's order); throws
+// std::invalid_argument naming those that do.
+std::size_t parse_ranking_metric(std::string_view name);
 
 // The built-in metrics' indices.
 inline constexpr std::size_t kRmse = 0, kMae = 1, kBias = 2, kP99Abs = 3, kSsim = 4, kFitGain = 5, kFitOffset = 6,

@@ -28,7 +28,7 @@ struct MeasuredSetting {
 struct RecommendQuery {
   double budget_ms = 0;
   std::optional<double> radius;  // all radii when empty
-  std::size_t metric = kRmse;    // a declared metric that ranks (parse_tune_metric)
+  std::size_t metric = kRmse;    // a declared metric that ranks (parse_ranking_metric)
 };
 
 // The rows of DIR/results.jsonl and DIR/evaluations.jsonl; throws std::runtime_error when there are none.

@@ -16,20 +16,7 @@ double passes_ms(const FrameTimings& timings, std::span<const std::string> names
   return sum;
 }
 
-std::string ranking_choices() {
-  std::string text;
-  for (const Metric& metric : metrics())
-    if (metric.better != Better::Neither) text += (text.empty() ? "" : ", ") + metric.id;
-  return text;
-}
-
 }  // namespace
-
-std::size_t parse_tune_metric(std::string_view name) {
-  for (std::size_t i = 0; i < metrics().size(); ++i)
-    if (metrics()[i].id == name && metrics()[i].better != Better::Neither) return i;
-  throw std::invalid_argument("unknown metric '" + std::string(name) + "': expected one of " + ranking_choices());
-}
 
 std::string_view metric_name(std::size_t metric) { return metrics()[metric].id; }
 

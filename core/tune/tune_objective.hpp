@@ -17,8 +17,6 @@
 
 namespace aolab {
 
-// The index of a declared metric that ranks (metric_error); throws std::invalid_argument naming them.
-std::size_t parse_tune_metric(std::string_view name);
 std::string_view metric_name(std::size_t metric);
 // The metric of `stats` as an error to minimise.
 double metric_error(const ErrorStats& stats, std::size_t metric);
