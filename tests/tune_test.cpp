@@ -386,6 +386,14 @@ TEST_F(TuneRun, BadOptionsStopBeforeAnyWork) {
   EXPECT_EQ(params.exit_code, 2);
   EXPECT_NE(params.output.find("--params: error: no pass declares a parameter 'blur.radius'"), std::string::npos)
       << params.output;
+  // The config places its camera at forge's first view: the tuning set's default scene has none.
+  const fs::path out = temp_dir() / "no_camera";
+  const CommandResult no_camera = run_cli("tune " + config_.string() + " --reference-radius 1 --out " + out.string());
+  EXPECT_EQ(no_camera.exit_code, 2);
+  EXPECT_EQ(no_camera.output, "aolab: " + config_.string() + " gives no camera for tune's view default/camera, scene "
+                              "default through the config's camera (the scene has no views): add a camera to the "
+                              "config, or name the views to tune on with --scene SCENE --view VIEW\n");
+  EXPECT_FALSE(fs::exists(out));
 }
 
 void add_row(std::ofstream& out, const std::string& technique, const std::string& params, double error, double ao_ms,

@@ -4,6 +4,7 @@
 #include "cli/usage_error.hpp"
 #include "io/config_error.hpp"
 #include "io/install_layout.hpp"
+#include "io/yaml_file.hpp"
 #include "pipeline/config_overrides.hpp"
 #include "plugin/plugin_loader.hpp"
 #include "scene/builtin_scenes.hpp"
@@ -113,6 +114,16 @@ PipelineConfig PipelineOptions::load(const std::string& command, const PluginReg
   } catch (const ConfigError& error) {
     rethrow_at_option(error, all);
   }
+}
+
+bool PipelineOptions::gives_camera() const {
+  if (view) return true;
+  std::vector<std::string> texts;
+  for (const TypedOverride& change : overrides) texts.push_back(change.text);
+  SourceMap sources(*config);
+  YAML::Node tree = read_yaml_file(*config, sources);
+  apply_overrides(tree, texts, sources);
+  return static_cast<const YAML::Node&>(tree)["camera"].IsDefined();
 }
 
 PluginRegistry load_plugins_or_warn() {

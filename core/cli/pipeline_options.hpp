@@ -30,6 +30,9 @@ struct PipelineOptions {
   void add_scene(const std::string& scene);  // as --scene SCENE does
   // The validated pipeline; `command` names the subcommand in usage errors.
   PipelineConfig load(const std::string& command, const PluginRegistry& plugins) const;
+  // Whether the config file with the overrides, or --view, gives a camera; else the scene's first
+  // view places it. The file must be one that load() reads.
+  bool gives_camera() const;
 };
 
 // The config file, CONFIG.

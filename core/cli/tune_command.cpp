@@ -9,6 +9,8 @@
 #include "io/config_values.hpp"
 #include "pipeline/technique_pass.hpp"
 #include "pipeline/technique_switch.hpp"
+#include "scene/builtin_scenes.hpp"
+#include "scene/scene_loader.hpp"
 #include "tune/recommendation.hpp"
 #include "tune/tune_report.hpp"
 #include "tune/view_sets.hpp"
@@ -162,8 +164,25 @@ PipelineConfig running(PipelineConfig config, const PluginDescriptor* technique,
   return with_technique(config, technique_pass(config), *technique, plugins);
 }
 
+// Whether `scene` loads and has no views of its own (the default scene has none).
+bool has_no_views(const std::string& scene) {
+  if (const SceneDefinition* builtin = find_builtin_scene(scene)) return builtin->views.empty();
+  return scene_file_kind(scene) && std::filesystem::exists(scene) && scene_views(scene).empty();
+}
+
+// A view that names no view sees its scene through the config's camera, which a scene without
+// views needs the config to give.
+void check_camera_of(const TuneArgs& parsed, const ViewChoice& choice) {
+  if (choice.view || !choice.scene || !has_no_views(*choice.scene) || parsed.pipeline.gives_camera()) return;
+  const std::string& scene = *choice.scene;
+  throw UsageError(parsed.pipeline.config->string() + " gives no camera for tune's view " + scene + "/camera, scene " +
+                   scene + " through the config's camera (the scene has no views): add a camera to the config, or name "
+                   "the views to tune on with --scene SCENE --view VIEW");
+}
+
 ViewSpec load_view(const TuneArgs& parsed, const ViewChoice& choice, const PluginDescriptor* technique,
                    const PluginRegistry& plugins) {
+  check_camera_of(parsed, choice);
   PipelineOptions options = parsed.pipeline;
   if (choice.scene) options.add_scene(*choice.scene);
   options.view = choice.view;
