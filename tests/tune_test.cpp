@@ -144,6 +144,24 @@ TEST(TuneSearchSpace, AnUndeclaredParameterGetsADidYouMean) {
   }
 }
 
+// A technique is what its plugin declares, a base technique or a wrapper: tint declares no radius.
+TEST(TuneSearchSpace, TheAoPassIsTheFirstPassOfATechnique) {
+  const std::string gbuffer = "output: {width: 32, height: 18}\nscene: plane\ncamera: {view: oblique}\npasses:\n"
+                              "  - {name: gbuffer, plugin: gbuffer}\n";
+  const fs::path tint = write_file(temp_dir() / "tint.yaml",
+                                   gbuffer + "  - {name: ao, plugin: tint, inputs: {depth: gbuffer.depth}}\n");
+  const std::vector<std::string> none_named;
+  EXPECT_EQ(names(SearchSpace(load_pipeline(tint, {}, plugins(), builtin_scene_names()), none_named, "--params")),
+            (std::vector<std::string>{"strength", "gain"}));
+  const fs::path no_technique = write_file(temp_dir() / "gbuffer.yaml", gbuffer);
+  try {
+    const SearchSpace space(load_pipeline(no_technique, {}, plugins(), builtin_scene_names()), none_named, "--params");
+    FAIL() << "no error";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.message(), "no pass runs an AO technique (a plugin declaring base_technique or wraps_base) to tune");
+  }
+}
+
 TEST(TuneSearch, TheLatinHypercubeFillsEverySliceAndRepeatsForASeed) {
   const std::vector<std::vector<double>> points = latin_hypercube(3, 8, 7);
   ASSERT_EQ(points.size(), 8u);
@@ -368,6 +386,14 @@ TEST_F(TuneRun, BadOptionsStopBeforeAnyWork) {
   EXPECT_EQ(params.exit_code, 2);
   EXPECT_NE(params.output.find("--params: error: no pass declares a parameter 'blur.radius'"), std::string::npos)
       << params.output;
+  // The config places its camera at forge's first view: the tuning set's default scene has none.
+  const fs::path out = temp_dir() / "no_camera";
+  const CommandResult no_camera = run_cli("tune " + config_.string() + " --reference-radius 1 --out " + out.string());
+  EXPECT_EQ(no_camera.exit_code, 2);
+  EXPECT_EQ(no_camera.output, "aolab: " + config_.string() + " gives no camera for tune's view default/camera, scene "
+                              "default through the config's camera (the scene has no views): add a camera to the "
+                              "config, or name the views to tune on with --scene SCENE --view VIEW\n");
+  EXPECT_FALSE(fs::exists(out));
 }
 
 void add_row(std::ofstream& out, const std::string& technique, const std::string& params, double error, double ao_ms,
