@@ -26,18 +26,24 @@ uniform float u_far;
 
 layout(location = 0) out float o_ao;
 
-// The view-space point seen at `tap`: with the pyramid, at the full-resolution texel its depth came from.
-vec3 tap_position(ivec2 tap, float offset_pixels, vec2 size) {
+// The view-space point seen at the texel centred at `tap`: with the pyramid, at the full-resolution
+// texel its depth came from.
+vec3 tap_position(vec2 tap, float offset_pixels, vec4 ray) {
+#ifdef DEPTH_PYRAMID
   ivec2 source;
-  float depth = pyramid_depth(tap, offset_pixels, source);
-  return view_position(vec2(source) + 0.5, depth, size);
+  float depth = pyramid_depth(ivec2(tap), offset_pixels, source);
+  return view_position(vec2(source) + 0.5, depth, ray);
+#else
+  return view_position(tap, texel_at_center(u_depth, tap).r, ray);
+#endif
 }
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   float depth = texel_at_fragment(u_depth).r;
   vec2 size = vec2(textureSize(u_depth, 0));
-  vec3 center = view_position(gl_FragCoord.xy, depth, size);
+  vec4 ray = pixel_ray(size);
+  vec3 center = view_position(gl_FragCoord.xy, depth, ray);
 #if NORMAL == 0
   vec3 normal = texel_at_fragment(u_normal).xyz;
 #else
@@ -47,18 +53,23 @@ void main() {
     o_ao = 1.0;  // sky
     return;
   }
-  ivec2 last = ivec2(size) - 1;
+  vec2 last_center = size - 0.5;
+  float bias = u_beta * depth;
   float disk_pixels = u_proj_scale * u_radius / depth;
   vec2 direction = rotation_direction(pixel);
 
+  // Everything the loop body needs is computed before it, and the tap is kept as its texel's centre
+  // (the same texel as the integer clamp to the image, in fewer instructions): the compiler unrolls a
+  // loop only while its body times its count stays small, and an unrolled loop's taps cost a third
+  // of a rolled one's on llvmpipe (docs/foveation.md).
   float sum = 0.0;
   int samples = foveated_count(SAMPLES);
   for (int i = 0; i < samples; ++i) {
     float offset_pixels = disk_pixels * vogel_radius(i, samples);
-    ivec2 tap = clamp(ivec2(gl_FragCoord.xy + offset_pixels * direction), ivec2(0), last);
+    vec2 tap = clamp(floor(gl_FragCoord.xy + offset_pixels * direction) + 0.5, vec2(0.5), last_center);
     direction = kGoldenAngleStep * direction;
-    vec3 v = tap_position(tap, offset_pixels, size) - center;
-    sum += max(0.0, dot(v, normal) - u_beta * depth) / (dot(v, v) + u_epsilon);
+    vec3 v = tap_position(tap, offset_pixels, ray) - center;
+    sum += max(0.0, dot(v, normal) - bias) / (dot(v, v) + u_epsilon);
   }
   float visibility = max(0.0, 1.0 - 2.0 * u_sigma / float(samples) * sum);
   o_ao = pow(visibility, K);  // K compiled in: with the default 1 no pixel pays for pow

@@ -13,7 +13,10 @@ uvec4 texel_at(usampler2D image, ivec2 texel) {
   return textureLod(image, (vec2(texel) + 0.5) / vec2(textureSize(image, 0)), 0.0);
 }
 
-// The texel under a fragment of a target of the image's size: texel_at(image, ivec2(gl_FragCoord.xy)).
-vec4 texel_at_fragment(sampler2D image) {
-  return textureLod(image, gl_FragCoord.xy / vec2(textureSize(image, 0)), 0.0);
+// The texel whose centre is `center` (x.5 values, in pixels): texel_at(image, ivec2(center)).
+vec4 texel_at_center(sampler2D image, vec2 center) {
+  return textureLod(image, center / vec2(textureSize(image, 0)), 0.0);
 }
+
+// The texel under a fragment of a target of the image's size: texel_at(image, ivec2(gl_FragCoord.xy)).
+vec4 texel_at_fragment(sampler2D image) { return texel_at_center(image, gl_FragCoord.xy); }
