@@ -28,13 +28,13 @@ layout(location = 0) out float o_ao;
 
 // The view-space point seen at the texel centred at `tap`: with the pyramid, at the full-resolution
 // texel its depth came from.
-vec3 tap_position(vec2 tap, float offset_pixels, vec4 ray) {
+vec3 tap_position(vec2 tap, float offset_pixels, vec2 scale, vec2 shift) {
 #ifdef DEPTH_PYRAMID
   ivec2 source;
   float depth = pyramid_depth(ivec2(tap), offset_pixels, source);
-  return view_position(vec2(source) + 0.5, depth, ray);
+  return view_position(vec2(source) + 0.5, depth, scale, shift);
 #else
-  return view_position(tap, texel_at_center(u_depth, tap).r, ray);
+  return view_position(tap, texel_at_center(u_depth, tap).r, scale, shift);
 #endif
 }
 
@@ -42,8 +42,8 @@ void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   float depth = texel_at_fragment(u_depth).r;
   vec2 size = vec2(textureSize(u_depth, 0));
-  vec4 ray = pixel_ray(size);
-  vec3 center = view_position(gl_FragCoord.xy, depth, ray);
+  vec2 scale = pixel_ray_scale(size), shift = pixel_ray_shift();
+  vec3 center = view_position(gl_FragCoord.xy, depth, scale, shift);
 #if NORMAL == 0
   vec3 normal = texel_at_fragment(u_normal).xyz;
 #else
@@ -60,15 +60,15 @@ void main() {
 
   // Everything the loop body needs is computed before it, and the tap is kept as its texel's centre
   // (the same texel as the integer clamp to the image, in fewer instructions): the compiler unrolls a
-  // loop only while its body times its count stays small, and an unrolled loop's taps cost a third
-  // of a rolled one's on llvmpipe (docs/foveation.md).
+  // loop only while its body times its count stays small, and 14 unrolled taps cost 0.57x the rolled
+  // loop's on llvmpipe (docs/foveation.md).
   float sum = 0.0;
   int samples = foveated_count(SAMPLES);
   for (int i = 0; i < samples; ++i) {
     float offset_pixels = disk_pixels * vogel_radius(i, samples);
     vec2 tap = clamp(floor(gl_FragCoord.xy + offset_pixels * direction) + 0.5, vec2(0.5), last_center);
     direction = kGoldenAngleStep * direction;
-    vec3 v = tap_position(tap, offset_pixels, ray) - center;
+    vec3 v = tap_position(tap, offset_pixels, scale, shift) - center;
     sum += max(0.0, dot(v, normal) - bias) / (dot(v, v) + u_epsilon);
   }
   float visibility = max(0.0, 1.0 - 2.0 * u_sigma / float(samples) * sum);
