@@ -1,11 +1,13 @@
-// Foveated tap counts (docs/foveation.md): the count each pixel runs against its formula, the
+// Foveated tap counts (docs/foveation.md): the count each tile runs against its formula, the
 // option's validation, and what it does to a technique's image: nothing inside the inner angle,
 // fewer taps (so a changed image) beyond it.
 #include "io/config_error.hpp"
+#include "pipeline/foveation_tiles.hpp"
 #include "pipeline/pipeline_config.hpp"
 #include "scene/builtin_scenes.hpp"
 #include "test_support.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,8 +19,8 @@ namespace aolab::test {
 namespace {
 
 constexpr double kPi = 3.14159265358979;
-constexpr int kWidth = 96;
-constexpr int kHeight = 54;
+constexpr int kWidth = 320;  // 10 x 6 tiles
+constexpr int kHeight = 180;
 constexpr double kFovY = 50;
 
 std::string tap_count_pipeline(const std::string& foveation, const std::string& output = "") {
@@ -50,7 +52,16 @@ double share(double eccentricity, double inner, double outer, double min_fractio
 
 int expected_count(int full, double share) { return std::max(1, static_cast<int>(std::ceil(full * share - 1e-3))); }
 
-TEST(Foveation, EachPixelRunsTheCountItsEccentricityGives) {
+// The smallest eccentricity of the pixel centres of tile (tx, ty), by trying each.
+double tile_eccentricity_deg(int tx, int ty, double cx, double cy) {
+  double smallest = 180;
+  for (int y = ty * kFoveationTileSize; y < std::min((ty + 1) * kFoveationTileSize, kHeight); ++y)
+    for (int x = tx * kFoveationTileSize; x < std::min((tx + 1) * kFoveationTileSize, kWidth); ++x)
+      smallest = std::min(smallest, eccentricity_deg(x + 0.5, y + 0.5, cx, cy));
+  return smallest;
+}
+
+TEST(Foveation, EachTileRunsTheCountOfItsPixelNearestTheCentre) {
   const double cx = 0.3 * kWidth, cy = 0.6 * kHeight;
   auto run = make_run(tap_count_pipeline(", foveation: {center: [0.3, 0.6], inner_deg: 10, outer_deg: 30, min_fraction: 0.25}"));
   run->render(1);
@@ -58,37 +69,57 @@ TEST(Foveation, EachPixelRunsTheCountItsEccentricityGives) {
   int checked = 0, inner = 0, outer = 0;
   for (int y = 0; y < kHeight; ++y)
     for (int x = 0; x < kWidth; ++x) {
-      const double e = eccentricity_deg(x + 0.5, y + 0.5, cx, cy);
+      const double own = eccentricity_deg(x + 0.5, y + 0.5, cx, cy);
+      ASSERT_GE(count.at(x, y), expected_count(16, share(own, 10, 30, 0.25))) << x << ", " << y;  // never fewer
+      const double e = tile_eccentricity_deg(x / kFoveationTileSize, y / kFoveationTileSize, cx, cy);
       const double exact = 16 * share(e, 10, 30, 0.25);
-      const bool between = e > 10 && e < 30;
-      if (between && std::abs(exact - std::round(exact)) < 5e-3) continue;  // on a step: float rounding decides
+      if (e > 10 && e < 30 && std::abs(exact - std::round(exact)) < 5e-3) continue;  // on a step: rounding decides
       ASSERT_EQ(count.at(x, y), expected_count(16, share(e, 10, 30, 0.25))) << x << ", " << y << ": " << e << " deg";
       ++checked;
       inner += e < 10;
       outer += e > 30;
     }
   EXPECT_GT(checked, kWidth * kHeight * 9 / 10);
-  EXPECT_GT(inner, 50);   // the full count near the centre, 4 of 16 at the corner far from it
-  EXPECT_GT(outer, 200);
+  EXPECT_GT(inner, 4 * 32 * 32);  // the full count near the centre, 4 of 16 at the corner far from it
+  EXPECT_GT(outer, 4 * 32 * 32);
   EXPECT_EQ(count.at(static_cast<int>(cx), static_cast<int>(cy)), 16);
   EXPECT_EQ(count.at(kWidth - 1, 0), 4);
+}
+
+TEST(Foveation, ATilesSmallestEccentricityIsItsPixelCentresSmallest) {
+  // The host's closed form over the rectangle of a tile's pixel centres against a fine grid over
+  // it: never above any grid point's, nor below the smallest by more than the grid's spacing.
+  Camera camera;
+  camera.projection = glm::perspective(glm::radians(50.0f), 16.0f / 9.0f, 0.1f, 100.0f);
+  camera.projection[2][0] = 0.1f;  // an off-centre frustum, as a guard band's
+  const PixelRectangle visible{0, 0, 1920, 1080};
+  for (const glm::vec2 center : {glm::vec2(0.5f), glm::vec2(0.1f, 0.9f), glm::vec2(1.0f, 0.0f)}) {
+    Foveation foveation;
+    foveation.center = center;
+    const glm::dvec3 center_ray = foveation_center_ray(foveation, camera, 1920, 1080, visible);
+    for (const std::array tile : {std::array{0, 0, 32, 32}, {928, 512, 960, 544}, {1888, 1056, 1920, 1080},
+                                  {192, 1056, 224, 1080}, {960, 0, 992, 32}}) {
+      double grid = kPi;
+      for (double y = tile[1] + 0.5; y <= tile[3] - 0.5; y += 0.25)
+        for (double x = tile[0] + 0.5; x <= tile[2] - 0.5; x += 0.25) {
+          const glm::dvec3 ray((x * 2 / 1920 - 1 + camera.projection[2][0]) / camera.projection[0][0],
+                               (y * 2 / 1080 - 1) / camera.projection[1][1], -1);
+          grid = std::min(grid, std::acos(std::clamp(glm::dot(glm::normalize(ray), center_ray), -1.0, 1.0)));
+        }
+      const double closed = smallest_eccentricity(camera, 1920, 1080, center_ray, tile[0], tile[1], tile[2], tile[3]);
+      EXPECT_LE(closed, grid + 1e-9) << tile[0] << ", " << tile[1];
+      EXPECT_GE(closed, grid - 2e-4) << tile[0] << ", " << tile[1];  // a quarter pixel is 2.1e-4 rad
+    }
+  }
 }
 
 TEST(Foveation, HalfWayOutTheSpacingHasGrownHalfWay) {
   // At 20 deg, half way from 10 to 30, the share is 1 / (1 + (4 - 1) / 2) = 0.4: 7 of 16 taps (6.4 up).
   EXPECT_DOUBLE_EQ(share(20, 10, 30, 0.25), 0.4);
-  auto run = make_run(tap_count_pipeline(", foveation: {inner_deg: 10, outer_deg: 30, min_fraction: 0.25}"));
-  run->render(1);
-  const Image count = run->read("taps", "count");
-  const double half_width = kWidth / 2.0;
-  for (int x = kWidth / 2; x < kWidth; ++x) {
-    const double e = eccentricity_deg(x + 0.5, kHeight / 2.0 + 0.5, half_width, kHeight / 2.0);
-    if (std::abs(e - 20) < 0.6) {
-      EXPECT_EQ(count.at(x, kHeight / 2), 7) << e;
-      return;
-    }
-  }
-  ADD_FAILURE() << "no pixel at 20 deg";
+  EXPECT_NEAR(foveated_share(Foveation{}, kPi / 9), 0.4, 1e-12);
+  EXPECT_EQ(foveated_count(16, 0.4), 7);
+  EXPECT_EQ(foveated_count(14, 0.25), 4);  // 3.5 up
+  EXPECT_EQ(foveated_count(3, 0.25), 1);
 }
 
 TEST(Foveation, WithoutTheOptionEveryPixelRunsEveryTap) {
@@ -178,17 +209,13 @@ TEST(Foveation, ABadValueOnTheCommandLineExitsWithTwo) {
 struct Technique {
   std::string plugin;
   std::string params;
-  // Inside the inner angle the foveated program runs the same taps, but a loop over a count known
-  // only at run time computes what the compiler folded for a constant one: sao's spiral step,
-  // cos and sin of 2 pi turns / samples, differs in its last bits and moves a tap to the next texel.
-  double inner_tolerance = 0;
 };
 
 std::ostream& operator<<(std::ostream& out, const Technique& technique) { return out << technique.plugin; }
 
 // Each with a count large enough that a quarter of it is fewer taps.
 const Technique kTechniques[] = {
-    {"alchemy", "{radius: 1, samples: 16}"}, {"sao", "{radius: 1, samples: 16}", 0.01},
+    {"alchemy", "{radius: 1, samples: 16}"}, {"sao", "{radius: 1, samples: 16}"},
     {"ue4", "{radius: 1, samples: 16, steps: 2}"}, {"hbao", "{radius: 1, directions: 8}"},
     {"ssao", "{radius: 1, samples: 16}"}, {"gtao", "{radius: 1, slices: 2, steps: 8}"},
     {"vbao", "{radius: 1, slices: 2, steps: 8}"},
@@ -222,7 +249,7 @@ TEST_P(FoveatedTechnique, KeepsTheCentreAndChangesThePeriphery) {
         changed += difference > 1e-3;
       }
     }
-  EXPECT_LE(inner_worst, GetParam().inner_tolerance);
+  EXPECT_EQ(inner_worst, 0);  // inside the inner angle every tile keeps every tap
   EXPECT_GT(occluded, 100);
   EXPECT_GT(changed, occluded / 3) << occluded;
 }

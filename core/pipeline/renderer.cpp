@@ -3,7 +3,7 @@
 #include "gl/hardware.hpp"
 #include "gl/readback.hpp"
 #include "pipeline/content_hash.hpp"
-#include "pipeline/foveation_uniforms.hpp"
+#include "pipeline/foveation_tiles.hpp"
 #include "pipeline/timer_ring.hpp"
 #include "scene/camera.hpp"
 
@@ -194,12 +194,20 @@ Renderer::Renderer(const PipelineConfig& config, const PluginRegistry& plugins, 
       accumulates_frames_(any_accumulates_frames(config)) {
   timings_.clock = current_renderer_is_hardware() ? TimingClock::Gpu : TimingClock::Wall;
   glCreateVertexArrays(1, &empty_vertex_array_);
+  glCreateBuffers(1, &tile_buffer_);
+  glCreateVertexArrays(1, &tile_vertex_array_);
+  glVertexArrayVertexBuffer(tile_vertex_array_, 0, tile_buffer_, 0, sizeof(glm::vec2));
+  glEnableVertexArrayAttrib(tile_vertex_array_, 0);
+  glVertexArrayAttribFormat(tile_vertex_array_, 0, 2, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(tile_vertex_array_, 0, 0);
   create_live_passes(build_pass_graph(config));
 }
 
 Renderer::~Renderer() {
   passes_.clear();  // plugins release their resources while the GL objects they use still exist
   glDeleteVertexArrays(1, &empty_vertex_array_);
+  glDeleteVertexArrays(1, &tile_vertex_array_);
+  glDeleteBuffers(1, &tile_buffer_);
 }
 
 void Renderer::create_live_passes(const PassGraph& graph) {
@@ -437,14 +445,9 @@ Image Renderer::read_visible(const Texture& texture) const {
   return read_texture_region(texture, visible.x, visible.y, visible.width, visible.height);
 }
 
-// A foveated pass's programs are built with FOVEATED, which makes common/foveation.glsl's count
-// per pixel; the others keep the constant count their loops unroll over.
 ProgramId Renderer::program(std::string_view fragment_path, const std::vector<std::string>& defines,
                             std::string_view vertex_path) {
-  if (!running_foveation()) return programs_.get(vertex_path, fragment_path, defines);
-  std::vector<std::string> foveated = defines;
-  foveated.emplace_back("FOVEATED");
-  return programs_.get(vertex_path, fragment_path, foveated);
+  return programs_.get(vertex_path, fragment_path, defines);
 }
 
 GLuint Renderer::bind_targets(const Frame& frame, const std::vector<Texture>& explicit_targets, bool depth_test) {
@@ -484,8 +487,6 @@ std::vector<std::string> Renderer::set_standard_uniforms(ProgramId program, cons
       {"u_frame", accumulates_frames_ ? frame_index_ : 0},
       {"u_visible_origin", glm::ivec2(visible.x, visible.y)},
   };
-  const std::array foveation = foveation_uniforms(running_foveation(), camera, target_width, target_height, visible);
-  standard.insert(standard.end(), foveation.begin(), foveation.end());
   std::vector<std::string> names;
   for (const Uniform& uniform : standard) {
     set_uniform(programs_.uniform_location(program, uniform.name), uniform.value);
@@ -539,14 +540,47 @@ void Renderer::fullscreen(const Frame& frame, ProgramId program, const DrawArgs&
   bind_targets(frame, args.targets, false);
   GLint viewport[4];
   glGetIntegerv(GL_VIEWPORT, viewport);
-  glUseProgram(programs_.gl_program(program));
-  std::vector<std::string> names = set_standard_uniforms(program, frame, viewport[2], viewport[3]);
-  bind_inputs(frame, program, args.textures, args.uniforms, names);
-  record_draw(frame, program, std::move(names));
-
   glDisable(GL_DEPTH_TEST);
+  if (running_foveation() && programs_.reads(program, "common/foveation.glsl")) {
+    draw_foveated(frame, program, args, viewport[2], viewport[3]);
+    return;
+  }
+  use_program(frame, program, args, viewport[2], viewport[3]);
   glBindVertexArray(empty_vertex_array_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void Renderer::use_program(const Frame& frame, ProgramId program, const DrawArgs& args, int target_width,
+                           int target_height) {
+  glUseProgram(programs_.gl_program(program));
+  std::vector<std::string> names = set_standard_uniforms(program, frame, target_width, target_height);
+  bind_inputs(frame, program, args.textures, args.uniforms, names);
+  record_draw(frame, program, std::move(names));
+}
+
+// Each group of tiles with its count compiled in (pipeline/foveation_tiles.hpp), from one buffer.
+void Renderer::draw_foveated(const Frame& frame, ProgramId program, const DrawArgs& args, int target_width,
+                             int target_height) {
+  const ParamValues& params = *frame.params;
+  const int full_count = static_cast<int>(params.values[params.index_of(params.plugin->foveated_count)].front());
+  const std::vector<FoveationTiles> groups =
+      foveation_tiles(*running_foveation(), *frame.camera, target_width, target_height,
+                      visible_rectangle(enlarged_, target_width, target_height), full_count);
+  std::vector<glm::vec2> centers;
+  for (const FoveationTiles& group : groups) centers.insert(centers.end(), group.centers.begin(), group.centers.end());
+  glNamedBufferData(tile_buffer_, static_cast<GLsizeiptr>(centers.size() * sizeof(glm::vec2)), centers.data(),
+                    GL_STREAM_DRAW);
+  glBindVertexArray(tile_vertex_array_);
+  glPointSize(static_cast<float>(kFoveationTileSize));
+  GLint first = 0;
+  for (const FoveationTiles& group : groups) {
+    use_program(frame,
+                programs_.variant(program, "common/foveation_tiles.vert", foveated_share_define(group.count, full_count)),
+                args, target_width, target_height);
+    const auto count = static_cast<GLsizei>(group.centers.size());
+    glDrawArrays(GL_POINTS, first, count);
+    first += count;
+  }
 }
 
 void Renderer::draw_scene(const Frame& frame, ProgramId program, const SceneDrawArgs& args) {

@@ -123,6 +123,10 @@ class Renderer final : public Host {
   void bind_inputs(const Frame& frame, ProgramId program, const std::vector<NamedTexture>& textures,
                    const std::vector<Uniform>& uniforms, std::vector<std::string>& names);
   void record_draw(const Frame& frame, ProgramId program, std::vector<std::string> names);
+  // Binds `program` for a draw of `args` to a target of that size: its uniforms and inputs.
+  void use_program(const Frame& frame, ProgramId program, const DrawArgs& args, int target_width, int target_height);
+  // A foveated pass's full-screen draw of a program that counts taps: tile by tile.
+  void draw_foveated(const Frame& frame, ProgramId program, const DrawArgs& args, int target_width, int target_height);
 
   const PipelineConfig& config_;
   const PluginRegistry& plugins_;
@@ -138,6 +142,8 @@ class Renderer final : public Host {
   TargetPool pool_;
   FramebufferCache framebuffers_;
   GLuint empty_vertex_array_ = 0;
+  GLuint tile_vertex_array_ = 0;  // a foveated pass's tiles, from tile_buffer_
+  GLuint tile_buffer_ = 0;
   std::map<float, std::unique_ptr<ReducedGeometry>> reduced_;  // by scale, for the scaled passes
   std::vector<std::unique_ptr<LivePass>> passes_;
   std::vector<std::string> shared_passes_;

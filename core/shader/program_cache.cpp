@@ -125,6 +125,19 @@ ProgramId ProgramCache::get(std::string_view vertex_path, std::string_view fragm
   return id;
 }
 
+ProgramId ProgramCache::variant(ProgramId id, std::string_view vertex_path, std::string define) {
+  const std::string fragment_path = program(id).fragment_path;  // get() may move the programs
+  std::vector<std::string> defines = program(id).defines;
+  defines.push_back(std::move(define));
+  return get(vertex_path, fragment_path, std::move(defines));
+}
+
+bool ProgramCache::reads(ProgramId id, std::string_view file) const {
+  const std::string tail = "/" + std::string(file);
+  return std::any_of(program(id).files.begin(), program(id).files.end(),
+                     [&](const std::filesystem::path& read) { return read.generic_string().ends_with(tail); });
+}
+
 GLuint ProgramCache::gl_program(ProgramId id) const { return program(id).gl; }
 
 const std::vector<std::filesystem::path>& ProgramCache::files(ProgramId id) const { return program(id).files; }

@@ -28,6 +28,11 @@ class ProgramCache {
   // on the search path.
   ProgramId get(std::string_view vertex_path, std::string_view fragment_path, std::vector<std::string> defines = {});
 
+  // The program with `id`'s fragment shader and defines, another vertex shader and one more define.
+  ProgramId variant(ProgramId id, std::string_view vertex_path, std::string define);
+  // Whether the program read `file` (a path on the search path, e.g. "common/foveation.glsl").
+  bool reads(ProgramId id, std::string_view file) const;
+
   GLuint gl_program(ProgramId id) const;
   // Every file the program was last built from, includes too.
   const std::vector<std::filesystem::path>& files(ProgramId id) const;

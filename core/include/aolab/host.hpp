@@ -114,7 +114,8 @@ struct Uniform {
 // u_frame: the frame index where a pass of the pipeline accumulates frames, else 0, and
 // u_visible_origin (ivec2): the target pixel where the visible frame starts inside the guard band,
 // (0, 0) without one; per-pixel noise keyed on pixel - u_visible_origin stays where it was.
-// The uniforms of common/foveation.glsl come from the pass's `foveation:` option (docs/foveation.md).
+// In a pass with a `foveation:` option, a program that includes common/foveation.glsl is drawn tile
+// by tile, each tile with its tap count compiled in (docs/foveation.md).
 struct DrawArgs {
   std::vector<NamedTexture> textures = {};
   std::vector<Texture> targets = {};
