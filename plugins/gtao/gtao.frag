@@ -97,7 +97,7 @@ float four_band_arc(vec2 band, float sigma, Slice slice) {
 // coarse pyramid levels (common/depth_pyramid.glsl). The loop has no branch. With SECOND_LAYER,
 // `band` is the side's floating band above the horizon (kNoBand for none).
 float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 center_pixel, vec2 direction,
-                   float radius_pixels, int steps, float offset, Unprojection to_view, vec2 last, out vec2 band) {
+                   float reaches[STEPS], int steps, Unprojection to_view, vec2 last, out vec2 band) {
   float inverse_fade = 1.0 / max(u_falloff * u_radius, 1e-20);
   float nearest_squared = 1e-12 * u_radius * u_radius;
   float horizon = 0.0;
@@ -106,11 +106,11 @@ float horizon_sine(vec3 center, vec3 normal, float inverse_normal_length, vec2 c
   float previous_distance = 0.0;
   float previous_sine = 0.0;
   band = kNoBand;
+  SideTaps taps = side_taps(center, center_pixel, direction, reaches, steps, to_view, last);
   for (int j = 0; j < steps; ++j) {
-    float tap_depth;
-    ivec2 source;
-    vec3 delta =
-        tap_delta(center, center_pixel, direction, step_reach(j, steps, radius_pixels, offset), to_view, last, tap_depth, source);
+    vec3 delta = taps.deltas[j];
+    float tap_depth = taps.depths[j];
+    ivec2 source = taps.sources[j];
     float distance_squared = dot(delta, delta);
     float inverse_distance = inversesqrt(max(distance_squared, 1e-30));
     float tap_distance = distance_squared * inverse_distance;
@@ -172,6 +172,7 @@ void main() {
   vec2 noise = interleaved_4x4_pair(interleaved_4x4(ivec2(gl_FragCoord.xy)));  // rotation, step offset
   vec2 direction = first_slice_direction(noise.x);
   int steps = foveated_count(STEPS);
+  float reaches[STEPS] = step_reaches(steps, radius_pixels, noise.y);
 
   float visible = 0.0;
   float open = 0.0;
@@ -179,10 +180,10 @@ void main() {
   for (int k = 0; k < SLICES; ++k, direction = kNextSlice * direction) {
     Slice slice = slice_along(direction, view, normal);
     vec2 forward_band, backward_band;
-    float forward = horizon_sine(center, normal, slice.inverse_normal_length, center_pixel, direction, radius_pixels,
-                                 steps, noise.y, to_view, last, forward_band);
-    float backward = horizon_sine(center, normal, slice.inverse_normal_length, center_pixel, -direction, radius_pixels,
-                                  steps, noise.y, to_view, last, backward_band);
+    float forward = horizon_sine(center, normal, slice.inverse_normal_length, center_pixel, direction, reaches, steps,
+                                 to_view, last, forward_band);
+    float backward = horizon_sine(center, normal, slice.inverse_normal_length, center_pixel, -direction, reaches, steps,
+                                  to_view, last, backward_band);
     // Elevations e = asin(sine) = pi/2 - acos(sine); cos(2 e) and sin(2 e) from the sine itself.
     float elevation_forward = kHalfPi - short_acos(forward);
     float elevation_backward = kHalfPi - short_acos(backward);

@@ -70,9 +70,13 @@ vec2 first_slice_direction(float rotation) {
 const float kSliceAngle = kPi / float(SLICES);
 const mat2 kNextSlice = mat2(cos(kSliceAngle), sin(kSliceAngle), -sin(kSliceAngle), cos(kSliceAngle));
 
-// How far tap j (0 .. steps - 1) lies from the pixel centre, in pixels.
-float step_reach(int j, int steps, float radius_pixels, float offset) {
-  return max(1.0, radius_pixels * (float(j) + offset) / float(steps));
+// How far tap j (0 .. steps - 1, steps at most STEPS) lies from the pixel centre, in pixels: the
+// same on every side of every slice, so a pixel computes them once and its tap loops only read
+// them (the compiler unrolls a loop only while its body times its count stays small).
+float[STEPS] step_reaches(int steps, float radius_pixels, float offset) {
+  float reaches[STEPS];
+  for (int j = 0; j < steps; ++j) reaches[j] = max(1.0, radius_pixels * (float(j) + offset) / float(steps));
+  return reaches;
 }
 
 // The depth of the texel `reach` pixels from the centre along `direction`, the full-resolution
@@ -84,4 +88,21 @@ vec3 tap_delta(vec3 center, vec2 center_pixel, vec2 direction, float reach, Unpr
   ivec2 tap = ivec2(clamp(center_pixel + reach * direction, vec2(0.0), last));
   tap_depth = pyramid_depth(tap, reach, source);
   return view_point(source, tap_depth, to_view) - center;
+}
+
+// The taps of one side of a slice, tap_delta's for each of `reaches`. A technique gathers them in
+// this loop before its own loop over them: the compiler unrolls a loop only while its body times
+// its count stays small, and two short loops unroll where the one they would make does not.
+struct SideTaps {
+  vec3 deltas[STEPS];
+  float depths[STEPS];
+  ivec2 sources[STEPS];
+};
+
+SideTaps side_taps(vec3 center, vec2 center_pixel, vec2 direction, float reaches[STEPS], int steps,
+                   Unprojection to_view, vec2 last) {
+  SideTaps taps;
+  for (int j = 0; j < steps; ++j)
+    taps.deltas[j] = tap_delta(center, center_pixel, direction, reaches[j], to_view, last, taps.depths[j], taps.sources[j]);
+  return taps;
 }
