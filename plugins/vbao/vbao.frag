@@ -145,7 +145,7 @@ vec3 interval_sines(vec3 delta, float thickness, vec3 normal, vec3 view, Slice s
 // counted point there, between two taps. With SECOND_LAYER a tap's second surface covers its own
 // interval while it is nearer than the radius, and the first surface's back stops at it.
 uint side_sectors(vec3 center, vec3 normal, vec3 view, Slice slice, vec2 center_pixel, vec2 direction, float toward,
-                  float reaches[STEPS], int steps, Unprojection to_view, vec2 last) {
+                  float radius_pixels, int steps, float offset, Unprojection to_view, vec2 last) {
   float nearest_squared = 1e-12 * u_radius * u_radius;
   uint covered = 0u;
   bool previous_inside = false;
@@ -153,11 +153,11 @@ uint side_sectors(vec3 center, vec3 normal, vec3 view, Slice slice, vec2 center_
   vec2 previous_sines = vec2(0.0);
   bool crossed = false;
   vec2 crossing = vec2(0.0);
-  SideTaps taps = side_taps(center, center_pixel, direction, reaches, steps, to_view, last);
   for (int j = 0; j < steps; ++j) {
-    vec3 delta = taps.deltas[j];
-    float tap_depth = taps.depths[j];
-    ivec2 source = taps.sources[j];
+    float tap_depth;
+    ivec2 source;
+    vec3 delta =
+        tap_delta(center, center_pixel, direction, step_reach(j, steps, radius_pixels, offset), to_view, last, tap_depth, source);
     float thickness = surface_thickness(u_normal, source, view);
     // Sky, and a tap clamped back onto the centre texel at the border, tell nothing.
     bool surface = tap_depth < u_far && dot(delta, delta) > nearest_squared;
@@ -224,7 +224,6 @@ void main() {
   vec2 noise = interleaved_4x4_pair(interleaved_4x4(ivec2(gl_FragCoord.xy)));  // rotation, step offset
   vec2 direction = first_slice_direction(noise.x);
   int steps = foveated_count(STEPS);
-  float reaches[STEPS] = step_reaches(steps, radius_pixels, noise.y);
 
   float visible = 0.0;
   float total = 0.0;
@@ -232,8 +231,10 @@ void main() {
   vec3 covered_sum = vec3(0.0);
   for (int k = 0; k < SLICES; ++k, direction = kNextSlice * direction) {
     Slice slice = slice_along(direction, view, normal);
-    uint covered = side_sectors(center, normal, view, slice, center_pixel, direction, 1.0, reaches, steps, to_view, last) |
-                   side_sectors(center, normal, view, slice, center_pixel, -direction, -1.0, reaches, steps, to_view, last);
+    uint covered = side_sectors(center, normal, view, slice, center_pixel, direction, 1.0, radius_pixels, steps, noise.y,
+                                to_view, last) |
+                   side_sectors(center, normal, view, slice, center_pixel, -direction, -1.0, radius_pixels, steps, noise.y,
+                                to_view, last);
     float open_slice = slice.normal_length * open_measure(slice);
 #ifdef COSINE_WEIGHTED
     float weight = open_slice;

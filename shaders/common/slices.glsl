@@ -70,12 +70,17 @@ vec2 first_slice_direction(float rotation) {
 const float kSliceAngle = kPi / float(SLICES);
 const mat2 kNextSlice = mat2(cos(kSliceAngle), sin(kSliceAngle), -sin(kSliceAngle), cos(kSliceAngle));
 
-// How far tap j (0 .. steps - 1, steps at most STEPS) lies from the pixel centre, in pixels: the
-// same on every side of every slice, so a pixel computes them once and its tap loops only read
-// them (the compiler unrolls a loop only while its body times its count stays small).
+// How far tap j (0 .. steps - 1) lies from the pixel centre, in pixels.
+float step_reach(int j, int steps, float radius_pixels, float offset) {
+  return max(1.0, radius_pixels * (float(j) + offset) / float(steps));
+}
+
+// All of them (steps at most STEPS), the same on every side of every slice: a pixel whose tap loops
+// unroll computes them once and its loops only read them. (In a loop that does not unroll, reading
+// an array costs more than computing the reach.)
 float[STEPS] step_reaches(int steps, float radius_pixels, float offset) {
   float reaches[STEPS];
-  for (int j = 0; j < steps; ++j) reaches[j] = max(1.0, radius_pixels * (float(j) + offset) / float(steps));
+  for (int j = 0; j < steps; ++j) reaches[j] = step_reach(j, steps, radius_pixels, offset);
   return reaches;
 }
 
@@ -92,7 +97,9 @@ vec3 tap_delta(vec3 center, vec2 center_pixel, vec2 direction, float reach, Unpr
 
 // The taps of one side of a slice, tap_delta's for each of `reaches`. A technique gathers them in
 // this loop before its own loop over them: the compiler unrolls a loop only while its body times
-// its count stays small, and two short loops unroll where the one they would make does not.
+// its count stays small, and two short loops unroll where the one they would make does not (gtao's
+// 4 steps; vbao's longer body does not unroll at 4 either way, and reads from arrays in a rolled
+// loop cost more than they save).
 struct SideTaps {
   vec3 deltas[STEPS];
   float depths[STEPS];
