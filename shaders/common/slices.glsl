@@ -97,9 +97,9 @@ vec3 tap_delta(vec3 center, vec2 center_pixel, vec2 direction, float reach, Unpr
 
 // The taps of one side of a slice, tap_delta's for each of `reaches`. A technique gathers them in
 // this loop before its own loop over them: the compiler unrolls a loop only while its body times
-// its count stays small, and two short loops unroll where the one they would make does not (gtao's
-// 4 steps; vbao's longer body does not unroll at 4 either way, and reads from arrays in a rolled
-// loop cost more than they save).
+// its count stays small, and two short loops unroll further than the one they would make (gtao:
+// cheaper at 4 steps and more; vbao's longer body does not unroll at 4 either way, and reads from
+// arrays in a rolled loop cost more than they save).
 struct SideTaps {
   vec3 deltas[STEPS];
   float depths[STEPS];
