@@ -75,6 +75,15 @@ float step_reach(int j, int steps, float radius_pixels, float offset) {
   return max(1.0, radius_pixels * (float(j) + offset) / float(steps));
 }
 
+// All of them (steps at most STEPS), the same on every side of every slice: a pixel whose tap loops
+// unroll computes them once and its loops only read them. (In a loop that does not unroll, reading
+// an array costs more than computing the reach.)
+float[STEPS] step_reaches(int steps, float radius_pixels, float offset) {
+  float reaches[STEPS];
+  for (int j = 0; j < steps; ++j) reaches[j] = step_reach(j, steps, radius_pixels, offset);
+  return reaches;
+}
+
 // The depth of the texel `reach` pixels from the centre along `direction`, the full-resolution
 // texel `source` it was taken from (itself unless a pyramid level was read), and D = P - C, P the
 // view-space point there.
@@ -84,4 +93,23 @@ vec3 tap_delta(vec3 center, vec2 center_pixel, vec2 direction, float reach, Unpr
   ivec2 tap = ivec2(clamp(center_pixel + reach * direction, vec2(0.0), last));
   tap_depth = pyramid_depth(tap, reach, source);
   return view_point(source, tap_depth, to_view) - center;
+}
+
+// The taps of one side of a slice, tap_delta's for each of `reaches`. A technique gathers them in
+// this loop before its own loop over them: the compiler unrolls a loop only while its body times
+// its count stays small, and two short loops unroll further than the one they would make (gtao:
+// cheaper at 4 steps and more; vbao's longer body does not unroll at 4 either way, and reads from
+// arrays in a rolled loop cost more than they save).
+struct SideTaps {
+  vec3 deltas[STEPS];
+  float depths[STEPS];
+  ivec2 sources[STEPS];
+};
+
+SideTaps side_taps(vec3 center, vec2 center_pixel, vec2 direction, float reaches[STEPS], int steps,
+                   Unprojection to_view, vec2 last) {
+  SideTaps taps;
+  for (int j = 0; j < steps; ++j)
+    taps.deltas[j] = tap_delta(center, center_pixel, direction, reaches[j], to_view, last, taps.depths[j], taps.sources[j]);
+  return taps;
 }
