@@ -1,11 +1,13 @@
 #include "pipeline/reduced_geometry.hpp"
 
+#include "gl/texture_format.hpp"
+
 #include <cmath>
 
 namespace aolab {
 namespace {
 
-bool has_one_channel(Format format) { return format == Format::R32F || format == Format::R16F; }
+bool has_one_channel(Format format) { return gl_format(format).channels == 1; }
 
 std::vector<std::string> downsample_defines(float scale, bool with_normals) {
   std::vector<std::string> list = {"FACTOR " + std::to_string(std::lround(1.0f / scale))};

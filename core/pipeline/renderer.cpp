@@ -2,6 +2,7 @@
 
 #include "gl/hardware.hpp"
 #include "gl/readback.hpp"
+#include "pipeline/descriptor_lookup.hpp"
 #include "pipeline/foveation_tiles.hpp"
 #include "pipeline/timer_ring.hpp"
 #include "scene/camera.hpp"
@@ -84,17 +85,11 @@ bool same_texture_shape(const Texture& a, const Texture& b) {
 
 float scale_of(const PipelineConfig& config, int pass) { return config.passes[pass].scale.factor; }
 
-const SlotInfo* input_slot(const PluginDescriptor& plugin, std::string_view slot) {
-  for (std::uint32_t i = 0; i < plugin.input_count; ++i)
-    if (plugin.inputs[i].name == slot) return &plugin.inputs[i];
-  return nullptr;
-}
-
 // Whether `consumer`, a pass at the frame's resolution, upsamples `input` itself on reading it:
 // the input declares upsampled_on_read and is the pass's only input from a reduced scale.
 bool upsamples_on_read(const PipelineConfig& config, const PassGraph::Node& consumer, const PassGraph::Input& input) {
   if (scale_of(config, consumer.pass) != 1.0f || scale_of(config, input.producer) == 1.0f) return false;
-  const SlotInfo* slot = input_slot(*config.passes[consumer.pass].descriptor, input.slot);
+  const SlotInfo* slot = find_slot(inputs_of(*config.passes[consumer.pass].descriptor), input.slot);
   if (!slot || !slot->upsampled_on_read) return false;
   return std::count_if(consumer.inputs.begin(), consumer.inputs.end(), [&](const PassGraph::Input& other) {
            return scale_of(config, other.producer) != 1.0f;
@@ -296,7 +291,7 @@ ReducedGeometry& Renderer::reduced_geometry(const PassGraph& graph, float scale,
   // which runs before any of them.
   Texture depth, normal;
   for (const PassGraph::Node& node : graph.nodes) {
-    if (config_.passes[node.pass].scale.factor != scale) continue;
+    if (scale_of(config_, node.pass) != scale) continue;
     for (const PassGraph::Input& input : node.inputs) {
       if (input.slot != "depth" && input.slot != "normal") continue;  // other producers may not exist yet
       const LivePass& producer = *passes_[graph.position_of(input.producer)];
